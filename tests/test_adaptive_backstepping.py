@@ -6,8 +6,6 @@ three cases of Figs. 5.3-5.4 in the engine, and bad input."""
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
@@ -20,8 +18,7 @@ from mrctl.dampers import presets
 from mrctl.exceptions import ParameterError, SettingError, ShapeError
 from reference import ctl_adaptive_backstepping as ref
 
-TAFT = (Path(__file__).resolve().parents[1] / ".." / "shared" / "data" / "ground_motions"
-        / "reference" / "RSN15_KERN_TAF111_S69E_dt0.01_g.txt")
+TAFT = ("ground_motions", "reference", "RSN15_KERN_TAF111_S69E_dt0.01_g.txt")
 N, N_D = 11, 2
 # Adaptation gains large enough that the estimates move visibly within a sequence
 # (the seed's r = (10, 1, 10, 1) over m0 = 6e5 kg barely move them).
@@ -145,12 +142,11 @@ def test_three_cases_direction():
     assert table.count("\n") == 12 and "| base |" in table
 
 
-@pytest.mark.skipif(not TAFT.exists(), reason="Taft record not available")
-def test_three_cases_taft():
+def test_three_cases_taft(shared_file):
     """Fig. 5.4 (Taft 1952 S69E, one column in g at 0.01 s), Theorem 2: the isolator
     cuts the base's relative displacement to about a tenth of the building without
     dampers; the hybrid cuts it further."""
-    taft = records.load(TAFT, units="g", dt=0.01, name="taft")
+    taft = records.load(shared_file(*TAFT), units="g", dt=0.01, name="taft")
     res = base_isolated_cases(taft, theorem=2, decimate=20)
     p = res.peaks
     assert p["passive"]["q"][0] < 0.2 * p["uncontrolled"]["q"][0]

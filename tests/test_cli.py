@@ -20,8 +20,7 @@ from mrctl.cli.main import cli
 from mrctl.dampers import presets
 from mrctl.exceptions import DivergenceError
 
-CLASSIC = (Path(__file__).resolve().parents[1] / ".." / "shared" / "data" / "ground_motions"
-           / "reference" / "elcentro1940_NS_classic_dt0.02_mps2.txt")
+CLASSIC = ("ground_motions", "reference", "elcentro1940_NS_classic_dt0.02_mps2.txt")
 AT2 = resources.files("mrctl.records").joinpath("data", "RSN6_IMPVALL.I_I-ELC180-hor1.AT2")
 SIM = ["simulate", "--structure", "three-story", "--controller", "passive-on"]
 EL_CENTRO_04 = [*SIM, "--record", "el-centro", "--scale", "0.4", "--json"]
@@ -78,10 +77,10 @@ def test_simulate_json_three_story_passive_on():
         assert out[k] == api.indices[k]
 
 
-@pytest.mark.skipif(not CLASSIC.exists(), reason="classic El Centro reference not found")
-def test_simulate_file_record_reproduces_spec_notes_drift():
+def test_simulate_file_record_reproduces_spec_notes_drift(shared_file):
     # SPEC-NOTES: passive-on, classic El Centro NS x 0.4, peak 1st-floor drift 1.09 cm.
-    r = run(*SIM, "--record", str(CLASSIC), "--units", "m/s2", "--dt-record", "0.02",
+    r = run(*SIM, "--record", str(shared_file(*CLASSIC)), "--units", "m/s2",
+            "--dt-record", "0.02",
             "--scale", "0.4", "--json")
     assert r.exit_code == 0, r.stderr
     out = json.loads(r.stdout)

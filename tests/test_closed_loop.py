@@ -14,8 +14,6 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 from scipy import signal
@@ -31,8 +29,7 @@ from mrctl.exceptions import (
 )
 from reference import closed_loop as ref
 
-RECORD = (Path(__file__).resolve().parents[1] / ".." / "shared" / "data" / "ground_motions"
-          / "reference" / "elcentro1940_NS_classic_dt0.02_mps2.txt")
+RECORD = ("ground_motions", "reference", "elcentro1940_NS_classic_dt0.02_mps2.txt")
 DT_RECORD = 0.02  # s
 SCALE = 0.4  # the seed's amplitude scale (ch. 5-7)
 DT = 5e-4  # s, the seed's RK4 step (4.3.6)
@@ -42,8 +39,8 @@ D_S = np.array([1.0, 0.0, 0.0])  # the damper spans floor 1 and the ground
 
 
 @pytest.fixture(scope="module")
-def record():
-    ag = SCALE * np.loadtxt(RECORD)
+def record(shared_file):
+    ag = SCALE * np.loadtxt(shared_file(*RECORD))
     return np.arange(ag.size) * DT_RECORD, ag
 
 

@@ -2,7 +2,6 @@
 
 import inspect
 import json
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -10,10 +9,11 @@ from click.testing import CliRunner
 
 from mrctl.cli.main import cli
 
-UTFSM = (Path(__file__).resolve().parents[1].parent / "shared" / "data" / "mr_damper"
-         / "utfsm2022_sinusoidal")
-needs_data = pytest.mark.skipif(not UTFSM.is_dir(), reason="../shared/data/mr_damper is not "
-                                "available")
+
+@pytest.fixture(scope="module")
+def utfsm(shared_file):
+    """The UTFSM 2022 sinusoidal tests (folder)."""
+    return shared_file("mr_damper", "utfsm2022_sinusoidal")
 
 
 def run(*args):
@@ -31,9 +31,8 @@ def _file(tmp_path, t=None):
     return p
 
 
-@needs_data
-def test_identify_json_on_a_utfsm_test():
-    r = run("identify", "--model", "bingham", "--data", str(UTFSM / "25mm0x5Hz1A.txt"),
+def test_identify_json_on_a_utfsm_test(utfsm):
+    r = run("identify", "--model", "bingham", "--data", str(utfsm / "25mm0x5Hz1A.txt"),
             "--columns", "t,x,xdot,f", "--units", "s,mm,mm/s,N", "--current", "1",
             "--starts", "1", "--json")
     assert r.exit_code == 0, r.output + r.stderr

@@ -1,7 +1,5 @@
 """mrctl.identify.data: the test-data type, loaders, velocity, and bad input."""
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
@@ -10,11 +8,17 @@ from mrctl.exceptions import (ConvergenceError, NonFiniteError, ParameterError, 
 from mrctl.identify import data as idd
 from mrctl.identify.fit import FitWarning, fit
 
-DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "mr_damper"
-UTFSM = DATA / "utfsm2022_sinusoidal"
-DYKE = DATA / "dyke1996_prototype_white_noise" / "ranran_50_converted.csv"
-needs_data = pytest.mark.skipif(not UTFSM.is_dir() or not DYKE.is_file(),
-                                reason="../shared/data/mr_damper is not available")
+
+@pytest.fixture(scope="module")
+def utfsm(shared_file):
+    """The UTFSM 2022 sinusoidal tests (folder)."""
+    return shared_file("mr_damper", "utfsm2022_sinusoidal")
+
+
+@pytest.fixture(scope="module")
+def dyke(shared_file):
+    """Dyke's 1996 prototype under white noise (CSV)."""
+    return shared_file("mr_damper", "dyke1996_prototype_white_noise", "ranran_50_converted.csv")
 
 
 def _sine(n=400, dt=0.005, amp=0.01, freq=1.0):
@@ -92,17 +96,16 @@ def test_non_convergence_is_reported_with_status():
     assert info.value.status == 0 and info.value.best.E_t == pytest.approx(r.E_t)
 
 
-@needs_data
-def test_real_loaders():
-    d = idd.load_utfsm(UTFSM / "25mm0x5Hz1A.txt")
+def test_real_loaders(utfsm, dyke):
+    d = idd.load_utfsm(utfsm / "25mm0x5Hz1A.txt")
     assert d.command == "current" and d.command_level == 1.0
     assert d.meta["case"] == "25mm0x5Hz" and d.meta["amplitude"] == pytest.approx(0.025)
     assert 0.024 < np.max(d.x) < 0.025 and 1400 < np.max(d.f) < 1600
-    tests = idd.load_utfsm_set(UTFSM)
+    tests = idd.load_utfsm_set(utfsm)
     assert len(tests) == 30
     train, val = idd.split_cases(tests, ["2mm5Hz"])
     assert len(val) == 5 and len(train) == 25
-    dyke = idd.load_dyke(DYKE, decimate=10)
+    dyke = idd.load_dyke(dyke, decimate=10)
     assert dyke.dt == pytest.approx(10 / 3004.8, rel=1e-9)
     assert dyke.command == "voltage" and dyke.command_level is None
     assert -0.5 < dyke.v.min() and dyke.v.max() < 2.8  # the raw command spans -0.43-2.69 V

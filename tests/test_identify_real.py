@@ -4,8 +4,6 @@ Short windows and few starts keep this file fast; examples/identify_utfsm.py doe
 full job (all models, all cases).
 """
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
@@ -16,21 +14,26 @@ from mrctl.identify.fit import fit
 from mrctl.identify.identifiability import check_parametrization
 from reference import identify_bouc_wen as ref
 
-DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "mr_damper"
-UTFSM = DATA / "utfsm2022_sinusoidal"
-DYKE = DATA / "dyke1996_prototype_white_noise" / "ranran_50_converted.csv"
-needs_data = pytest.mark.skipif(not UTFSM.is_dir() or not DYKE.is_file(),
-                                reason="../shared/data/mr_damper is not available")
+
+@pytest.fixture(scope="module")
+def utfsm(shared_file):
+    """The UTFSM 2022 sinusoidal tests (folder)."""
+    return shared_file("mr_damper", "utfsm2022_sinusoidal")
 
 
-@needs_data
-def test_bouc_wen_beats_bingham_on_25mm_0p5hz_1a():
+@pytest.fixture(scope="module")
+def dyke(shared_file):
+    """Dyke's 1996 prototype under white noise (CSV)."""
+    return shared_file("mr_damper", "dyke1996_prototype_white_noise", "ranran_50_converted.csv")
+
+
+def test_bouc_wen_beats_bingham_on_25mm_0p5hz_1a(utfsm):
     """The issue's target: Bouc-Wen (n free) E_t <= 0.096, Bingham about 0.185.
 
     Reached with the normalized coordinates (kappa = 1, sigma = phi/(phi+beta) up to
     100, i.e. beta < 0: a fast unloading branch), n free in [1, 4], two starts.
     """
-    d = idd.load_utfsm(UTFSM / "25mm0x5Hz1A.txt")
+    d = idd.load_utfsm(utfsm / "25mm0x5Hz1A.txt")
     bing = fit("bingham", d, starts=2)
     bw = fit("bouc-wen", d, starts=2)
     assert bing.E_t == pytest.approx(0.185, abs=0.002)
@@ -51,9 +54,8 @@ def test_bouc_wen_beats_bingham_on_25mm_0p5hz_1a():
     assert ref.e_t(w.t, w.f, f_rust) == pytest.approx(ref.e_t(w.t, w.f, f_ref), rel=1e-3)
 
 
-@needs_data
-def test_table_3_1_style_comparison_validates_on_another_case():
-    tests = [idd.load_utfsm(UTFSM / n) for n in ("25mm0x5Hz1A.txt", "25mm0x25Hz1A.txt")]
+def test_table_3_1_style_comparison_validates_on_another_case(utfsm):
+    tests = [idd.load_utfsm(utfsm / n) for n in ("25mm0x5Hz1A.txt", "25mm0x25Hz1A.txt")]
     train, val = tests[:1], tests[1:]
     fits = {m: fit(m, train, starts=2) for m in ("bingham", "bouc-wen", "suspension-tanh")}
     rows = table.compare({m: r.predict for m, r in fits.items()}, train, val)
@@ -66,9 +68,8 @@ def test_table_3_1_style_comparison_validates_on_another_case():
     assert "bouc-wen" in text and "validation" in text
 
 
-@needs_data
-def test_voltage_study_linear_laws_and_saturation():
-    tests = [idd.load_utfsm(p) for p in sorted(UTFSM.glob("25mm0x25Hz*A.txt"))]
+def test_voltage_study_linear_laws_and_saturation(utfsm):
+    tests = [idd.load_utfsm(p) for p in sorted(utfsm.glob("25mm0x25Hz*A.txt"))]
     s = voltage.study("suspension-tanh", tests, starts_each=1, starts_joint=1)
     assert list(s.levels) == [0.0, 0.25, 0.5, 0.75, 1.0]
     # the friction force f_c grows with the current, nearly linearly (3.1 / 4.53)
@@ -81,9 +82,8 @@ def test_voltage_study_linear_laws_and_saturation():
     assert s.joint.E_t < per_level + 0.05
 
 
-@needs_data
-def test_dyke_white_noise_spencer_and_bouc_wen_with_filter():
-    d = idd.load_dyke(DYKE, decimate=10)  # 300.48 Hz
+def test_dyke_white_noise_spencer_and_bouc_wen_with_filter(dyke):
+    d = idd.load_dyke(dyke, decimate=10)  # 300.48 Hz
     train, val = d.window(0.0, 3.0), d.window(3.0, 6.0)
     out = {}
     for m in ("spencer", "bouc-wen"):

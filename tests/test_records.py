@@ -28,13 +28,13 @@ from mrctl.exceptions import (
 from mrctl.records.baseline import baseline_correct, integrate
 
 G0 = 9.80665
-SHARED = Path(__file__).resolve().parents[1] / ".." / "shared" / "data"
-BUNDLE = SHARED / "ground_motions" / "bundle"
-REF = SHARED / "ground_motions" / "reference"
 DATA = Path(R.__file__).parent / "data"
-needs_shared = pytest.mark.skipif(
-    not REF.is_dir(), reason=f"the project's data folder {SHARED} is not present"
-)
+
+
+@pytest.fixture(scope="module")
+def ref_dir(shared_file):
+    """``ground_motions/reference`` of the data folder."""
+    return shared_file("ground_motions", "reference")
 
 # ground_motions/bundle of ../shared/data/README.md: name -> (file, N, dt, PGA g)
 BUNDLE_TABLE = {
@@ -97,26 +97,28 @@ def test_seed_names_and_aliases():
 def test_package_data_holds_only_bundle_files_with_provenance():
     names = {p.name for p in DATA.iterdir()}
     assert names == {f for f, *_ in BUNDLE_TABLE.values()} | {"PROVENANCE.md"}
-    if BUNDLE.is_dir():
-        for f, *_ in BUNDLE_TABLE.values():
-            assert filecmp.cmp(DATA / f, BUNDLE / f, shallow=False), f
-        readme = (SHARED / "README.md").read_text()
-        section = readme.split("## ground_motions/bundle")[1].split("\n## ")[0]
-        rows = [ln for ln in section.splitlines() if ln.startswith("| ") and ".AT2" in ln
-                or ln.startswith("| ") and (".csv" in ln or ".txt" in ln)]
-        assert len(rows) == 5
-        prov = (DATA / "PROVENANCE.md").read_text()
-        for row in rows:
-            assert row in prov, row
-    if REF.is_dir():
-        assert not names & {p.name for p in REF.iterdir()}
 
 
-@needs_shared
-def test_bundled_el_centro_is_the_classic_ns_waveform():
+def test_package_data_are_the_data_folders_bundle(shared_file, ref_dir):
+    names = {p.name for p in DATA.iterdir()}
+    bundle = shared_file("ground_motions", "bundle")
+    for f, *_ in BUNDLE_TABLE.values():
+        assert filecmp.cmp(DATA / f, bundle / f, shallow=False), f
+    readme = shared_file("README.md").read_text()
+    section = readme.split("## ground_motions/bundle")[1].split("\n## ")[0]
+    rows = [ln for ln in section.splitlines() if ln.startswith("| ") and ".AT2" in ln
+            or ln.startswith("| ") and (".csv" in ln or ".txt" in ln)]
+    assert len(rows) == 5
+    prov = (DATA / "PROVENANCE.md").read_text()
+    for row in rows:
+        assert row in prov, row
+    assert not names & {p.name for p in ref_dir.iterdir()}
+
+
+def test_bundled_el_centro_is_the_classic_ns_waveform(ref_dir):
     # PROVENANCE.md: the NGA ELC180 correlates at about -0.963 with the classic El Centro NS
     # (PEER's polarity is reversed) at a lag of about 0.065 s.
-    classic = R.load(REF / "elcentro1940_NS_classic_dt0.02_g_time-acc.dat", units="g")
+    classic = R.load(ref_dir / "elcentro1940_NS_classic_dt0.02_g_time-acc.dat", units="g")
     nga = R.bundled("el-centro")
     tc = classic.t
     best = max(
@@ -128,23 +130,21 @@ def test_bundled_el_centro_is_the_classic_ns_waveform():
 
 
 # --- reference records, read from ../shared -------------------------------------------
-@needs_shared
 @pytest.mark.parametrize("file", sorted(REF_TABLE))
-def test_reference_records_match_the_readme_table(file):
+def test_reference_records_match_the_readme_table(file, ref_dir):
     kw, n, dt, pga = REF_TABLE[file]
-    rec = R.load(REF / file, **kw)
+    rec = R.load(ref_dir / file, **kw)
     assert (rec.npts, rec.dt) == (n, dt)
     assert rec.pga_g == pytest.approx(pga, abs=5e-4)
     without = {k: v for k, v in kw.items() if k != "units"}
     with pytest.raises(UnitsError) as e:
-        R.load(REF / file, **without)
+        R.load(ref_dir / file, **without)
     assert e.value.argument == "units"
 
 
-@needs_shared
-def test_classic_el_centro_in_mps2_and_in_g_agree():
-    m = R.load(REF / "elcentro1940_NS_classic_dt0.02_mps2.txt", units="m/s2", dt=0.02)
-    g = R.load(REF / "elcentro1940_NS_classic_dt0.02_g_time-acc.dat", units="g")
+def test_classic_el_centro_in_mps2_and_in_g_agree(ref_dir):
+    m = R.load(ref_dir / "elcentro1940_NS_classic_dt0.02_mps2.txt", units="m/s2", dt=0.02)
+    g = R.load(ref_dir / "elcentro1940_NS_classic_dt0.02_g_time-acc.dat", units="g")
     assert g.units == "g" and m.units == "m/s2" and g.dt == m.dt == 0.02
     # The m/s2 file has one leading zero more: its samples 1.. are the g file's samples.
     a, b = m.acc[1:], g.acc
@@ -219,8 +219,7 @@ def test_at2_bad_files(tmp_path):
     with pytest.raises(RecordFormatError, match="velocity or displacement"):
         R.load(p)
     with pytest.raises(ParameterError):
-        R.load(BUNDLE / BUNDLE_TABLE["el-centro-ns-nga"][0] if BUNDLE.is_dir()
-               else DATA / BUNDLE_TABLE["el-centro-ns-nga"][0], column=1)
+        R.load(DATA / BUNDLE_TABLE["el-centro-ns-nga"][0], column=1)
 
 
 def test_text_layouts(tmp_path):
@@ -429,9 +428,8 @@ def test_baseline_correction_recovers_an_analytic_pulse():
     assert baseline_correct(a, 0.01, order=2, rest_at_end=False)[2].shape == a.shape
 
 
-@needs_shared
-def test_baseline_correction_on_real_records():
-    classic = R.load(REF / "elcentro1940_NS_classic_dt0.02_g_time-acc.dat", units="g")
+def test_baseline_correction_on_real_records(ref_dir):
+    classic = R.load(ref_dir / "elcentro1940_NS_classic_dt0.02_g_time-acc.dat", units="g")
     v_raw, d_raw = integrate(classic.acc, classic.dt)
     assert d_raw[-1] > 2.0                           # 2.5 m of drift uncorrected
     gm = classic.ground_motion()

@@ -13,8 +13,6 @@ compensator (4.30-4.35), transfer functions read as SPEC-NOTES item 5, on the se
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 from scipy import signal
@@ -25,8 +23,7 @@ from mrctl.exceptions import ParameterError, SettingError
 from reference import closed_loop as ref
 from reference import rtht as ref_rtht
 
-RECORD = (Path(__file__).resolve().parents[1] / ".." / "shared" / "data" / "ground_motions"
-          / "reference" / "elcentro1940_NS_classic_dt0.02_mps2.txt")
+RECORD = ("ground_motions", "reference", "elcentro1940_NS_classic_dt0.02_mps2.txt")
 DT_RECORD = 0.02  # s
 SCALE = 0.4
 DT = 5e-4  # s, the seed's RK4 step (4.3.6)
@@ -36,8 +33,8 @@ D_S = np.array([1.0, 0.0, 0.0])
 
 
 @pytest.fixture(scope="module")
-def record():
-    ag = SCALE * np.loadtxt(RECORD)
+def record(shared_file):
+    ag = SCALE * np.loadtxt(shared_file(*RECORD))
     return np.arange(ag.size) * DT_RECORD, ag
 
 

@@ -1,8 +1,6 @@
 """mrctl.closed_loop.simulate: the Python API over the Rust engine, on the seed's
 3-story building (SPEC-NOTES reference numbers) and with bad input."""
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
@@ -11,16 +9,13 @@ from mrctl.closed_loop import Passive, Scheduled, Uncontrolled, simulate
 from mrctl.dampers import presets
 from mrctl.exceptions import ParameterError, ShapeError
 
-DATA = Path(__file__).resolve().parents[1] / ".." / "shared" / "data"
-CLASSIC = DATA / "ground_motions" / "reference" / "elcentro1940_NS_classic_dt0.02_mps2.txt"
+CLASSIC = ("ground_motions", "reference", "elcentro1940_NS_classic_dt0.02_mps2.txt")
 RTHT = dict(s_l=7.25, s_f=60.0)  # 4.3.4
 
 
 @pytest.fixture(scope="module")
-def el_centro():
-    if not CLASSIC.exists():
-        pytest.skip(f"reference record not found: {CLASSIC}")
-    return records.load(CLASSIC, units="m/s2", dt=0.02).scaled(0.4)
+def el_centro(shared_file):
+    return records.load(shared_file(*CLASSIC), units="m/s2", dt=0.02).scaled(0.4)
 
 
 @pytest.mark.parametrize("controller, drift_cm", [
