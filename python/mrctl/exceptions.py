@@ -22,6 +22,7 @@ __all__ = [
     "DesignVerificationError",
     "ConvergenceError",
     "CaseFileError",
+    "ResultFileError",
 ]
 
 
@@ -92,3 +93,9 @@ class ConvergenceError(MrctlError, RuntimeError):
 
 class CaseFileError(MrctlError, ValueError):
     """A case file is invalid: ``key`` names the offending key, ``path`` the file."""
+
+
+class ResultFileError(MrctlError, ValueError):
+    """A saved result file is not one mrctl wrote, is damaged, or has a newer format
+    version than this mrctl reads; ``path`` names the file, ``format_version`` its
+    version when known."""

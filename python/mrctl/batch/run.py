@@ -13,12 +13,13 @@ from __future__ import annotations
 
 import os
 import time
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass, field
 from typing import TYPE_CHECKING, Any, Callable, Sequence
 
 from .. import simulate_batch
 from ..cases import Case, build
 from ..exceptions import ParameterError, SettingError
+from ..io._values import plain
 from .frame import to_dataframe
 from .sweep import RunSpec, Sweep, runs
 
@@ -42,12 +43,16 @@ class StudyResult:
         ``"local (N threads)"`` or ``"dask (SCHEDULER)"``.
     wall_s : float
         Wall-clock time of the runs (s).
+    metadata : dict
+        Plain values kept by `save`: the case's tables (``case``), its file
+        (``case_path``) and the sweep (``sweep``).
     """
 
     specs: list[RunSpec]
     results: list[dict[str, Any]]
     backend: str
     wall_s: float
+    metadata: dict[str, Any] = field(default_factory=dict)
 
     @property
     def runs_per_second(self) -> float:
@@ -56,7 +61,21 @@ class StudyResult:
 
     def to_dataframe(self) -> pd.DataFrame:
         """One row per run (see `mrctl.batch.to_dataframe`)."""
-        return to_dataframe(self.specs, self.results)
+        df = to_dataframe(self.specs, self.results)
+        df.attrs["metadata"] = dict(self.metadata)
+        return df
+
+    def to_xarray(self):
+        """The study as an `xarray.Dataset` over ``run`` (layout in `mrctl.io.study_file`)."""
+        from ..io import study_to_xarray
+
+        return study_to_xarray(self)
+
+    def save(self, path) -> None:
+        """Save to ``path`` (netCDF-4); `mrctl.load` reads it back (`mrctl.io`)."""
+        from ..io import save
+
+        save(self, path)
 
 
 def _cases(case: Case, specs: Sequence[RunSpec]) -> list[dict[str, Any]]:
@@ -124,6 +143,7 @@ def run_study(case: Case, sweep: Sweep | None = None, *, client: Any = None,
         raise ParameterError("give `client` or `scheduler`, not both", argument="scheduler")
     sweep = Sweep.from_case(case) if sweep is None else sweep
     specs = runs(case, sweep)
+    meta = plain({"case": case.data, "case_path": case.path, "sweep": asdict(sweep)})
     if client is None and scheduler is None:
         if threads is not None and (isinstance(threads, bool) or int(threads) != threads
                                     or threads < 1):
@@ -137,8 +157,11 @@ def run_study(case: Case, sweep: Sweep | None = None, *, client: Any = None,
             results += run_chunk(case, ch, threads=n)
             if progress is not None:
                 progress(len(ch))
-        return StudyResult(specs, results, f"local ({n} threads)", time.perf_counter() - t0)
-    return _run_dask(case, specs, client, scheduler, chunk_size, progress, connect_timeout)
+        return StudyResult(specs, results, f"local ({n} threads)", time.perf_counter() - t0,
+                           meta)
+    out = _run_dask(case, specs, client, scheduler, chunk_size, progress, connect_timeout)
+    out.metadata.update(meta)
+    return out
 
 
 def _run_dask(case, specs, client, scheduler, chunk_size, progress, timeout) -> StudyResult:

@@ -38,6 +38,12 @@ class SimulationResult:
         RK4 steps taken.
     wall_s : float
         Wall-clock time of the simulation (s).
+    extra : dict
+        Further histories (the RTHT actuator's ``x_d, x_c, x_p``) and the uncontrolled
+        run's peaks.
+    settings : dict
+        The run's settings as plain values (kept by `save`); empty when the engine
+        did not fill it.
     """
 
     t: NDArray[np.float64]
@@ -53,6 +59,7 @@ class SimulationResult:
     steps: int
     wall_s: float
     extra: dict[str, Any] = field(default_factory=dict)
+    settings: dict[str, Any] = field(default_factory=dict)
 
     def summary(self) -> dict[str, Any]:
         """Indices, per-floor peaks, steps and wall time as plain Python values (JSON-able)."""
@@ -94,6 +101,21 @@ class SimulationResult:
         df = pd.DataFrame(cols, index=pd.Index(np.asarray(self.t, dtype=float), name="t"))
         df.attrs["units"] = {"t": "s", **units}
         return df
+
+    def to_xarray(self):
+        """The result as an `xarray.Dataset`: histories over ``(t, floor)`` and
+        ``(t, damper)``, indices, peaks, units in each variable's ``attrs``
+        (layout in `mrctl.io.result_file`)."""
+        from ..io import result_to_xarray
+
+        return result_to_xarray(self)
+
+    def save(self, path) -> None:
+        """Save to ``path`` (netCDF-4 with units, settings and the mrctl version);
+        `mrctl.load` reads it back, arrays bit for bit (`mrctl.io`)."""
+        from ..io import save
+
+        save(self, path)
 
     def plot(self, ax=None):
         """First-floor drift (cm) and damper force (N) against time; returns the axes."""
