@@ -117,18 +117,13 @@ class SimulationResult:
 
         save(self, path)
 
-    def plot(self, ax=None):
-        """First-floor drift (cm) and damper force (N) against time; returns the axes."""
-        import matplotlib.pyplot as plt
+    def plot(self, ax=None, hysteresis: bool = False, structure=None, s_l=None):
+        """First-floor drift (cm) and damper force (N) against time; with
+        ``hysteresis`` also the loop of force against damper elongation (from
+        ``structure``'s D_s, or the RTHT piston). Returns the axes
+        (`mrctl.closed_loop.plot`; `~mrctl.closed_loop.plot.compare` draws several
+        results as small multiples)."""
+        from .plot import plot_result
 
-        if ax is None:
-            _, ax = plt.subplots(2, 1, sharex=True, figsize=(9, 5))
-        ax[0].plot(self.t, 100 * self.drift[:, 0])
-        ax[0].set_ylabel("1st-floor drift (cm)")
-        if self.force.shape[1]:
-            ax[1].plot(self.t, self.force_physical)
-        ax[1].set_ylabel("damper force (N)")
-        ax[1].set_xlabel("time t (s)")
-        for a in ax:
-            a.grid(True, alpha=0.3)
-        return ax
+        return plot_result(self, ax=ax, hysteresis_loop=hysteresis, structure=structure,
+                           s_l=s_l)
