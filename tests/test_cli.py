@@ -181,7 +181,8 @@ def test_records_list_and_inspect(text_record):
     assert info["duration"] == pytest.approx(53.71, rel=1e-12)
     assert info["pga_g"] == pytest.approx(0.281, abs=5e-4)  # tabulated PGA (BUNDLED)
     assert info["pga_m_s2"] == pytest.approx(info["pga_g"] * 9.80665, rel=1e-12)
-    r = run("records", "inspect", str(text_record), "--units", "gal", "--dt", "0.01", "--json")
+    r = run("records", "inspect", str(text_record), "--units", "gal", "--dt-record", "0.01",
+            "--json")
     info = json.loads(r.stdout)
     assert (info["npts"], info["units"], info["dt"]) == (4, "cm/s2", 0.01)
     assert info["pga_m_s2"] == pytest.approx(0.30, rel=1e-12)  # 30 gal
@@ -191,10 +192,10 @@ def test_records_list_and_inspect(text_record):
 
 def test_records_errors(text_record, tmp_path):
     assert_one_line_error(run("records", "inspect", "nope"), 2, "no bundled record")
-    assert_one_line_error(run("records", "inspect", str(text_record), "--dt", "0.01"), 2,
-                          "option --units is required")
-    assert_one_line_error(run("records", "inspect", "el-centro", "--dt", "0.02"), 2,
-                          "--dt applies to record files")
+    assert_one_line_error(run("records", "inspect", str(text_record), "--dt-record", "0.01"),
+                          2, "option --units is required")
+    assert_one_line_error(run("records", "inspect", "el-centro", "--dt-record", "0.02"), 2,
+                          "--dt-record applies to record files")
     assert_one_line_error(run("records", "plot", "el-centro"), 2, "Missing option '--out'")
     assert_one_line_error(run("records", "plot", "el-centro", "--out", str(tmp_path / "a.xyz")),
                           2, "not an image format")

@@ -10,11 +10,13 @@ import click
 
 from .. import records as _records
 from ..records import Record
+from ..records.text import load_text
 from ._common import UNITS_CHOICE, FiniteFloat, RuntimeFailure, load_record, user_errors
 
 __all__ = ["records", "record_info"]
 
-_OPTIONS = {"units": "--units", "dt": "--dt"}
+_OPTIONS = {"units": "--units", "dt": "--dt-record", "column": "--column",
+            "values_per_line": "--values-per-line"}
 
 
 def record_info(rec: Record, source: str) -> dict[str, Any]:
@@ -24,14 +26,62 @@ def record_info(rec: Record, source: str) -> dict[str, Any]:
             "pga_g": rec.pga_g}
 
 
+def _column(value: str | None) -> int | str | None:
+    """``--column``: a 0-based index among the acceleration columns, or a header name."""
+    if value is None:
+        return None
+    return int(value) if value.strip().isdigit() else value
+
+
 def _record_argument(f):
-    f = click.option("--dt", type=FiniteFloat(positive=True), default=None, metavar="S",
+    f = click.option("--values-per-line", type=click.IntRange(min=1), default=None,
+                     metavar="N",
+                     help="Read a series wrapped over lines of N values (older PEER "
+                          "files without an NPTS/DT header, OpenSees Path files), row "
+                          "by row; needs --dt-record and --units.")(f)
+    f = click.option("--column", default=None, metavar="INDEX|NAME",
+                     help="Acceleration column of a multi-column file: a 0-based index "
+                          "among the acceleration columns or a header name (the API's "
+                          "column=).")(f)
+    f = click.option("--dt", "dt_deprecated", type=FiniteFloat(positive=True), default=None,
+                     metavar="S", hidden=True,
+                     help="Deprecated alias of --dt-record.")(f)
+    f = click.option("--dt-record", "dt", type=FiniteFloat(positive=True), default=None,
+                     metavar="S",
                      help="Sampling step of a record file (s); required when it has no "
-                          "time column and is not AT2.")(f)
+                          "time column and is not AT2 (as in 'mrctl simulate').")(f)
     f = click.option("--units", type=UNITS_CHOICE, default=None, metavar="[g|m/s2|cm/s2]",
                      help="Units of a record file's values (gal = cm/s2); required when "
                           "the file does not state them.")(f)
     return click.argument("record_spec", metavar="NAME|PATH")(f)
+
+
+def _load(spec: str, units: str | None, dt: float | None, dt_deprecated: float | None,
+          column: str | None, values_per_line: int | None) -> tuple[Record, str]:
+    """The record of ``spec`` with the options of `_record_argument`; ``--dt`` still
+    works, with a deprecation warning on stderr."""
+    options = dict(_OPTIONS)
+    if dt_deprecated is not None:
+        if dt is not None:
+            raise click.UsageError("give --dt-record only (--dt is its deprecated alias)")
+        click.echo("warning: --dt is deprecated in 'mrctl records'; use --dt-record",
+                   err=True)
+        dt, options["dt"] = dt_deprecated, "--dt"
+    path = Path(spec)
+    if column is None and values_per_line is None or not path.is_file():
+        if (column is not None or values_per_line is not None) and not path.is_file():
+            given = "--column" if column is not None else "--values-per-line"
+            if not path.exists():
+                load_record(spec, units, dt, options)  # the message of a bad name or path
+            raise click.UsageError(f"{given} applies to record files, not to {spec!r}")
+        return load_record(spec, units, dt, options)
+    with user_errors(options):
+        if values_per_line is not None:
+            rec = load_text(path, units=units, dt=dt, values_per_line=values_per_line,
+                            column=_column(column))
+        else:
+            rec = _records.load(path, units=units, dt=dt, column=_column(column))
+    return rec, f"file {path}"
 
 
 @click.group()
@@ -68,9 +118,10 @@ def list_(as_json: bool) -> None:
 @click.option("--json", "as_json", is_flag=True,
               help="Print one JSON object on stdout: name, source, units (of the source), "
                    "dt (s), npts, duration (s), t0 (s), pga_m_s2, pga_g.")
-def inspect(record_spec: str, units: str | None, dt: float | None, as_json: bool) -> None:
+def inspect(record_spec: str, units: str | None, dt: float | None, dt_deprecated: float | None,
+            column: str | None, values_per_line: int | None, as_json: bool) -> None:
     """Show a record's name, step, length, duration, PGA and units."""
-    rec, source = load_record(record_spec, units, dt, _OPTIONS)
+    rec, source = _load(record_spec, units, dt, dt_deprecated, column, values_per_line)
     info = record_info(rec, source)
     if as_json:
         click.echo(json.dumps(info))
@@ -97,7 +148,8 @@ def inspect(record_spec: str, units: str | None, dt: float | None, as_json: bool
 @click.option("--ground-motion", is_flag=True,
               help="Also draw the ground velocity and displacement (integrated with "
                    "baseline correction).")
-def plot(record_spec: str, units: str | None, dt: float | None, out: Path, scale: float,
+def plot(record_spec: str, units: str | None, dt: float | None, dt_deprecated: float | None,
+         column: str | None, values_per_line: int | None, out: Path, scale: float,
          ground_motion: bool) -> None:
     """Plot a record's acceleration (in g) against time to an image file."""
     import matplotlib
@@ -105,7 +157,7 @@ def plot(record_spec: str, units: str | None, dt: float | None, out: Path, scale
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    rec, _ = load_record(record_spec, units, dt, _OPTIONS)
+    rec, _ = _load(record_spec, units, dt, dt_deprecated, column, values_per_line)
     with user_errors({"factor": "--scale"}):
         rec = rec.scaled(scale)
     fmt = out.suffix.lstrip(".").lower()

@@ -17,6 +17,10 @@ Rules, applied in order:
   ``dt`` is required.
 * With more than one acceleration column, ``column`` (index among them, or header name)
   picks one.
+* ``values_per_line=N`` reads instead the old layouts that wrap one series over lines
+  of N values (older PEER files without an NPTS/DT header, OpenSees ``Path`` series
+  files): the values are taken row by row into one acceleration column; every data
+  line but the last must hold exactly N values, the last at most N; ``dt`` is required.
 """
 
 from __future__ import annotations
@@ -30,7 +34,7 @@ from ._numbers import check_finite
 from .record import Record, uniform_step
 from .units import canonical_units
 
-__all__ = ["parse_text"]
+__all__ = ["parse_text", "parse_flat", "load_text"]
 
 _COMMENT = ("#", "%", "!", "//")
 _UNIT_IN_NAME = re.compile(r"[\(\[]\s*([^)\]]+?)\s*[\)\]]")
@@ -45,7 +49,7 @@ def _float(tok: str) -> float:
 
 def parse_text(lines: list[str], where: str, units: str | None = None, dt: float | None = None,
                column: int | str | None = None, time_column: bool | None = None,
-               name: str | None = None) -> Record:
+               name: str | None = None, values_per_line: int | None = None) -> Record:
     """Parse the lines of a column text file into a `Record` (rules in the module docstring).
 
     Parameters
@@ -64,6 +68,9 @@ def parse_text(lines: list[str], where: str, units: str | None = None, dt: float
         Whether the first column is time; None decides from the header or the data.
     name : str, optional
         Record name (default: ``where`` without its extension).
+    values_per_line : int, optional
+        Read a series wrapped over lines of this many values (`parse_flat`); then
+        ``column`` and ``time_column`` do not apply.
 
     Raises
     ------
@@ -75,6 +82,12 @@ def parse_text(lines: list[str], where: str, units: str | None = None, dt: float
     >>> rec.npts, rec.dt, rec.units, rec.pga_g
     (3, 0.02, 'g', 0.1)
     """
+    if values_per_line is not None:
+        for arg, val in (("column", column), ("time_column", time_column)):
+            if val is not None:
+                raise ParameterError(f"{where}: argument `{arg}` does not apply with "
+                                     "`values_per_line`", argument=arg, value=val)
+        return parse_flat(lines, where, values_per_line, units=units, dt=dt, name=name)
     comments: list[str] = []
     names: list[str] | None = None
     rows: list[list[float]] = []
@@ -147,8 +160,8 @@ def parse_text(lines: list[str], where: str, units: str | None = None, dt: float
             choices = f"0..{len(acc_cols) - 1}"
             if names:
                 choices += f" or one of {[names[j] for j in acc_cols]}"
-            raise ParameterError(f"{where}: {len(acc_cols)} acceleration columns; pass `column` "
-                                 f"({choices})", argument="column")
+            raise ParameterError(f"{where}: {len(acc_cols)} acceleration columns; pass "
+                                 f"argument `column` ({choices})", argument="column")
         j = acc_cols[0]
     elif isinstance(column, str):
         if names is None or column not in names or names.index(column) == tcol:
@@ -206,3 +219,97 @@ def parse_text(lines: list[str], where: str, units: str | None = None, dt: float
         raise ParameterError(f"{where}: the file has no time column; argument `dt` is required",
                              argument="dt")
     return Record(acc, dt=dt, units=stated, name=label, provenance="\n".join(prov))
+
+
+def parse_flat(lines: list[str], where: str, values_per_line: int, units: str | None = None,
+               dt: float | None = None, name: str | None = None) -> Record:
+    """Parse a series wrapped over lines of ``values_per_line`` values into a `Record`.
+
+    Comment lines (``#``, ``%``, ``!``, ``//``) and blank lines are skipped; the values
+    are read row by row. ``units`` and ``dt`` are required (such files state neither).
+
+    Raises
+    ------
+    ParameterError
+        ``values_per_line`` not an integer >= 1, or ``dt`` missing.
+    RecordFormatError
+        A non-number, a line with more than ``values_per_line`` values, or a short line
+        before the last (the file's wrapping differs from ``values_per_line``).
+    UnitsError, NonFiniteError
+
+    Examples
+    --------
+    >>> rec = parse_flat(["0.0 0.1 0.2", "0.1 0.0 -0.1", "-0.2"], "old.txt", 3,
+    ...                  units="g", dt=0.01)
+    >>> rec.npts, rec.pga_g
+    (7, 0.2)
+    """
+    n = values_per_line
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
+        raise ParameterError(f"{where}: argument `values_per_line` = {n!r}: must be an "
+                             "integer >= 1", argument="values_per_line", value=n)
+    comments: list[str] = []
+    values: list[float] = []
+    value_lines: list[int] = []
+    short: int | None = None
+    for i, raw in enumerate(lines, start=1):
+        ln = raw.strip()
+        if not ln:
+            continue
+        if ln.startswith(_COMMENT):
+            comments.append(ln)
+            continue
+        fields = ln.replace(",", " ").split()
+        try:
+            vals = [_float(f) for f in fields]
+        except ValueError:
+            raise RecordFormatError(f"{where}, line {i}: not a row of numbers: {ln!r}",
+                                    argument="path", line=i) from None
+        if len(vals) > n:
+            raise RecordFormatError(f"{where}, line {i}: {len(vals)} values where "
+                                    f"values_per_line is {n}", argument="values_per_line",
+                                    line=i)
+        if short is not None:
+            raise RecordFormatError(f"{where}, line {short}: {len(lines[short - 1].split())} "
+                                    f"values before the last line, where values_per_line "
+                                    f"is {n}", argument="values_per_line", line=short)
+        if len(vals) < n:
+            short = i
+        values += vals
+        value_lines += [i] * len(vals)
+    if not values:
+        raise RecordFormatError(f"{where}: no data rows", argument="path")
+    if units is None:
+        raise UnitsError(f"{where}: the file does not state its units; argument `units` is "
+                         "required ('g', 'm/s2' or 'cm/s2')", argument="units")
+    stated = canonical_units(units)
+    if dt is None:
+        raise ParameterError(f"{where}: a wrapped series has no time column; argument `dt` "
+                             "is required", argument="dt")
+    acc = np.array(values, dtype=np.float64)
+    check_finite(acc, where, np.array(value_lines))
+    label = name if name is not None else re.sub(r"\.[^.]*$", "", where)
+    prov = [f"file: {where} (text, {n} values per line, read row by row)", *comments]
+    return Record(acc, dt=dt, units=stated, name=label, provenance="\n".join(prov))
+
+
+def load_text(path, units: str | None = None, dt: float | None = None, *,
+              values_per_line: int | None = None, column: int | str | None = None,
+              time_column: bool | None = None, name: str | None = None) -> Record:
+    """Read a column text file, or with ``values_per_line`` a wrapped series
+    (`parse_text`, `parse_flat`).
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> p = pathlib.Path(tempfile.mkdtemp()) / "opensees.txt"
+    >>> _ = p.write_text("0.0 1.0 2.0 1.0 0.0\\n-1.0 -2.0 -1.0\\n")
+    >>> rec = load_text(p, units="m/s2", dt=0.02, values_per_line=5)
+    >>> rec.npts, rec.duration
+    (8, 0.14)
+    """
+    from .loader import read_lines
+
+    lines, where = read_lines(path)
+    return parse_text(lines, where, units=units, dt=dt, column=column,
+                      time_column=time_column, name=name, values_per_line=values_per_line)
