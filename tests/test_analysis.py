@@ -204,6 +204,7 @@ def test_indices_table(runs):
     md = table.markdown()
     assert md.splitlines()[0].startswith("| controller | J1 | J2 | J3 (cm)")
     assert len(md.splitlines()) == 2 + 3
-    assert str(table) == md and len(table.text().splitlines()) == 4
+    assert str(table) == md and len(table.text().splitlines()) == 5
+    assert table.text().splitlines()[-1] == analysis.indices_table.__globals__["NOTE"]
     with pytest.raises(ParameterError):
         analysis.indices_table({})

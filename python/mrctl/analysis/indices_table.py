@@ -1,5 +1,8 @@
 """A table of the indices J1..J6 (Table 5.1) of several runs, as the seed's Tables
-5.2, 6.2 and 7.3 print them: J3 in cm, J4 in m/s^2, J6 in N (the rows keep SI)."""
+5.2, 6.2 and 7.3 print them: J3 in cm, J4 in m/s^2, J6 in N (the rows keep SI).
+
+These are the seed's J1-J6, not the J1-J17 of the structural-control benchmark
+problems (Ohtori et al. 2004), which `mrctl.analysis.benchmark_criteria` computes."""
 
 from __future__ import annotations
 
@@ -9,7 +12,11 @@ from typing import Iterator, Mapping
 from ..closed_loop import SimulationResult
 from ..exceptions import ParameterError
 
-__all__ = ["indices_table", "IndicesTable", "INDICES"]
+__all__ = ["indices_table", "IndicesTable", "INDICES", "NOTE"]
+
+#: Printed under the tables: the names are the seed's, not the benchmark problems'.
+NOTE = ("J1-J6 are the seed's indices (Table 5.1), not the J1-J17 of the benchmark "
+        "problems (Ohtori et al. 2004; mrctl.analysis.benchmark_criteria).")
 
 #: The indices of Table 5.1 with their units in the rows (SI).
 INDICES = {"J1": "-", "J2": "-", "J3": "m", "J4": "m/s^2", "J5": "-", "J6": "N"}
@@ -46,19 +53,20 @@ class IndicesTable:
         return head, body
 
     def markdown(self) -> str:
-        """A markdown table (J3 in cm, as the seed's tables)."""
+        """A markdown table (J3 in cm, as the seed's tables); `NOTE` says whose names
+        these are, for the text around it."""
         head, body = self._cells()
         lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
         lines += ["| " + " | ".join(c) + " |" for c in body]
         return "\n".join(lines)
 
     def text(self) -> str:
-        """A plain text table with aligned columns (J3 in cm)."""
+        """A plain text table with aligned columns (J3 in cm), then `NOTE`."""
         head, body = self._cells()
         widths = [max(len(row[k]) for row in [head] + body) for k in range(len(head))]
         fmt = lambda row: "  ".join(c.ljust(w) if k == 0 else c.rjust(w)  # noqa: E731
                                     for k, (c, w) in enumerate(zip(row, widths))).rstrip()
-        return "\n".join([fmt(head)] + [fmt(r) for r in body])
+        return "\n".join([fmt(head)] + [fmt(r) for r in body] + [NOTE])
 
     def __str__(self) -> str:
         return self.markdown()
@@ -91,6 +99,8 @@ def indices_table(results: Mapping[str, SimulationResult]) -> IndicesTable:
     uncontrolled  1.00  1.00     5.03        3.24  0.000    0.00
     passive-off   0.88  0.61     3.89        2.51  0.007   32.60
     passive-on    0.56  0.53     0.61        2.20  0.110  414.10
+    J1-J6 are the seed's indices (Table 5.1), not the J1-J17 of the benchmark problems
+    (Ohtori et al. 2004; mrctl.analysis.benchmark_criteria).
     """
     if not isinstance(results, Mapping) or not results:
         raise ParameterError("argument `results` must be a non-empty mapping of name to "

@@ -73,6 +73,8 @@ def _table(out: dict[str, Any], floors: tuple[str, ...]) -> str:
     for key, label in _INDEX_LABELS.items():
         if key in out:
             lines.append(f"  {key}  {label:<46} {out[key]:.6g}")
+    lines.append("  (J1-J6: the seed's Table 5.1, not the J1-J17 of the benchmark problems, "
+                 "Ohtori et al. 2004)")
     lines += ["", f"  {'floor':<10} {'drift (cm)':>11} {'rel. disp. (cm)':>16} "
                   f"{'abs. acc. (m/s2)':>17}"]
     for name, d, q, a in zip(floors, out["peak_drift"], out["peak_q"], out["peak_acc"]):

@@ -44,9 +44,9 @@ HISTORIES = {
 #: The seed's indices (Table 5.1; not the J1-J17 of the benchmark problems):
 #: name -> (units, long name).
 INDICES = {
-    "J1": ("1", "peak drift over the uncontrolled peak drift (seed Table 5.1)"),
-    "J2": ("1", "peak absolute acceleration over the uncontrolled one (seed Table 5.1)"),
-    "J3": ("m", "peak first-floor drift (seed Table 5.1)"),
+    "J1": ("1", "peak floor acceleration over the uncontrolled peak (seed Table 5.1)"),
+    "J2": ("1", "normed (RMS) floor acceleration over the uncontrolled one (seed Table 5.1)"),
+    "J3": ("m", "peak first-floor drift, i.e. relative displacement (seed Table 5.1)"),
     "J4": ("m/s2", "peak first-floor absolute acceleration (seed Table 5.1)"),
     "J5": ("1", "peak applied damper force over the weight (seed Table 5.1)"),
     "J6": ("N", "RMS physical damper force (seed Table 5.1)"),
