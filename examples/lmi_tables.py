@@ -1,7 +1,7 @@
 """The seed's Tables 7.1, 7.2 and 7.3 computed by mrctl beside the seed's values: the
 mixed H2/Hinf controllers of `mrctl.controllers.h2hinf` in the closed loop.
 
-    python examples/lmi_tables.py [--scale 0.4]
+    python examples/lmi_tables.py [--scale 0.4] [--duration 0]
 
 3-story RTHT building (RD-1005, S_L = 7.25, S_F = 60, ideal actuator, RK4 at 5e-4 s),
 El Centro, Loma Prieta and Northridge x 0.4. The gain is the verified mixed design of
@@ -33,11 +33,20 @@ RUNS = {"uncontrolled": ("uncontrolled", {}),
         "passive-off": ("passive-off", {}), "passive-on": ("passive-on", {})}
 
 
-def runs(scale: float) -> dict:
+def first(rec: records.Record, duration: float) -> records.Record:
+    """The first ``duration`` seconds of ``rec`` (all of it for 0)."""
+    if not duration:
+        return rec
+    n = min(rec.npts, int(round(duration / rec.dt)) + 1)
+    return records.Record(rec.acc[:n], t=rec.t[:n], units="m/s2", name=rec.name,
+                          provenance=f"{rec.provenance}\nfirst {duration:g} s")
+
+
+def runs(scale: float, duration: float = 0.0) -> dict:
     s, d = structures.presets.three_story(), [presets.rd1005()]
     out = {}
     for rec_label, rec_name in seed.RECORDS.items():
-        rec = records.bundled(rec_name).scaled(scale)
+        rec = first(records.bundled(rec_name).scaled(scale), duration)
         for label, (name, opts) in RUNS.items():
             ctl = make(name, s, d, **({"s_f": RTHT["s_f"]} if name == "h2hinf-clipped"
                                       else {}), **opts) if opts else name
@@ -51,12 +60,14 @@ def runs(scale: float) -> dict:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--scale", type=float, default=0.4)
+    ap.add_argument("--duration", type=float, default=0.0,
+                    help="first seconds of each record (0: the whole record)")
     args = ap.parse_args()
     dsg = lmi.three_story_design("mixed")
     print(f"mixed design: K = {np.round(dsg.K.ravel(), 2).tolist()} N/(m/s^2), verified gamma "
           f"= {dsg.gamma:.4g}, closed-loop Hinf = {dsg.verification.hinf_norm:.4g}, J0 = "
           f"{dsg.J0:.3g} (seed 7.31: K = [493.90, -4.20, -95.95], gamma = 131, J0 = 1.02e9)")
-    out = runs(args.scale)
+    out = runs(args.scale, args.duration)
     cols = list(RUNS)
     print(f"\nTable 7.1: sqrt(||y_c||)/sqrt(||w||), records x {args.scale}")
     seed_cols = list(seed.TABLE_7_1["columns"])

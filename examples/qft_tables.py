@@ -1,7 +1,7 @@
 """The seed's Tables 6.1 and 6.2 computed by mrctl beside the seed's values: the QFT
 controllers of `mrctl.controllers.qft` in the closed loop.
 
-    python examples/qft_tables.py [--scale 0.4]
+    python examples/qft_tables.py [--scale 0.4] [--duration 0]
 
 Table 6.1: the 6-story building (4.12-4.14) with two shear-mode dampers between the
 ground and floors 1 and 2, G1 (6.20) on floor 1 and G2 (6.21) on floor 2, El Centro,
@@ -39,14 +39,23 @@ def six_story_indices(res, weight: float) -> dict[str, float]:
     return out
 
 
-def table_6_1(scale: float) -> None:
+def first(rec: records.Record, duration: float) -> records.Record:
+    """The first ``duration`` seconds of ``rec`` (all of it for 0)."""
+    if not duration:
+        return rec
+    n = min(rec.npts, int(round(duration / rec.dt)) + 1)
+    return records.Record(rec.acc[:n], t=rec.t[:n], units="m/s2", name=rec.name,
+                          provenance=f"{rec.provenance}\nfirst {duration:g} s")
+
+
+def table_6_1(scale: float, duration: float = 0.0) -> None:
     s = structures.presets.six_story()
     d = [presets.six_story_damper(), presets.six_story_damper()]
     cols = ("qft-model", "qft-clipped", "passive-off", "passive-on")
     print(f"Table 6.1: 6-story building, QFT G1 (6.20) floor 1, G2 (6.21) floor 2, records "
           f"x {scale}, Rosenbrock, output at 2.5e-4 s")
     for rec_label, rec_name in seed.RECORDS.items():
-        rec = records.bundled(rec_name).scaled(scale)
+        rec = first(records.bundled(rec_name).scaled(scale), duration)
         ours = {c: six_story_indices(mrctl.simulate(s, d, c, rec, **SIX), s.weight)
                 for c in cols}
         print(f"\n{rec_label}")
@@ -57,7 +66,7 @@ def table_6_1(scale: float) -> None:
                   + " ".join(f"{ours[c][k]:12.4g}" for c in cols))
 
 
-def table_6_2(scale: float) -> None:
+def table_6_2(scale: float, duration: float = 0.0) -> None:
     s, d = structures.presets.three_story(), [presets.rd1005()]
     print(f"\nTable 6.2: 3-story RTHT building, records x {scale}, RK4 at 5e-4 s; "
           "J3 cm, J4 m/s^2, J6 N (physical)")
@@ -66,7 +75,7 @@ def table_6_2(scale: float) -> None:
     print(head)
     print("-" * len(head))
     for rec_label, rec_name in seed.RECORDS.items():
-        rec = records.bundled(rec_name).scaled(scale)
+        rec = first(records.bundled(rec_name).scaled(scale), duration)
         for (r_label, label), entry in seed.TABLE_6_2.items():
             if r_label != rec_label:
                 continue
@@ -85,9 +94,11 @@ def table_6_2(scale: float) -> None:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--scale", type=float, default=0.4)
+    ap.add_argument("--duration", type=float, default=0.0,
+                    help="first seconds of each record (0: the whole record)")
     args = ap.parse_args()
-    table_6_1(args.scale)
-    table_6_2(args.scale)
+    table_6_1(args.scale, args.duration)
+    table_6_2(args.scale, args.duration)
 
 
 if __name__ == "__main__":

@@ -3,7 +3,7 @@ Prieta and Northridge x 0.4 (full records): J1..J6 (Table 5.1) with the seed's
 directions checked (J1, J2 < 1; J3 below the uncontrolled peak; J5 within the damper's
 capacity), as a printed table.
 
-    python examples/three_story_controllers.py [--scale 0.4]
+    python examples/three_story_controllers.py [--scale 0.4] [--duration 0]
 
 RD-1005 Bouc-Wen damper (4.20-4.22), S_L = 7.25, S_F = 60, ideal actuator, RK4 at
 5e-4 s; each controller designed by `mrctl.controllers.make` with its defaults
@@ -39,9 +39,20 @@ def capacity_index(result, damper, weight: float) -> float:
     return RTHT["s_f"] * f / weight
 
 
+def first(rec: records.Record, duration: float) -> records.Record:
+    """The first ``duration`` seconds of ``rec`` (all of it for 0)."""
+    if not duration:
+        return rec
+    n = min(rec.npts, int(round(duration / rec.dt)) + 1)
+    return records.Record(rec.acc[:n], t=rec.t[:n], units="m/s2", name=rec.name,
+                          provenance=f"{rec.provenance}\nfirst {duration:g} s")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--scale", type=float, default=0.4)
+    ap.add_argument("--duration", type=float, default=0.0,
+                    help="first seconds of each record (0: the whole record)")
     args = ap.parse_args()
     b, d = structures.presets.three_story(), [presets.rd1005()]
     print(f"3-story RTHT building, records x {args.scale}, RK4 at 5e-4 s; J3 in cm, J4 in "
@@ -54,7 +65,7 @@ def main() -> None:
     print("-" * len(head))
     skipped = {}
     for rec_name in RECORDS:
-        rec = records.bundled(rec_name).scaled(args.scale)
+        rec = first(records.bundled(rec_name).scaled(args.scale), args.duration)
         unc = mrctl.simulate(b, d, "uncontrolled", rec, **RTHT)
         for name in controllers.names():
             if name == "uncontrolled" or name in skipped:

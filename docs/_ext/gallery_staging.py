@@ -39,6 +39,9 @@ QUICK_ARGS: dict[str, list[str]] = {
     "identify_utfsm": ["--quick", "--out", "{out}"],
     "monte_carlo": ["--samples", "3", "--out", "{out}"],
     "robustness": ["--duration", "10"],
+    "qft_tables": ["--duration", "8"],
+    "lmi_tables": ["--duration", "8"],
+    "three_story_controllers": ["--duration", "8"],
     "qft_three_story": ["--maxiter", "20", "--out", "{out}/nichols.png"],
     "rd1005_switching_voltage": ["--out", "{out}"],
     "suspension_figs512_514": ["--plot", "{out}/suspension.png"],
@@ -84,12 +87,19 @@ def _title(source: str, name: str) -> str:
 
 
 def _staged(source: str, name: str) -> str:
+    """The example with a title, and ``__file__`` set (hidden from the page) where the
+    script expects it: sphinx-gallery defines no ``__file__``."""
     title = _title(source, name)
     head = f'"""{title}\n{"=" * len(title)}\n\n``examples/{name}.py``\n\n'
     m = re.match(r'(\s*)([rRuU]?)"""', source)
-    if not m:
-        return head + '"""\n' + source
-    return head + source[m.end():]
+    body = source[m.end():] if m else '"""\n' + source
+    end = body.index('"""') + 3
+    future = list(re.finditer(r"^from __future__ import .*$", body[end:], re.M))
+    at = end + (future[-1].end() if future else 0)
+    hidden = ("\n# sphinx_gallery_start_ignore\n"
+              f"__file__ = {str(EXAMPLES / (name + '.py'))!r}\n"
+              "# sphinx_gallery_end_ignore\n")
+    return head + body[:at] + hidden + body[at:]
 
 
 def missing_data() -> dict[str, str]:
