@@ -19,6 +19,7 @@ reason on the gallery page, when that folder is absent.
 
 from __future__ import annotations
 
+import ast
 import hashlib
 import os
 import re
@@ -87,8 +88,9 @@ def _title(source: str, name: str) -> str:
 
 
 def _staged(source: str, name: str) -> str:
-    """The example with a title, and ``__file__`` set (hidden from the page) where the
-    script expects it: sphinx-gallery defines no ``__file__``."""
+    """The example with a title, and ``__file__`` and ``__doc__`` set (hidden from the
+    page) as the script sees them when run: sphinx-gallery defines no ``__file__``
+    and an empty ``__doc__``."""
     title = _title(source, name)
     head = f'"""{title}\n{"=" * len(title)}\n\n``examples/{name}.py``\n\n'
     m = re.match(r'(\s*)([rRuU]?)"""', source)
@@ -96,8 +98,10 @@ def _staged(source: str, name: str) -> str:
     end = body.index('"""') + 3
     future = list(re.finditer(r"^from __future__ import .*$", body[end:], re.M))
     at = end + (future[-1].end() if future else 0)
+    doc = ast.get_docstring(ast.parse(source), clean=False) or ""
     hidden = ("\n# sphinx_gallery_start_ignore\n"
               f"__file__ = {str(EXAMPLES / (name + '.py'))!r}\n"
+              f"__doc__ = {doc!r}\n"
               "# sphinx_gallery_end_ignore\n")
     return head + body[:at] + hidden + body[at:]
 
