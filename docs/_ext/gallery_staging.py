@@ -62,7 +62,8 @@ def data_root() -> Path:
     return Path(env).expanduser() if env else ROOT.parent / "shared" / "data"
 
 
-def _args(name: str) -> list[str]:
+def _args(name: str, out: str | None = None, data: str | None = None) -> list[str]:
+    """The arguments of example ``name`` (``out``, ``data``: the folders shown)."""
     args = QUICK_ARGS.get(name, [])
     if FULL:
         keep: list[str] = []
@@ -70,7 +71,8 @@ def _args(name: str) -> list[str]:
             if a in _ALWAYS:
                 keep += args[i:i + 2]
         args = keep
-    return [a.format(out=OUT / name, data=data_root()) for a in args]
+    return [a.format(out=out if out is not None else OUT / name,
+                     data=data if data is not None else data_root()) for a in args]
 
 
 def reset_argv(gallery_conf, script_vars) -> list[str]:
@@ -100,7 +102,9 @@ def _staged(source: str, name: str) -> str:
     at = end + (future[-1].end() if future else 0)
     doc = ast.get_docstring(ast.parse(source), clean=False) or ""
     hidden = ("\n# sphinx_gallery_start_ignore\n"
-              f"__file__ = {str(EXAMPLES / (name + '.py'))!r}\n"
+              # sphinx-gallery runs an example in its own folder: a relative path
+              # keeps the staged file (and its md5) the same in any checkout
+              f"__file__ = __import__('os').path.abspath('../examples/{name}.py')\n"
               f"__doc__ = {doc!r}\n"
               "# sphinx_gallery_end_ignore\n")
     return head + body[:at] + hidden + body[at:]
@@ -131,12 +135,13 @@ def stage() -> list[str]:
             target.unlink(missing_ok=True)
             continue
         _write(target, _staged(src.read_text(), name))
+        (OUT / name).mkdir(parents=True, exist_ok=True)  # where its files go
         names.append(name)
     for stale in STAGING.glob("*.py"):
         if stale.stem not in names:
             stale.unlink()
-    rows = "\n".join(f"   * - ``{n}.py``\n     - ``{' '.join(_args(n)) or '(none)'}``"
-                     for n in names)
+    shown = {n: " ".join(_args(n, out="OUT", data="DATA")) for n in names}
+    rows = "\n".join(f"   * - ``{n}.py``\n     - ``{shown[n] or '(none)'}``" for n in names)
     left = "".join(f"\n* ``examples/{n}.py``: left out, {why}." for n, why in skip.items())
     mode = ("every example with its own defaults (``MRCTL_DOCS_FULL=1``)" if FULL else
             "the slow examples with the quick settings below, so that the site builds "
@@ -147,6 +152,9 @@ def stage() -> list[str]:
 Every script of ``examples/``, executed when the site is built: its printed output
 and the figures it draws. The build runs {mode}. Each example runs again only when its
 source changes (outputs cached by the example's hash; see ``docs/README.md``).
+
+``OUT`` is a temporary folder for the files the examples write, ``DATA`` the data
+folder (``../shared/data`` or ``$MRCTL_DATA``).
 
 .. list-table:: Arguments given to the examples
    :header-rows: 1
