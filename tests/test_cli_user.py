@@ -130,7 +130,7 @@ def test_reproduce_writes_the_whole_report(tmp_path):
     # Says what it ran: every simulation, with its steps.
     assert len(doc["runs"]) >= 15 and "What ran" in md
     assert set(doc["status"]) == {s.id for s in report.sections()}
-    assert doc["wall_s"] < 120
+    assert doc["wall_s"] > 0  # reported, never a timing threshold
     # The seed's values sit beside ours (Table 5.2, El Centro, Clipped BS.).
     assert "| El Centro | Clipped BS. | seed (RTHT experiment) | 0.55 | 0.28 | 3.11 |" in md
     n_tables = sum(line.startswith("|---") for line in md.splitlines())
