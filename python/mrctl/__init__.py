@@ -18,7 +18,8 @@ from . import qft
 from ._core import __version__
 from .closed_loop import simulate, simulate_batch
 from . import batch, cases, report  # after simulate_batch, which batch uses
+from . import risk
 
 __all__ = ["analysis", "closed_loop", "controllers", "dampers", "exceptions", "metrics",
            "records", "simulate", "simulate_batch", "structures", "suspension", "__version__", "lmi",
-           "qft", "batch", "cases", "report", "identify"]
+           "qft", "batch", "cases", "report", "identify", "risk"]

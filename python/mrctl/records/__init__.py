@@ -8,6 +8,12 @@
   file does not state them.
 * `bundled` / `list_bundled`: El Centro 1940, Loma Prieta 1989, Northridge 1994 and
   companions, shipped with their provenance (``data/PROVENANCE.md``).
+* Intensity measures: `response_spectrum` (elastic spectra by the Nigam-Jennings
+  recurrence), `pga`, `pgv`, `pgd`, `arias_intensity`, `significant_duration`, `cav`;
+  scaling to a target Sa(T1) or spectrum (`scale_to_sa`, `scale_to_spectrum`,
+  `asce7_spectrum`).
+* Record sets: `record_set` (the FEMA P695 far-field and near-field sets, bundled, or a
+  folder of AT2 files, `load_folder`), `p695_metadata`.
 * Synthetic: `sine`, `chirp`, `stepped_sine` (the suspension tests of 5.4.2), `white_noise`
   (band-limited), `kanai_tajimi` (stochastic ground motion) with `envelopes`.
 
@@ -29,9 +35,15 @@ from .loader import load
 from .record import Record
 from .synthetic import chirp, sine, stepped_sine, white_noise
 from .units import G0, canonical_units
+from .spectrum import Spectrum, response_spectrum
+from .intensity import arias_intensity, cav, husid, pga, pgd, pgv, significant_duration
+from .scaling import ScaledSet, asce7_spectrum, scale_to_sa, scale_to_spectrum
+from .sets import RecordSet, load_folder, p695_metadata, record_set, record_sets
 
 __all__ = [
     "Record", "GroundMotion", "load", "bundled", "list_bundled", "sine", "chirp",
     "stepped_sine", "white_noise", "kanai_tajimi", "kanai_tajimi_psd", "envelopes", "G0",
-    "canonical_units",
+    "canonical_units", "Spectrum", "response_spectrum", "pga", "pgv", "pgd", "arias_intensity",
+    "husid", "significant_duration", "cav", "ScaledSet", "scale_to_sa", "scale_to_spectrum",
+    "asce7_spectrum", "RecordSet", "record_set", "record_sets", "load_folder", "p695_metadata",
 ]

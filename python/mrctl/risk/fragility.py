@@ -1,0 +1,266 @@
+r"""Lognormal fragility curves by maximum likelihood, with bootstrap confidence bands.
+
+A run *exceeds* a limit state (a peak interstory drift ratio, e.g. 0.5 / 1.5 / 2.5 / 5 %)
+when its largest drift ratio reaches it or it collapsed. The fragility
+:math:`P(\text{exceed} \mid IM = x) = \Phi(\ln(x/\theta)/\beta)` is fitted to the
+outcomes :math:`y_j` of all runs at their levels :math:`x_j` by maximizing the binomial
+likelihood (Baker 2015, "Efficient analytical fragility function fitting using dynamic
+structural analysis", Earthq. Spectra 31(1), 579-599, eq. 11),
+
+.. math::
+
+    \ln L(\theta, \beta) = \sum_j y_j \ln\Phi(z_j) + (1 - y_j)\ln\Phi(-z_j),\qquad
+    z_j = \frac{\ln(x_j/\theta)}{\beta},
+
+which serves a fixed grid (multiple stripes) and hunt-and-fill levels alike. Confidence
+bands resample the *records* with replacement (each record's runs go together, the
+records being the independent draws) and refit; the band at each level is the
+percentile interval of the refitted probabilities.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any, Sequence
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from scipy import optimize, special
+
+from ..exceptions import ParameterError, ShapeError
+
+if TYPE_CHECKING:
+    import pandas as pd
+
+    from .result import IdaResult
+
+__all__ = ["fit_lognormal", "fragility", "Fragility", "check_limit_states"]
+
+_LN_BETA = (np.log(0.01), np.log(5.0))
+
+
+def check_limit_states(limit_states: Any) -> NDArray[np.float64]:
+    """Limit states (drift ratios) as an array: finite, in (0, 1), strictly increasing.
+
+    Raises
+    ------
+    ParameterError
+        Empty, out of (0, 1), or out of order (``index`` says where).
+
+    Examples
+    --------
+    >>> check_limit_states([0.005, 0.015, 0.025, 0.05])
+    array([0.005, 0.015, 0.025, 0.05 ])
+    """
+    try:
+        x = np.atleast_1d(np.asarray(limit_states, dtype=np.float64))
+    except (TypeError, ValueError):
+        raise ParameterError("argument `limit_states` must be a sequence of drift ratios",
+                             argument="limit_states") from None
+    if x.ndim != 1 or x.size == 0:
+        raise ParameterError("argument `limit_states` must be a non-empty 1-D sequence",
+                             argument="limit_states")
+    bad = np.flatnonzero(~(np.isfinite(x) & (x > 0) & (x < 1)))
+    if bad.size:
+        i = int(bad[0])
+        raise ParameterError(f"argument `limit_states`[{i}] = {x[i]!r}: a drift ratio in "
+                             "(0, 1) (0.015 is 1.5 %)", argument="limit_states", index=i)
+    down = np.flatnonzero(np.diff(x) <= 0)
+    if down.size:
+        i = int(down[0]) + 1
+        raise ParameterError(f"argument `limit_states` out of order: {x[i]!r} after "
+                             f"{x[i - 1]!r}; give them increasing", argument="limit_states",
+                             index=i)
+    return x
+
+
+def _nll(p: NDArray[np.float64], lx: NDArray[np.float64], y: NDArray[np.float64],
+         w: NDArray[np.float64]) -> tuple[float, NDArray[np.float64]]:
+    a, b = p
+    beta = np.exp(b)
+    z = (lx - a) / beta
+    lp, lq = special.log_ndtr(z), special.log_ndtr(-z)
+    f = -np.sum(w * (y * lp + (1 - y) * lq))
+    logphi = -0.5 * z * z - 0.5 * np.log(2 * np.pi)
+    dz = -(w * (y * np.exp(logphi - lp) - (1 - y) * np.exp(logphi - lq)))  # d f / d z
+    return float(f), np.array([np.sum(dz * -1.0 / beta), np.sum(dz * -z)])
+
+
+def fit_lognormal(levels: ArrayLike, exceeded: ArrayLike, weights: ArrayLike | None = None
+                  ) -> tuple[float, float]:
+    """Maximum-likelihood lognormal fragility ``(theta, beta)`` of binary outcomes.
+
+    Parameters
+    ----------
+    levels : array_like
+        IM level of each run (> 0).
+    exceeded : array_like of bool
+        Whether each run exceeded the limit state.
+    weights : array_like, optional
+        A count per run (bootstrap); ones by default.
+
+    Returns
+    -------
+    theta, beta : float
+        Median (units of ``levels``) and log-standard deviation; ``(inf, nan)`` when no
+        run exceeded, ``(0, nan)`` when all did. ``beta`` is kept in [0.01, 5].
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from scipy.stats import norm
+    >>> x = np.repeat([0.2, 0.4, 0.6, 0.8, 1.0], 2000)
+    >>> rng = np.random.default_rng(1)
+    >>> y = rng.random(x.size) < norm.cdf(np.log(x / 0.5) / 0.4)
+    >>> theta, beta = fit_lognormal(x, y)
+    >>> bool(abs(theta / 0.5 - 1) < 0.03 and abs(beta / 0.4 - 1) < 0.05)
+    True
+    """
+    x = np.asarray(levels, dtype=np.float64).ravel()
+    y = np.asarray(exceeded, dtype=bool).ravel().astype(float)
+    w = np.ones_like(x) if weights is None else np.asarray(weights, float).ravel()
+    if x.shape != y.shape or w.shape != x.shape:
+        raise ShapeError("arguments `levels`, `exceeded` (and `weights`) must have one value "
+                         "per run", argument="exceeded")
+    if x.size == 0 or not np.all(np.isfinite(x) & (x > 0)):
+        raise ParameterError("argument `levels` must be non-empty, finite and > 0",
+                             argument="levels")
+    keep = w > 0
+    x, y, w = x[keep], y[keep], w[keep]
+    if not np.any(y):
+        return float("inf"), float("nan")
+    if np.all(y):
+        return 0.0, float("nan")
+    lx = np.log(x)
+    a0 = 0.5 * (np.max(lx[y == 0]) + np.min(lx[y == 1])) if np.max(lx[y == 0]) < \
+        np.min(lx[y == 1]) else float(np.average(lx, weights=w))
+    spread = float(np.std(lx)) or 0.3
+    res = optimize.minimize(_nll, np.array([a0, np.log(np.clip(spread, 0.05, 2.0))]),
+                            args=(lx, y, w), jac=True, method="L-BFGS-B",
+                            bounds=[(a0 - 20.0, a0 + 20.0), _LN_BETA],
+                            options={"ftol": 1e-14, "gtol": 1e-10, "maxiter": 500})
+    return float(np.exp(res.x[0])), float(np.exp(res.x[1]))
+
+
+def _probability(theta: float, beta: float, x: NDArray[np.float64]) -> NDArray[np.float64]:
+    if np.isinf(theta):
+        return np.zeros_like(x)
+    if theta == 0:
+        return np.ones_like(x)
+    return special.ndtr(np.log(x / theta) / beta)
+
+
+@dataclass
+class Fragility:
+    """Fitted fragilities per controller and limit state, with bootstrap bands.
+
+    Attributes
+    ----------
+    table : pandas.DataFrame
+        One row per controller and limit: ``controller``, ``limit`` (drift ratio),
+        ``theta`` (median, SI units of the IM), ``beta``, ``theta_lo``, ``theta_hi``
+        (bootstrap percentile interval of the median), ``runs``, ``exceeded``.
+    confidence : float
+        Level of the bands (0.9: the 5-95 % interval).
+    boot : dict
+        ``(controller, limit) -> (B, 2)`` array of the bootstrap ``(theta, beta)``.
+    im : IntensityMeasure or None
+    """
+
+    table: "pd.DataFrame"
+    confidence: float
+    boot: dict[tuple[str, float], NDArray[np.float64]] = field(repr=False)
+    im: Any = None
+
+    def _row(self, controller: str, limit: float):
+        t = self.table
+        m = t[(t["controller"] == controller) & np.isclose(t["limit"], limit, rtol=1e-12)]
+        if m.empty:
+            raise ParameterError(f"no fragility for controller {controller!r} and limit "
+                                 f"{limit!r}", argument="limit")
+        return m.iloc[0]
+
+    def probability(self, controller: str, limit: float, x: ArrayLike) -> NDArray[np.float64]:
+        """The fitted ``P(exceed limit | IM = x)``."""
+        r = self._row(controller, limit)
+        return _probability(float(r["theta"]), float(r["beta"]), np.asarray(x, float))
+
+    def band(self, controller: str, limit: float, x: ArrayLike
+             ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """The bootstrap percentile band ``(low, high)`` of the probability at ``x``."""
+        self._row(controller, limit)
+        xs = np.atleast_1d(np.asarray(x, float))
+        key = next(k for k in self.boot if k[0] == controller and np.isclose(k[1], limit))
+        p = np.array([_probability(t, b, xs) for t, b in self.boot[key]])
+        q = 50 * (1 - self.confidence)
+        return np.percentile(p, q, axis=0), np.percentile(p, 100 - q, axis=0)
+
+    def plot(self, controller: str | None = None, ax: Any = None, x_max: float | None = None
+             ) -> Any:
+        """Fragility curves with their bands (`mrctl.risk.plot.plot_fragility`)."""
+        from .plot import plot_fragility
+
+        return plot_fragility(self, controller=controller, ax=ax, x_max=x_max)
+
+
+def fragility(result: "IdaResult", limit_states: Sequence[float], *,
+              controllers: Sequence[str] | None = None, bootstrap: int = 200,
+              confidence: float = 0.9, seed: int = 0) -> Fragility:
+    """Lognormal fragilities of an IDA for drift limit states, with bootstrap bands.
+
+    Parameters
+    ----------
+    result : IdaResult
+    limit_states : sequence of float
+        Peak interstory drift ratios, increasing (e.g. ``[0.005, 0.015, 0.025, 0.05]``).
+    controllers : sequence of str, optional
+        Default: all of the IDA's.
+    bootstrap : int
+        Resamples of the records (0: no bands).
+    confidence : float
+        Level of the bands, in (0, 1).
+    seed : int
+        Seed of the resampling (same seed, same bands).
+
+    Returns
+    -------
+    Fragility
+
+    Raises
+    ------
+    ParameterError
+        Limit states out of order or out of (0, 1); an unknown controller; bad
+        ``bootstrap`` or ``confidence``.
+    """
+    import pandas as pd
+
+    limits = check_limit_states(limit_states)
+    if isinstance(bootstrap, bool) or not isinstance(bootstrap, (int, np.integer)) \
+            or bootstrap < 0:
+        raise ParameterError(f"argument `bootstrap` = {bootstrap!r}: an integer >= 0",
+                             argument="bootstrap")
+    if not (isinstance(confidence, float) and 0 < confidence < 1):
+        raise ParameterError(f"argument `confidence` = {confidence!r}: a number in (0, 1)",
+                             argument="confidence")
+    ctls = list(result.controllers if controllers is None else controllers)
+    rng = np.random.default_rng(seed)
+    recs = list(result.records)
+    picks = [rng.integers(0, len(recs), len(recs)) for _ in range(bootstrap)]
+    rows, boot = [], {}
+    for c in ctls:
+        g = result._rows(c)
+        rec_index = g["record"].map({r: i for i, r in enumerate(recs)}).to_numpy()
+        x = g["level"].to_numpy(float)
+        for lim in limits:
+            y = (g["collapsed"].to_numpy(bool) | (g["max_drift_ratio"].to_numpy(float) >= lim))
+            theta, beta = fit_lognormal(x, y)
+            fits = np.array([fit_lognormal(x, y, np.bincount(p, minlength=len(recs))
+                                           [rec_index]) for p in picks]).reshape(-1, 2)
+            boot[(c, float(lim))] = fits
+            q = 50 * (1 - confidence)
+            lo, hi = (np.percentile(fits[:, 0], [q, 100 - q]) if len(fits)
+                      else (np.nan, np.nan))
+            rows.append(dict(controller=c, limit=float(lim), theta=theta, beta=beta,
+                             theta_lo=float(lo), theta_hi=float(hi), runs=int(len(y)),
+                             exceeded=int(np.sum(y))))
+    return Fragility(pd.DataFrame(rows), float(confidence), boot, result.im)
