@@ -25,7 +25,7 @@ from typing import TYPE_CHECKING, Any, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy import optimize, special
+from scipy import special
 
 from ..exceptions import ParameterError, ShapeError
 
@@ -74,16 +74,49 @@ def check_limit_states(limit_states: Any) -> NDArray[np.float64]:
     return x
 
 
-def _nll(p: NDArray[np.float64], lx: NDArray[np.float64], y: NDArray[np.float64],
-         w: NDArray[np.float64]) -> tuple[float, NDArray[np.float64]]:
+def _terms(p: NDArray[np.float64], lx: NDArray[np.float64], y: NDArray[np.float64],
+           w: NDArray[np.float64]) -> tuple[float, NDArray[np.float64], NDArray[np.float64]]:
+    """Negative log-likelihood, gradient and Hessian in ``(ln theta, ln beta)``."""
     a, b = p
-    beta = np.exp(b)
-    z = (lx - a) / beta
+    e = np.exp(-b)
+    z = (lx - a) * e
     lp, lq = special.log_ndtr(z), special.log_ndtr(-z)
-    f = -np.sum(w * (y * lp + (1 - y) * lq))
+    f = -float(np.sum(w * (y * lp + (1 - y) * lq)))
     logphi = -0.5 * z * z - 0.5 * np.log(2 * np.pi)
-    dz = -(w * (y * np.exp(logphi - lp) - (1 - y) * np.exp(logphi - lq)))  # d f / d z
-    return float(f), np.array([np.sum(dz * -1.0 / beta), np.sum(dz * -z)])
+    lam = np.exp(logphi - lp)            # phi / Phi(z)
+    mu = np.exp(logphi - lq)             # phi / Phi(-z)
+    g1 = w * np.where(y > 0, -lam, mu)                         # d f_j / d z
+    g2 = w * np.where(y > 0, lam * (z + lam), mu * (mu - z))   # d2 f_j / d z2
+    grad = np.array([np.sum(-g1 * e), np.sum(-g1 * z)])
+    h_ab = np.sum(g2 * z * e + g1 * e)
+    hess = np.array([[np.sum(g2) * e * e, h_ab], [h_ab, np.sum(g2 * z * z + g1 * z)]])
+    return f, grad, hess
+
+
+def _newton(p: NDArray[np.float64], lx, y, w) -> NDArray[np.float64]:
+    """Levenberg-damped Newton iterations on `_terms`, ``ln beta`` kept in `_LN_BETA`."""
+    f, g, h = _terms(p, lx, y, w)
+    damp = 1e-6
+    for _ in range(200):
+        try:
+            step = np.linalg.solve(h + damp * np.eye(2) * (1 + np.abs(np.diag(h))), -g)
+        except np.linalg.LinAlgError:
+            damp *= 10
+            continue
+        q = p + step
+        q[1] = np.clip(q[1], *_LN_BETA)
+        fq, gq, hq = _terms(q, lx, y, w)
+        if fq <= f:
+            done = abs(f - fq) <= 1e-15 * max(1.0, abs(f)) or np.max(np.abs(q - p)) < 1e-12
+            p, f, g, h = q, fq, gq, hq
+            damp = max(damp / 10, 1e-12)
+            if done:
+                break
+        else:
+            damp *= 10
+            if damp > 1e12:
+                break
+    return p
 
 
 def fit_lognormal(levels: ArrayLike, exceeded: ArrayLike, weights: ArrayLike | None = None
@@ -103,7 +136,10 @@ def fit_lognormal(levels: ArrayLike, exceeded: ArrayLike, weights: ArrayLike | N
     -------
     theta, beta : float
         Median (units of ``levels``) and log-standard deviation; ``(inf, nan)`` when no
-        run exceeded, ``(0, nan)`` when all did. ``beta`` is kept in [0.01, 5].
+        run exceeded, ``(0, nan)`` when all did. ``beta`` is kept in [0.01, 5]; when the
+        outcomes are separable (every run below some level passes, every run above fails)
+        the likelihood has no maximum: ``theta`` is then the geometric midpoint of the two
+        levels and ``beta`` 0.01.
 
     Examples
     --------
@@ -132,14 +168,16 @@ def fit_lognormal(levels: ArrayLike, exceeded: ArrayLike, weights: ArrayLike | N
     if np.all(y):
         return 0.0, float("nan")
     lx = np.log(x)
-    a0 = 0.5 * (np.max(lx[y == 0]) + np.min(lx[y == 1])) if np.max(lx[y == 0]) < \
-        np.min(lx[y == 1]) else float(np.average(lx, weights=w))
-    spread = float(np.std(lx)) or 0.3
-    res = optimize.minimize(_nll, np.array([a0, np.log(np.clip(spread, 0.05, 2.0))]),
-                            args=(lx, y, w), jac=True, method="L-BFGS-B",
-                            bounds=[(a0 - 20.0, a0 + 20.0), _LN_BETA],
-                            options={"ftol": 1e-14, "gtol": 1e-10, "maxiter": 500})
-    return float(np.exp(res.x[0])), float(np.exp(res.x[1]))
+    top_ok, low_hit = np.max(lx[y == 0]), np.min(lx[y == 1])
+    if top_ok < low_hit:
+        # separable outcomes: the likelihood grows as beta -> 0 for any theta between the
+        # two levels; report the geometric midpoint and the lower bound of beta
+        return float(np.exp(0.5 * (top_ok + low_hit))), float(np.exp(_LN_BETA[0]))
+    a0 = float(np.average(lx, weights=w))
+    b0 = float(np.log(np.clip(np.sqrt(np.average((lx - a0) ** 2, weights=w)) or 0.3, 0.05,
+                              2.0)))
+    a, b = _newton(np.array([a0, b0]), lx, y, w)
+    return float(np.exp(a)), float(np.exp(b))
 
 
 def _probability(theta: float, beta: float, x: NDArray[np.float64]) -> NDArray[np.float64]:
