@@ -59,6 +59,8 @@ converted to SI on loading.
     uniform in ``[1 - p, 1 + p]``), ``records`` (list of bundled record names),
     ``controllers`` (list of controller names). Every draw runs under every record
     and every controller.
+``[ida]`` (incremental dynamic analysis, `mrctl.risk`)
+    See `mrctl.cases.ida_schema`.
 """
 
 from __future__ import annotations
@@ -226,3 +228,8 @@ REQUIRED_TABLES = ("structure", "controller", "excitation")
 
 #: Keys whose value may be any object (free design options).
 FREE_TABLES: dict[str, Any] = {"controller.options": None}
+
+# The [ida] table lives in its own module (mrctl.risk's settings).
+from .ida_schema import IDA_FIELDS  # noqa: E402
+
+SCHEMA["ida"] = IDA_FIELDS

@@ -19,6 +19,7 @@ from .reproduce import reproduce
 from .simulate import simulate
 from .identify import identify
 from .qft import qft
+from .ida import ida
 
 __all__ = ["cli", "main"]
 
@@ -77,6 +78,7 @@ cli.add_command(identify)
 cli.add_command(batch)
 cli.add_command(reproduce)
 cli.add_command(qft)
+cli.add_command(ida)
 
 
 def main(argv: Sequence[str] | None = None) -> None:

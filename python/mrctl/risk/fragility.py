@@ -296,8 +296,9 @@ def fragility(result: "IdaResult", limit_states: Sequence[float], *,
                                            [rec_index]) for p in picks]).reshape(-1, 2)
             boot[(c, float(lim))] = fits
             q = 50 * (1 - confidence)
-            lo, hi = (np.percentile(fits[:, 0], [q, 100 - q]) if len(fits)
-                      else (np.nan, np.nan))
+            # nearest order statistics: a resample that never exceeds has theta = inf
+            lo, hi = (np.percentile(fits[:, 0], [q, 100 - q], method="nearest")
+                      if len(fits) else (np.nan, np.nan))
             rows.append(dict(controller=c, limit=float(lim), theta=theta, beta=beta,
                              theta_lo=float(lo), theta_hi=float(hi), runs=int(len(y)),
                              exceeded=int(np.sum(y))))

@@ -99,13 +99,13 @@ class RiskReport:
                 f"median collapse ({self.result.im.unit})", "CMR"]
         lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
 
-        def band(r, k, scale=100.0):
-            v, lo, hi = r[k], r.get(f"{k}_lo", np.nan), r.get(f"{k}_hi", np.nan)
-            return f"{scale * v:.3g} [{scale * lo:.3g}, {scale * hi:.3g}]"
+        def band(r, k, fmt):
+            v, lo, hi = (100 * r.get(x, np.nan) for x in (k, f"{k}_lo", f"{k}_hi"))
+            return f"{v:{fmt}} [{lo:{fmt}}, {hi:{fmt}}]"
 
         for _, r in self.summary.iterrows():
-            cells = [r["controller"], band(r, "median_drift"),
-                     *[band(r, p) for p in probs],
+            cells = [r["controller"], band(r, "median_drift", ".3g"),
+                     *[band(r, p, ".1f") for p in probs],
                      f"{r['median_collapse'] / s:.3g}", f"{r['cmr']:.3g}"]
             lines.append("| " + " | ".join(cells) + " |")
         return "\n".join(lines) + "\n"
