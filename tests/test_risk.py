@@ -177,7 +177,8 @@ def test_plots(sdof, short_records):
     assert len(np.atleast_1d(axes)) == 1
     assert res.plot_force().get_ylabel().startswith("median peak damper force")
     frag = res.fragility([0.002, 0.004], bootstrap=10)
-    assert frag.plot().get_ylabel() == "P(drift > limit)"
+    assert np.atleast_1d(frag.plot())[0].get_ylabel() == "P(drift > limit)"
+    assert frag.plot("uncontrolled").get_title() == "uncontrolled"
 
 
 def test_bad_input(sdof, short_records):

@@ -97,7 +97,7 @@ def _newton(p: NDArray[np.float64], lx, y, w) -> NDArray[np.float64]:
     """Levenberg-damped Newton iterations on `_terms`, ``ln beta`` kept in `_LN_BETA`."""
     f, g, h = _terms(p, lx, y, w)
     damp = 1e-6
-    for _ in range(200):
+    for _ in range(100):
         try:
             step = np.linalg.solve(h + damp * np.eye(2) * (1 + np.abs(np.diag(h))), -g)
         except np.linalg.LinAlgError:
@@ -107,7 +107,10 @@ def _newton(p: NDArray[np.float64], lx, y, w) -> NDArray[np.float64]:
         q[1] = np.clip(q[1], *_LN_BETA)
         fq, gq, hq = _terms(q, lx, y, w)
         if fq <= f:
-            done = abs(f - fq) <= 1e-15 * max(1.0, abs(f)) or np.max(np.abs(q - p)) < 1e-12
+            # converged: the log-likelihood moves by < 1e-10 with a step < 1e-4 in
+            # (ln theta, ln beta), or the step itself vanishes
+            move = np.max(np.abs(q - p))
+            done = (f - fq < 1e-10 and move < 1e-4) or move < 1e-12
             p, f, g, h = q, fq, gq, hq
             damp = max(damp / 10, 1e-12)
             if done:
@@ -139,7 +142,8 @@ def fit_lognormal(levels: ArrayLike, exceeded: ArrayLike, weights: ArrayLike | N
         run exceeded, ``(0, nan)`` when all did. ``beta`` is kept in [0.01, 5]; when the
         outcomes are separable (every run below some level passes, every run above fails)
         the likelihood has no maximum: ``theta`` is then the geometric midpoint of the two
-        levels and ``beta`` 0.01.
+        levels (the level itself when the two meet at one, with both outcomes there) and
+        ``beta`` 0.01.
 
     Examples
     --------
@@ -169,9 +173,10 @@ def fit_lognormal(levels: ArrayLike, exceeded: ArrayLike, weights: ArrayLike | N
         return 0.0, float("nan")
     lx = np.log(x)
     top_ok, low_hit = np.max(lx[y == 0]), np.min(lx[y == 1])
-    if top_ok < low_hit:
-        # separable outcomes: the likelihood grows as beta -> 0 for any theta between the
-        # two levels; report the geometric midpoint and the lower bound of beta
+    if top_ok <= low_hit:
+        # (quasi-)separable outcomes: the likelihood grows as beta -> 0, for any theta
+        # between the two levels (at the level itself when they meet there); report that
+        # and the lower bound of beta
         return float(np.exp(0.5 * (top_ok + low_hit))), float(np.exp(_LN_BETA[0]))
     a0 = float(np.average(lx, weights=w))
     b0 = float(np.log(np.clip(np.sqrt(np.average((lx - a0) ** 2, weights=w)) or 0.3, 0.05,

@@ -52,31 +52,35 @@ def plot_ida(result: "IdaResult", axes: Any = None, max_drift: float | None = No
 
 def plot_fragility(frag: "Fragility", controller: str | None = None, ax: Any = None,
                    x_max: float | None = None) -> Any:
-    """Fragility curves of each limit state (one controller, or all: one color per
-    controller, one line style per limit) with their bootstrap bands. Returns the Axes."""
+    """Fragility curves of each limit state (one line style per limit) with their
+    bootstrap bands: of ``controller`` on ``ax``, or one panel per controller. Returns the
+    Axes (an array of them for all controllers)."""
     import matplotlib.pyplot as plt
 
-    if ax is None:
-        _, ax = plt.subplots(figsize=(5, 3.6))
     t = frag.table
     ctls = [controller] if controller else list(dict.fromkeys(t["controller"]))
+    if ax is None:
+        _, axes = plt.subplots(1, len(ctls), figsize=(3.2 * len(ctls), 3.4), sharey=True,
+                               squeeze=False)
+        axes = axes[0]
+    else:
+        axes = np.atleast_1d(ax)
     finite = t["theta"][np.isfinite(t["theta"]) & (t["theta"] > 0)]
     top = x_max or (3.0 * float(finite.max()) if len(finite) else 1.0)
     x = np.linspace(top / 400, top, 400)
     s = frag.im.scale if frag.im is not None else 1.0
-    styles = ["-", "--", "-.", ":"]
-    for i, c in enumerate(ctls):
+    for a, c in zip(axes, ctls):
         for k, lim in enumerate(t[t["controller"] == c]["limit"]):
             p = frag.probability(c, lim, x)
             lo, hi = frag.band(c, lim, x)
-            ax.plot(x / s, p, styles[k % 4], color=f"C{i}",
-                    label=f"{c}, {100 * lim:g} %")
-            ax.fill_between(x / s, lo, hi, color=f"C{i}", alpha=0.12, lw=0)
-    ax.set_ylim(0, 1)
-    ax.set_xlabel(frag.im.label if frag.im is not None else "IM")
-    ax.set_ylabel("P(drift > limit)")
-    ax.legend(fontsize=6, ncol=2)
-    return ax
+            a.plot(x / s, p, color=f"C{k}", label=f"{100 * lim:g} %")
+            a.fill_between(x / s, lo, hi, color=f"C{k}", alpha=0.15, lw=0)
+        a.set_ylim(0, 1)
+        a.set_title(c, fontsize=9)
+        a.set_xlabel(frag.im.label if frag.im is not None else "IM")
+        a.legend(fontsize=7, title="drift >", title_fontsize=7)
+    axes[0].set_ylabel("P(drift > limit)")
+    return axes[0] if (controller or ax is not None) and len(axes) == 1 else axes
 
 
 def plot_force(result: "IdaResult", ax: Any = None) -> Any:

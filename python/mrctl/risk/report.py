@@ -164,6 +164,6 @@ def risk_report(structure: Any, dampers: Sequence[Any], controllers: Sequence[An
     figs: dict[str, Any] = {}
     if figures:
         figs["ida"] = np.atleast_1d(result.plot_curves())[0].figure
-        figs["fragility"] = frag.plot(x_max=float(np.max(levels))).figure
+        figs["fragility"] = np.atleast_1d(frag.plot(x_max=float(np.max(levels))))[0].figure
         figs["force"] = result.plot_force().figure
     return RiskReport(result, frag, summary, float(design_level), figs)
