@@ -46,7 +46,8 @@ def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--records", type=int, default=6, help="records, spread over the set")
     p.add_argument("--levels", type=int, default=6,
-                   help="Sa(T1) levels from 0.05 g to 0.5 g (the design level is added)")
+                   help="Sa(T1) levels from 0.05 g to 0.8 g, log-spaced (the design level is "
+                        "added)")
     p.add_argument("--bootstrap", type=int, default=200)
     p.add_argument("--out", default="ida-fragility")
     args = p.parse_args()
@@ -58,7 +59,7 @@ def main() -> None:
     ff = records.record_set("far-field")
     pick = sorted({int(round(i)) for i in np.linspace(0, len(ff) - 1, args.records)})
     recs = ff.subset([ff.names[i] for i in pick])
-    levels = np.unique(np.r_[np.linspace(0.05, 0.5, args.levels) * records.G0, design])
+    levels = np.unique(np.r_[np.geomspace(0.05, 0.8, args.levels) * records.G0, design])
     n = len(recs) * len(levels) * len(CONTROLLERS)
     done = [0]
 

@@ -194,3 +194,31 @@ def test_bad_input():
                                   method="cubic")
     with pytest.raises(ParameterError, match="t_lower"):
         records.scale_to_spectrum(rec, records.asce7_spectrum(1.0, 0.5), (2.0, 0.2))
+
+
+def test_fuzzed_input_gives_only_mrctl_errors():
+    from hypothesis import given, settings
+    from hypothesis import strategies as st
+
+    from mrctl.exceptions import MrctlError
+
+    junk = st.one_of(st.none(), st.booleans(), st.text(max_size=3),
+                     st.floats(allow_nan=True, allow_infinity=True),
+                     st.lists(st.floats(allow_nan=True, allow_infinity=True), max_size=6),
+                     st.lists(st.lists(st.floats(-1, 1), min_size=2, max_size=2),
+                              max_size=3))
+
+    @settings(max_examples=60, deadline=None, derandomize=True)
+    @given(rec=junk, periods=junk, damping=junk, dt=junk)
+    def run(rec, periods, damping, dt):
+        calls = [lambda: records.response_spectrum(rec, periods, damping, dt=dt),
+                 lambda: records.arias_intensity(rec, dt=dt),
+                 lambda: records.significant_duration(rec, dt=dt),
+                 lambda: records.cav(rec, dt=dt), lambda: records.pgd(rec, dt=dt)]
+        for call in calls:
+            try:
+                call()
+            except MrctlError:
+                pass
+
+    run()
