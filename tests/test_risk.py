@@ -61,8 +61,10 @@ def test_hunt_fill_finds_the_known_collapse_intensity(sdof, short_records):
     for name, c in zip(res.records, cap):
         g = res.frame[(res.frame.record == name)]
         below = g.loc[~g.collapsed, "level"].max()
-        assert below < known[name] <= c                  # bracketed
-        assert (c - below) / below < 0.01 + 1e-12        # to the resolution
+        above = g.loc[g.collapsed, "level"].min()
+        assert below < known[name] <= above                    # bracketed
+        assert (above - below) / below < 0.01 + 1e-12          # to the resolution
+        assert c == pytest.approx(known[name], rel=1e-9)       # linear: interpolation exact
         assert len(g) <= 20
     # the fill used the remaining budget below the capacity
     assert (res.frame.groupby("record").size() == 20).all()
@@ -118,7 +120,8 @@ def test_divergence_is_a_collapse_and_the_rest_of_the_chunk_runs():
     assert list(f["collapsed"]) == [False, False, False, True]
     assert f["t_diverged"].iloc[-1] > 0
     assert np.isinf(res.drift_at("passive-on", levels[-1])[0])
-    assert res.capacities("passive-on")[0] == pytest.approx(levels[-1])
+    # the curve reaches the collapse drift between the last two levels
+    assert levels[-2] < res.capacities("passive-on")[0] <= levels[-1]
     assert f["peak_force"].iloc[:3].is_monotonic_increasing
 
 
@@ -145,10 +148,52 @@ def test_mle_against_an_independent_fit_and_known_parameters():
     assert risk.fit_lognormal([0.1, 0.2], [True, True])[0] == 0.0
 
 
+def test_capacity_fit_against_scipy_with_censoring():
+    rng = np.random.default_rng(11)
+    cap = np.exp(np.log(0.5) + 0.3 * rng.standard_normal(300))
+    t1, b1 = risk.fit_capacities(cap)
+    s_, _, scale = stats.lognorm.fit(cap, floc=0)
+    assert t1 == pytest.approx(scale, rel=1e-12) and b1 == pytest.approx(s_, rel=1e-6)
+    top = 0.7                                   # the highest level run: right-censored
+    cen = cap > top
+    obs = np.where(cen, top, cap)
+    t2, b2 = risk.fit_capacities(obs, cen)
+    data = stats.CensoredData(uncensored=obs[~cen], right=obs[cen])
+    s2, _, scale2 = stats.lognorm.fit(data, floc=0)
+
+    def loglik(theta, beta):   # scipy's lognormal, censored terms by its survival function
+        return (np.sum(stats.lognorm.logpdf(obs[~cen], beta, scale=theta))
+                + np.sum(stats.lognorm.logsf(obs[cen], beta, scale=theta)))
+
+    # scipy's censored fit stops a little short of the maximum (5e-5 relative): ours is
+    # at least as likely, and equals a tight BFGS on scipy's likelihood
+    assert loglik(t2, b2) >= loglik(scale2, s2)
+    assert t2 == pytest.approx(scale2, rel=1e-3) and b2 == pytest.approx(s2, rel=1e-3)
+    from scipy import optimize
+    r = optimize.minimize(lambda p: -loglik(*np.exp(p)), np.log([scale2, s2]), method="BFGS",
+                          options={"gtol": 1e-10})
+    np.testing.assert_allclose([t2, b2], np.exp(r.x), rtol=1e-6)
+    assert t2 == pytest.approx(0.5, rel=0.05) and b2 == pytest.approx(0.3, rel=0.12)
+
+
+def test_capacities_are_the_interpolated_crossings(sdof, short_records):
+    # linear building: drift = s_i x, so the capacity for limit L is L / s_i exactly,
+    # from the two bracketing runs (or from the origin below the first)
+    res = _ida(sdof, short_records, levels=[0.5, 1.0, 2.0, 4.0])
+    slope = res.frame[res.frame.level == 1.0].set_index("record")["max_drift_ratio"]
+    for lim in (0.5 * slope.min(), 2.5 * slope.min(), 3.0 * slope.max()):
+        caps, cen = risk.capacities(res, "uncontrolled", lim)
+        want = lim / slope[res.records].to_numpy()
+        np.testing.assert_allclose(caps[~cen], want[~cen], rtol=1e-9)
+        assert np.all(want[cen] > 4.0) and np.all(caps[cen] == 4.0)
+
+
 def test_fragility_bands_and_summary(sdof, short_records):
     levels = np.array([0.25, 0.5, 1.0, 2.0, 4.0, 8.0]) * G0 / 4
     res = _ida(sdof, short_records, levels=levels)
     limits = [0.005, 0.01, 0.02]
+    binom = res.fragility(limits, bootstrap=10, seed=1, method="binomial")
+    assert set(binom.table["method"]) == {"binomial"}
     frag = res.fragility(limits, bootstrap=50, seed=1)
     again = res.fragility(limits, bootstrap=50, seed=1)
     np.testing.assert_array_equal(frag.table["theta_lo"], again.table["theta_lo"])

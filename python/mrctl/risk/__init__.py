@@ -5,8 +5,10 @@
   Rust threads or a Dask client), resumable (``store``: finished runs in Parquet);
   `IdaResult` with IDA curves, collapse capacities, the median collapse intensity and the
   FEMA P695 collapse margin ratio.
-* `fragility` / `fit_lognormal`: lognormal fragilities by maximum likelihood (Baker 2015)
-  for drift limit states, with bootstrap bands over the records.
+* `fragility`: lognormal fragilities by maximum likelihood for drift limit states, from
+  the records' interpolated capacities with censoring (`capacities`, `fit_capacities`,
+  default) or the runs' binary outcomes (`fit_lognormal`, Baker 2015), with bootstrap
+  bands over the records.
 * `design_level_summary`: per controller, the median drift and the probability of
   exceeding each limit at a design level, with bands (the report table).
 * Plots: `plot_ida`, `plot_fragility`, `plot_force`.
@@ -14,7 +16,8 @@
 
 from __future__ import annotations
 
-from .fragility import Fragility, check_limit_states, fit_lognormal, fragility
+from .fragility import (Fragility, capacities, check_limit_states, fit_capacities,
+                        fit_lognormal, fragility)
 from .hunt_fill import HuntFill
 from .ida import COLLAPSE_DRIFT, check_levels, ida
 from .measures import IM_NAMES, IntensityMeasure, intensity_measure
@@ -24,6 +27,6 @@ from .result import IdaResult
 from .store import RunStore
 
 __all__ = ["ida", "IdaResult", "HuntFill", "COLLAPSE_DRIFT", "check_levels", "fragility",
-           "fit_lognormal", "Fragility", "check_limit_states", "IntensityMeasure",
+           "fit_lognormal", "fit_capacities", "capacities", "Fragility", "check_limit_states", "IntensityMeasure",
            "intensity_measure", "IM_NAMES", "plot_ida", "plot_fragility", "plot_force",
            "RunStore", "design_level_summary", "risk_report", "RiskReport"]

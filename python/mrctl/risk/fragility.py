@@ -12,7 +12,15 @@ structural analysis", Earthq. Spectra 31(1), 579-599, eq. 11),
     \ln L(\theta, \beta) = \sum_j y_j \ln\Phi(z_j) + (1 - y_j)\ln\Phi(-z_j),\qquad
     z_j = \frac{\ln(x_j/\theta)}{\beta},
 
-which serves a fixed grid (multiple stripes) and hunt-and-fill levels alike. Confidence
+which serves a fixed grid (multiple stripes) and hunt-and-fill levels alike
+(``method="binomial"``). The default for an IDA, ``method="capacity"``, uses the curves
+themselves: each record's capacity for a limit is the level at which its IDA curve
+reaches it, interpolated linearly between the two runs that bracket it (from the origin
+below the first run; a diverged run counts as reaching the collapse drift), right-censored
+at the highest level run when the curve never reaches it; the lognormal is fitted to these
+capacities by maximum likelihood with censoring (Vamvatsikos & Cornell 2002 sec. 7; FEMA
+P695 7.2 for collapse), which a coarse grid resolves far better than the binomial fit of
+its stripes. Confidence
 bands resample the *records* with replacement (each record's runs go together, the
 records being the independent draws) and refit; the band at each level is the
 percentile interval of the refitted probabilities.
@@ -34,7 +42,8 @@ if TYPE_CHECKING:
 
     from .result import IdaResult
 
-__all__ = ["fit_lognormal", "fragility", "Fragility", "check_limit_states"]
+__all__ = ["fit_lognormal", "fit_capacities", "capacities", "fragility", "Fragility",
+           "check_limit_states"]
 
 _LN_BETA = (np.log(0.01), np.log(5.0))
 
@@ -185,6 +194,72 @@ def fit_lognormal(levels: ArrayLike, exceeded: ArrayLike, weights: ArrayLike | N
     return float(np.exp(a)), float(np.exp(b))
 
 
+def fit_capacities(capacities: ArrayLike, censored: ArrayLike | None = None
+                   ) -> tuple[float, float]:
+    """Maximum-likelihood lognormal ``(theta, beta)`` of capacities, some right-censored.
+
+    Uncensored ones are observed values; a censored one is only known to exceed its
+    value. Without censoring, ``theta = exp(mean ln c)`` and ``beta = std ln c`` (the MLE,
+    ddof 0); with it, the censored likelihood is maximized (Nelder-Mead). ``(inf, nan)``
+    when every capacity is censored; ``beta`` is kept >= 0.01.
+
+    Examples
+    --------
+    >>> theta, beta = fit_capacities([0.3, 0.6, 1.2])
+    >>> round(theta, 6), round(beta, 6)
+    (0.6, 0.565945)
+    """
+    c = np.asarray(capacities, dtype=np.float64).ravel()
+    cen = np.zeros(c.shape, bool) if censored is None else \
+        np.asarray(censored, bool).ravel()
+    if c.size == 0 or cen.shape != c.shape or not np.all(np.isfinite(c) & (c > 0)):
+        raise ParameterError("argument `capacities` must be non-empty, finite and > 0, with "
+                             "one `censored` flag each", argument="capacities")
+    if np.all(cen):
+        return float("inf"), float("nan")
+    lc = np.log(c)
+    lo = float(np.exp(_LN_BETA[0]))
+    a0, b0 = float(np.mean(lc[~cen])), float(np.std(lc[~cen]))
+    if not np.any(cen):
+        return float(np.exp(a0)), max(b0, lo)
+
+    from scipy import optimize
+
+    def nll(p: NDArray[np.float64]) -> float:
+        a, b = p[0], np.clip(p[1], *_LN_BETA)
+        beta = np.exp(b)
+        z = (lc - a) / beta
+        obs = -0.5 * z[~cen] ** 2 - b - 0.5 * np.log(2 * np.pi)
+        return -float(np.sum(obs) + np.sum(special.log_ndtr(-z[cen])))
+
+    r = optimize.minimize(nll, [a0, np.log(max(b0, 0.1))], method="Nelder-Mead",
+                          options={"xatol": 1e-10, "fatol": 1e-12, "maxiter": 4000})
+    return float(np.exp(r.x[0])), float(np.exp(np.clip(r.x[1], *_LN_BETA)))
+
+
+def capacities(result: "IdaResult", controller: str, limit: float
+               ) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
+    """Per record (in order), the IM at which its IDA curve reaches ``limit`` (drift
+    ratio), and whether that is censored (never reached: the highest level run)."""
+    g = result._rows(controller)
+    caps = np.empty(len(result.records))
+    cen = np.zeros(len(result.records), bool)
+    reach = max(result.collapse_drift, limit)
+    for i, r in enumerate(result.records):
+        h = g[g["record"] == r].sort_values("level")
+        x = h["level"].to_numpy(float)
+        d = h["max_drift_ratio"].to_numpy(float)
+        d = np.where(h["collapsed"].to_numpy(bool) & ~np.isfinite(d), reach, d)
+        hit = np.flatnonzero(d >= limit)
+        if hit.size == 0:
+            caps[i], cen[i] = x[-1], True
+            continue
+        k = int(hit[0])
+        x0, d0 = (0.0, 0.0) if k == 0 else (x[k - 1], d[k - 1])
+        caps[i] = x0 + (x[k] - x0) * (limit - d0) / (d[k] - d0)
+    return caps, cen
+
+
 def _probability(theta: float, beta: float, x: NDArray[np.float64]) -> NDArray[np.float64]:
     if np.isinf(theta):
         return np.zeros_like(x)
@@ -202,7 +277,7 @@ class Fragility:
     table : pandas.DataFrame
         One row per controller and limit: ``controller``, ``limit`` (drift ratio),
         ``theta`` (median, SI units of the IM), ``beta``, ``theta_lo``, ``theta_hi``
-        (bootstrap percentile interval of the median), ``runs``, ``exceeded``.
+        (bootstrap percentile interval of the median), ``runs``, ``exceeded``, ``method``.
     confidence : float
         Level of the bands (0.9: the 5-95 % interval).
     boot : dict
@@ -248,7 +323,8 @@ class Fragility:
 
 def fragility(result: "IdaResult", limit_states: Sequence[float], *,
               controllers: Sequence[str] | None = None, bootstrap: int = 200,
-              confidence: float = 0.9, seed: int = 0) -> Fragility:
+              confidence: float = 0.9, seed: int = 0, method: str = "capacity"
+              ) -> Fragility:
     """Lognormal fragilities of an IDA for drift limit states, with bootstrap bands.
 
     Parameters
@@ -264,6 +340,9 @@ def fragility(result: "IdaResult", limit_states: Sequence[float], *,
         Level of the bands, in (0, 1).
     seed : int
         Seed of the resampling (same seed, same bands).
+    method : {"capacity", "binomial"}
+        Fit the records' interpolated capacities (default) or the binary outcomes of the
+        runs (Baker 2015); see the module docstring.
 
     Returns
     -------
@@ -278,6 +357,9 @@ def fragility(result: "IdaResult", limit_states: Sequence[float], *,
     import pandas as pd
 
     limits = check_limit_states(limit_states)
+    if method not in ("capacity", "binomial"):
+        raise ParameterError(f"argument `method` = {method!r}: expected 'capacity' or "
+                             "'binomial'", argument="method")
     if isinstance(bootstrap, bool) or not isinstance(bootstrap, (int, np.integer)) \
             or bootstrap < 0:
         raise ParameterError(f"argument `bootstrap` = {bootstrap!r}: an integer >= 0",
@@ -296,9 +378,15 @@ def fragility(result: "IdaResult", limit_states: Sequence[float], *,
         x = g["level"].to_numpy(float)
         for lim in limits:
             y = (g["collapsed"].to_numpy(bool) | (g["max_drift_ratio"].to_numpy(float) >= lim))
-            theta, beta = fit_lognormal(x, y)
-            fits = np.array([fit_lognormal(x, y, np.bincount(p, minlength=len(recs))
-                                           [rec_index]) for p in picks]).reshape(-1, 2)
+            if method == "binomial":
+                theta, beta = fit_lognormal(x, y)
+                fits = np.array([fit_lognormal(x, y, np.bincount(p, minlength=len(recs))
+                                               [rec_index]) for p in picks]).reshape(-1, 2)
+            else:
+                caps, cen = capacities(result, c, float(lim))
+                theta, beta = fit_capacities(caps, cen)
+                fits = np.array([fit_capacities(caps[p], cen[p]) for p in picks]
+                                ).reshape(-1, 2)
             boot[(c, float(lim))] = fits
             q = 50 * (1 - confidence)
             # nearest order statistics: a resample that never exceeds has theta = inf
@@ -306,5 +394,5 @@ def fragility(result: "IdaResult", limit_states: Sequence[float], *,
                       if len(fits) else (np.nan, np.nan))
             rows.append(dict(controller=c, limit=float(lim), theta=theta, beta=beta,
                              theta_lo=float(lo), theta_hi=float(hi), runs=int(len(y)),
-                             exceeded=int(np.sum(y))))
+                             exceeded=int(np.sum(y)), method=method))
     return Fragility(pd.DataFrame(rows), float(confidence), boot, result.im)

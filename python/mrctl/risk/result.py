@@ -60,21 +60,20 @@ class IdaResult:
         return g["level"].to_numpy(float), g["max_drift_ratio"].to_numpy(float)
 
     def capacities(self, controller: str, limit: float | None = None) -> np.ndarray:
-        """Per record, the lowest level whose run reached ``limit`` (drift ratio; default:
-        collapse), ``inf`` when none did. In record order."""
-        g = self._rows(controller)
-        out = np.full(len(self.records), np.inf)
-        for i, r in enumerate(self.records):
-            h = g[g["record"] == r]
-            hit = h["collapsed"] if limit is None else \
-                (h["collapsed"] | (h["max_drift_ratio"] >= limit))
-            if hit.any():
-                out[i] = float(h.loc[hit, "level"].min())
-        return out
+        """Per record (in order), the IM at which its IDA curve reaches ``limit`` (drift
+        ratio; default the collapse drift), interpolated between the runs that bracket it
+        (`mrctl.risk.fragility.capacities`); ``inf`` when it never does within the levels
+        run."""
+        from .fragility import capacities
+
+        caps, cen = capacities(self, controller,
+                               self.collapse_drift if limit is None else float(limit))
+        return np.where(cen, np.inf, caps)
 
     def median_collapse(self, controller: str) -> float:
-        """Median collapse intensity (SI): the level below which half the records
-        collapse (FEMA P695 7.2.1, `S_CT`); ``inf`` when half or more never do."""
+        """Median collapse intensity (SI): the median of the records' collapse capacities
+        (`capacities`; FEMA P695 7.2.1, `S_CT`); ``inf`` when half or more never collapse
+        within the levels run."""
         return float(np.median(self.capacities(controller)))
 
     def collapse_margin_ratio(self, controller: str, design_level: float) -> float:
