@@ -207,7 +207,7 @@ def fit_capacities(capacities: ArrayLike, censored: ArrayLike | None = None
     --------
     >>> theta, beta = fit_capacities([0.3, 0.6, 1.2])
     >>> round(theta, 6), round(beta, 6)
-    (0.6, 0.565945)
+    (0.6, 0.565952)
     """
     c = np.asarray(capacities, dtype=np.float64).ravel()
     cen = np.zeros(c.shape, bool) if censored is None else \
