@@ -55,6 +55,10 @@ def _noop(i):
     return i
 
 
+def _warm() -> None:
+    import mrctl.risk  # noqa: F401
+
+
 def scheduler_overhead(n_workers: int, tasks: int = 300) -> float:
     """Seconds per no-op task through a LocalCluster of ``n_workers`` processes."""
     from dask.distributed import Client, LocalCluster
@@ -144,13 +148,14 @@ def main() -> None:
         with LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                           host="127.0.0.1", dashboard_address=None) as lc, \
                 Client(lc) as client:
+            client.run(_warm)            # import mrctl on the workers before the clock
             t_start = time.perf_counter() - t0
             t0 = time.perf_counter()
             dask = risk.ida(structure, dampers, CONTROLLERS, sample, client=client, **kw)
             t_dask = time.perf_counter() - t0
         same = np.array_equal(local.frame["max_drift_ratio"], dask.frame["max_drift_ratio"])
         print(f"dask   (LocalCluster, 2 workers x 1 thread): {t_dask:8.2f} s, "
-              f"{n_runs / t_dask:6.2f} runs/s (cluster start {t_start:.1f} s apart); "
+              f"{n_runs / t_dask:6.2f} runs/s (cluster start and worker imports {t_start:.1f} s apart); "
               f"same results as local: {same}")
     print("scheduler overhead, no-op tasks (measured):")
     over = {}
