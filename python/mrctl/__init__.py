@@ -19,9 +19,9 @@ from . import qft
 from ._core import __version__
 from .closed_loop import simulate, simulate_batch
 from . import batch, cases, report  # after simulate_batch, which batch uses
-from . import io
+from . import io, risk
 from .io import load
 
 __all__ = ["analysis", "closed_loop", "controllers", "dampers", "exceptions", "metrics",
            "records", "simulate", "simulate_batch", "structures", "suspension", "__version__", "lmi",
-           "qft", "batch", "cases", "report", "identify", "io", "load"]
+           "qft", "batch", "cases", "report", "identify", "io", "load", "risk"]
