@@ -81,6 +81,44 @@ def test_bouc_wen_inversion_matches_the_reference():
     assert np.max(np.abs(got - want)) <= 1e-9 * max(1.0, np.max(np.abs(want)))
 
 
+@pytest.mark.parametrize("alphas", [None, ([8.66, 33.27], [8.66, 182.65])])
+@pytest.mark.parametrize("nx", [0, 4])
+def test_magnitude_law_matches_the_reference(alphas, nx):
+    """6.9 / 6.31 read with |U_d| (docs/seed-readings.md): the reference solves
+    |U_d| = alpha_a + alpha_b v per sample; without alphas, on while |f_c| > |f|."""
+    A, B, C, D = system(nx + 20, nx)
+    if nx == 0:
+        A, B, C = np.zeros((0, 0)), np.zeros((0, len(OUTPUTS))), np.zeros((ND, 0))
+    kw = {} if alphas is None else dict(alpha_a=alphas[0], alpha_b=alphas[1])
+    c = LinearFeedback(OUTPUTS, A, B, C, D, law="magnitude", period=1e-3, **kw)
+    m = random_measurements(nx + 3)
+    got = run_core(c, m)
+    want = ref.commands(OUTPUTS, A, B, C, D, "magnitude", m, v_max=[5.0, 5.0], period=1e-3,
+                        **kw)
+    assert np.max(np.abs(got - want)) <= 1e-9 * max(1.0, np.max(np.abs(want)))
+    if alphas is None:
+        assert c.requires[-1] == "force" or "force" in c.requires
+        assert 0.1 < np.mean(got > 0) < 0.9
+    else:  # the sign of the demand does not matter: -f_c gives the same command
+        neg = LinearFeedback(OUTPUTS, A, B, -C, -D, law="magnitude", period=1e-3, **kw)
+        assert np.array_equal(run_core(neg, m), got)
+
+
+def test_magnitude_law_bad_input():
+    with pytest.raises(ParameterError, match="alpha_b"):
+        LinearFeedback([("qd", 0)], [], [], [], [[1.0]], law="magnitude", period=1e-3,
+                       alpha_a=1.0)
+    with pytest.raises(ParameterError, match="alpha_b"):
+        LinearFeedback([("qd", 0)], [], [], [], [[1.0]], law="magnitude", period=1e-3,
+                       alpha_a=1.0, alpha_b=0.0)
+    with pytest.raises(ParameterError, match="alpha_a"):
+        LinearFeedback([("qd", 0)], [], [], [], [[1.0]], law="magnitude", period=1e-3,
+                       alpha_a=-1.0, alpha_b=1.0)
+    with pytest.raises(ParameterError, match="magnitude"):
+        LinearFeedback([("qd", 0)], [], [], [], [[1.0]], law="clipped", period=1e-3,
+                       alpha_a=1.0, alpha_b=1.0)
+
+
 def test_observer_tracks_the_exact_z():
     """With the desired force set to reproduce the model, the inversion returns the
     voltage back; here, the observer's z against a tight solve_ivp of 2.4 with the same

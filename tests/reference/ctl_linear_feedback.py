@@ -45,8 +45,13 @@ def observer_step(z, x0, x1, period, p):
 
 
 def commands(outputs, A, B, C, D, law, m: dict, *, v_max, period, f_max=None, models=None,
-             d_s=None, s_l=None, s_f=None, eps=1e-6):
-    """Commands (k, n_d) for measurement rows ``m`` (dict of arrays)."""
+             d_s=None, s_l=None, s_f=None, eps=1e-6, alpha_a=None, alpha_b=None):
+    """Commands (k, n_d) for measurement rows ``m`` (dict of arrays), before the
+    engine's clipping to [0, v_max].
+
+    ``"magnitude"``: the seed's 6.9 / 6.31 read with |U_d| (the force's sign is z_0's):
+    ``|U_d| = alpha_a + alpha_b v`` solved for v, or, without alphas, on while the
+    demand's magnitude exceeds the measured force's."""
     A, B, C, D = (np.atleast_2d(np.asarray(a, float)) for a in (A, B, C, D))
     n_d = D.shape[0]
     nx = 0 if A.size == 0 else A.shape[0]
@@ -69,6 +74,11 @@ def commands(outputs, A, B, C, D, law, m: dict, *, v_max, period, f_max=None, mo
                 out[k, j] = v_max[j] * min(abs(f_c[j]) / f_max[j], 1.0) if on else 0.0
             elif law == "direct":
                 out[k, j] = f_c[j]
+            elif law == "magnitude":
+                if alpha_a is None:
+                    out[k, j] = v_max[j] if abs(f_c[j]) > abs(f) else 0.0
+                else:
+                    out[k, j] = (abs(f_c[j]) - alpha_a[j]) / alpha_b[j]
             else:
                 p = models[j]
                 xe = float(np.dot(d_s[j], m["q"][k])) / s_l[j] - p["x0"]

@@ -25,7 +25,7 @@ OUTPUT_NAMES = {"q": "floor", "qd": "floor", "drift": "floor", "drift_velocity":
                 "vg": "ground", "xg": "ground", "force": "damper", "force_physical": "damper"}
 
 #: Voltage laws (see `LinearFeedback`).
-LAWS = ("clipped", "modified-clipped", "bouc-wen-inverse", "direct")
+LAWS = ("clipped", "modified-clipped", "bouc-wen-inverse", "magnitude", "direct")
 
 # The measured channel group behind each output name.
 _GROUP = {"q": "q", "qd": "qd", "drift": "q", "drift_velocity": "qd", "acc": "acc",
@@ -79,6 +79,9 @@ class LinearFeedback(Controller):
         The damper models to invert, for ``"bouc-wen-inverse"``.
     eps : float
         Guard of the inversion's denominator (N/V).
+    alpha_a, alpha_b : float or sequence, optional
+        Per damper, for ``"magnitude"``: ``|f_c| = alpha_a + alpha_b v`` (units of
+        ``f_c``; ``alpha_a >= 0``, ``alpha_b > 0``). Both or neither.
     x0 : array_like, optional
         Initial state (default zero).
     name : str
@@ -98,6 +101,8 @@ class LinearFeedback(Controller):
                  C: ArrayLike, D: ArrayLike, *, law: str, period: float,
                  f_max: float | Sequence[float] | None = None,
                  models: Sequence[Damper] | None = None, eps: float = 1e-6,
+                 alpha_a: float | Sequence[float] | None = None,
+                 alpha_b: float | Sequence[float] | None = None,
                  x0: ArrayLike | None = None, name: str = "linear-feedback") -> None:
         outs = []
         for item in outputs:
@@ -148,6 +153,23 @@ class LinearFeedback(Controller):
                 raise ParameterError("argument `f_max` must be finite and > 0",
                                      argument="f_max")
             self.f_max = fm
+        self.alpha = None
+        if (alpha_a is None) != (alpha_b is None):
+            raise ParameterError("give both `alpha_a` and `alpha_b`, or neither",
+                                 argument="alpha_b" if alpha_b is None else "alpha_a")
+        if alpha_a is not None:
+            if law != "magnitude":
+                raise ParameterError(f"`alpha_a`, `alpha_b` belong to the magnitude law, not "
+                                     f"{law!r}", argument="alpha_a")
+            aa = np.broadcast_to(np.asarray(alpha_a, dtype=float), (n_d,)).copy()
+            ab = np.broadcast_to(np.asarray(alpha_b, dtype=float), (n_d,)).copy()
+            if not np.all(np.isfinite(aa) & (aa >= 0)):
+                raise ParameterError("argument `alpha_a` must be finite and >= 0",
+                                     argument="alpha_a")
+            if not np.all(np.isfinite(ab) & (ab > 0)):
+                raise ParameterError("argument `alpha_b` must be finite and > 0",
+                                     argument="alpha_b")
+            self.alpha = (aa, ab)
         self.models = None
         if law == "bouc-wen-inverse":
             if models is None or len(models) != n_d:
@@ -160,6 +182,7 @@ class LinearFeedback(Controller):
             self.models = list(models)
         self.requires = tuple(sorted({_GROUP[k] for k, _ in outs}
                                      | ({"force"} if law in ("clipped", "modified-clipped")
+                                        or (law == "magnitude" and self.alpha is None)
                                         else set())
                                      | ({"q", "qd"} if law == "bouc-wen-inverse" else set())))
 
@@ -179,4 +202,6 @@ class LinearFeedback(Controller):
             d["f_max"] = self.f_max.tolist()
         if self.models is not None:
             d["models"] = [m._model for m in self.models]
+        if self.alpha is not None:
+            d["alpha_a"], d["alpha_b"] = self.alpha[0].tolist(), self.alpha[1].tolist()
         return ("linear_feedback", d)

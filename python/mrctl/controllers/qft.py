@@ -5,18 +5,25 @@ one) discretized at the controller period and run in Rust as a `LinearFeedback`.
 Each compensator takes the displacement of its damper's floor relative to the ground
 (``x_ri``, m; the engine's ``q`` of that floor) and the voltage comes from one of two laws:
 
-- ``qft-clipped``: the compensator's output is the desired damper force ``f_c`` (N,
-  applied; for the 3-story G1 (6.29) the force ``F_mr`` of 6.24-6.27) and
-  ``v = V_max H((f_c - f) f)`` (Dyke et al. 1996, Smart Mater. Struct. 5: 565-575;
-  seed 5.48);
-- ``qft-model``: the compensator's output is the demand ``u_d`` of 6.31 (6.9 for the
-  6-story dampers; N/m, physical), and the voltage inverts 6.31,
-  ``u_d = alpha_mra + alpha_mrb v``: ``v = (u_d - alpha_mra) / alpha_mrb``, clipped to
-  ``[0, V_max]`` by the engine. The linear part 6.30 (``a_1``, ``a_2``) is the plant's
-  uncertainty in the design (6.35), not a command, so the inversion of 6.30-6.33 for
-  ``v`` leaves only 6.31. It runs as the ``"direct"`` law with the affine map folded
-  into the discrete system (a constant state, eigenvalue 1, carries ``-alpha_mra /
-  alpha_mrb``).
+- ``qft-model``: the compensator's output is the demand ``u_d`` of 6.9 (6-story) or
+  6.31 (3-story, 6.37; N/m, physical). ``u_d = alpha_mra + alpha_mrb v`` is never below
+  ``alpha_mra > 0`` and the force's sign comes from ``z_0`` ("either the maximum or the
+  minimum value depending on the signs of velocity", 6.2.1), so ``U_d`` is a magnitude:
+  ``v = clip((|U_d| - alpha_mra) / alpha_mrb, 0, V_max)`` (docs/seed-readings.md, "QFT
+  voltage laws"; the ``"magnitude"`` law of `LinearFeedback`). The linear part 6.30
+  (``a_1``, ``a_2``) is the plant's uncertainty in the design (6.35), not a command.
+- ``qft-clipped``: the compensator's output is a desired damper force ``f_c`` (N,
+  applied). For the 3-story G1 (6.29) it is the force ``F_mr`` of 6.24-6.27, signed, and
+  ``v = V_max H((f_c - f) f)`` (Dyke et al. 1996, Smart Mater. Struct. 5: 565-575; seed
+  5.48). Where it is ``z_0 U_d`` (the 6-story 6.20, 6.21; the 3-story 6.37 with
+  ``design="G2"``), the same magnitude reading gives the clipped law on magnitudes,
+  ``v = V_max H(|f_c| - |f|)``.
+
+``input_unit`` reads the compensator's input in another unit than the seed prints: the
+3-story 6.37 in SI (input m, K in kN/m) never lifts ``|u_d|`` above ``alpha_mra`` and
+commands 0 V throughout; read in cm it acts (its DC loop gain is ~1 on the plant with K
+in N/m, docs/seed-readings.md, "3-story QFT controllers"): a reconstruction, not the
+seed's stated units.
 
 Sign (which reading is implemented): the seed closes ``U = -G X`` with ``U_1 = -F_mr +
 ...`` (6.27) or ``U = -U_d + ...`` (6.15, 6.36), so ``F_mr = +G x`` and ``u_d = +G x``;
@@ -52,6 +59,11 @@ __all__ = ["QftController", "DEFAULT_PERIOD", "DESIGNS"]
 
 #: Default controller period (s): the seed's T_s = 5e-4 s (6.3.2).
 DEFAULT_PERIOD = 5e-4
+
+#: The compensators' input unit as the seed prints it (6.20, 6.21: cm; 6.29, 6.37: m).
+PRINTED_INPUT_UNIT = {3: "m", 6: "cm"}
+
+_M_PER = {"m": 1.0, "cm": 1e-2}
 
 #: Preset names per (floors, design); the 6-story runs both compensators.
 DESIGNS = {(3, "G1"): ("three-story-g1",), (3, "G2"): ("three-story-g2",),
@@ -108,11 +120,20 @@ class QftController(LinearFeedback):
         Controller period (s) the compensators are discretized at.
     method : {"tustin", "zoh"}
         Discretization (`mrctl.qft.Compensator.discretize`).
+    input_unit : {"m", "cm"}, optional
+        The unit the compensator's input is read in (default: as the seed prints it, m
+        for 6.29 and 6.37, cm for 6.20 and 6.21); another unit scales the measured
+        displacement by the ratio (a reconstruction, see the module notes).
 
     Attributes
     ----------
     presets : tuple of str
         The `mrctl.qft.presets` names in the loop, one per damper.
+    voltage_law : str
+        ``"magnitude-inverse"`` (|U_d| inverted), ``"clipped"`` (5.48 on a signed force)
+        or ``"magnitude-clipped"`` (5.48 on magnitudes).
+    input_unit : str
+        The unit the input is read in.
 
     Examples
     --------
@@ -125,44 +146,55 @@ class QftController(LinearFeedback):
 
     def __init__(self, structure: Structure, dampers: Sequence[Any], *, law: str,
                  design: str | None = None, period: float = DEFAULT_PERIOD,
-                 method: str = "tustin") -> None:
+                 method: str = "tustin", input_unit: str | None = None) -> None:
         if law not in ("clipped", "model"):
             raise ParameterError(f"argument `law` = {law!r}: expected 'clipped' or 'model'",
                                  argument="law")
         names = _presets(structure, design, law)
+        printed = PRINTED_INPUT_UNIT[structure.n_dof]
+        unit = printed if input_unit is None else input_unit
+        if unit not in _M_PER:
+            raise ParameterError(f"argument `input_unit` = {input_unit!r}: expected 'm' or "
+                                 "'cm'", argument="input_unit")
+        # x read in `unit` instead of `printed`: the input is scaled by m_printed / m_unit.
+        k_in = _M_PER[printed] / _M_PER[unit]
         if len(dampers) != len(names):
             raise ParameterError(f"argument `dampers` has {len(dampers)} models, the "
                                  f"structure {len(names)} dampers", argument="dampers")
-        blocks = []
+        blocks, alpha_a, alpha_b = [], [], []
         for j, name in enumerate(names):
             if law == "clipped":
                 comp = qft_presets.PRESETS[name]()  # x_ri (m) -> desired force (N)
-                blocks.append(comp.discretize(period, method))
-                continue
-            m = dampers[j]
-            if not isinstance(m, BoucWen):
-                raise ParameterError(f"argument `dampers`[{j}] must be a mrctl.dampers."
-                                     "BoucWen for the inversion of 6.31", argument="dampers")
-            p = m.params
-            comp = qft_presets.design(name).loop_controller  # x_ri (m) -> u_d (N/m)
+            else:
+                m = dampers[j]
+                if not isinstance(m, BoucWen):
+                    raise ParameterError(f"argument `dampers`[{j}] must be a mrctl.dampers."
+                                         "BoucWen for the inversion of 6.9/6.31",
+                                         argument="dampers")
+                alpha_a.append(m.params["alpha_a"])
+                alpha_b.append(m.params["alpha_b"])
+                comp = qft_presets.design(name).loop_controller  # x_ri (m) -> u_d (N/m)
             A, B, C, D = comp.discretize(period, method)
-            # v = (u_d - alpha_a) / alpha_b, the constant from a state held at 1.
-            A = sla.block_diag(A, [[1.0]])
-            B = np.vstack([B, [[0.0]]])
-            C = np.hstack([C, [[-p["alpha_a"]]]]) / p["alpha_b"]
-            blocks.append((A, B, C, D / p["alpha_b"]))
+            blocks.append((A, B * k_in, C, D * k_in))
         A = sla.block_diag(*(b[0] for b in blocks))
         B = sla.block_diag(*(b[1] for b in blocks))
         C = sla.block_diag(*(b[2] for b in blocks))
         D = sla.block_diag(*(b[3] for b in blocks))
-        x0 = None
+        signed_force = law == "clipped" and names == ("three-story-g1",)  # 6.29: F_mr
         if law == "model":
-            x0 = np.concatenate([np.r_[np.zeros(b[0].shape[0] - 1), 1.0] for b in blocks])
-        super().__init__([("q", j) for j in range(len(names))], A, B, C, D,
-                         law="clipped" if law == "clipped" else "direct", period=period,
-                         x0=x0, name=f"qft-{law}")
+            self.voltage_law = "magnitude-inverse"
+            kw = dict(law="magnitude", alpha_a=alpha_a, alpha_b=alpha_b)
+        elif signed_force:
+            self.voltage_law = "clipped"
+            kw = dict(law="clipped")
+        else:
+            self.voltage_law = "magnitude-clipped"
+            kw = dict(law="magnitude")
+        super().__init__([("q", j) for j in range(len(names))], A, B, C, D, period=period,
+                         name=f"qft-{law}", **kw)
         self.presets = names
         self.method = method
+        self.input_unit = unit
 
 
 def _period(period, dt):
@@ -173,25 +205,28 @@ def _period(period, dt):
 
 @register("qft-clipped")
 def _qft_clipped(structure, dampers, *, v_max=5.0, period=None, dt=None, design=None,
-                 method="tustin"):
-    """Clipped QFT (6.3): the force of 6.29 (3-story; 6.37 with ``design="G2"``) or of
-    6.20/6.21 (6-story, z_0 U_d) from the floor displacement, ``v = V_max H((f_c - f) f)``.
+                 method="tustin", input_unit=None):
+    """Clipped QFT (6.3): the force of 6.29 (3-story) with ``v = V_max H((f_c - f) f)``,
+    or z_0 U_d of 6.20/6.21 (6-story; 6.37 with ``design="G2"``) with the clipped law on
+    magnitudes ``v = V_max H(|f_c| - |f|)``, from the floor displacement.
 
-    Options: ``design`` ("G1" | "G2", 3-story), ``method`` ("tustin" | "zoh");
-    ``period`` defaults to 5e-4 s (or the run's ``dt`` if longer).
+    Options: ``design`` ("G1" | "G2", 3-story), ``method`` ("tustin" | "zoh"),
+    ``input_unit`` ("m" | "cm"; default as printed); ``period`` defaults to 5e-4 s (or
+    the run's ``dt`` if longer).
     """
     return QftController(structure, dampers, law="clipped", design=design,
-                         period=_period(period, dt), method=method)
+                         period=_period(period, dt), method=method, input_unit=input_unit)
 
 
 @register("qft-model")
 def _qft_model(structure, dampers, *, v_max=5.0, period=None, dt=None, design=None,
-               method="tustin"):
-    """Model-based QFT (6.3): ``u_d`` of 6.37 (3-story) or 6.20/6.21 (6-story) from the
-    floor displacement, ``v = (u_d - alpha_mra) / alpha_mrb`` (6.31 inverted), clipped
-    to ``[0, V_max]``.
+               method="tustin", input_unit=None):
+    """Model-based QFT (6.3): ``U_d`` of 6.37 (3-story) or 6.20/6.21 (6-story) from the
+    floor displacement, ``v = (|U_d| - alpha_mra) / alpha_mrb`` (6.9, 6.31 inverted on
+    the magnitude), clipped to ``[0, V_max]``.
 
-    Options: ``method`` ("tustin" | "zoh"); ``period`` as ``qft-clipped``.
+    Options: ``method`` ("tustin" | "zoh"), ``input_unit`` ("m" | "cm": 3-story 6.37 read
+    in cm is the reconstruction of docs/seed-readings.md); ``period`` as ``qft-clipped``.
     """
     return QftController(structure, dampers, law="model", design=design,
-                         period=_period(period, dt), method=method)
+                         period=_period(period, dt), method=method, input_unit=input_unit)

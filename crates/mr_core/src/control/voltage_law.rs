@@ -11,6 +11,11 @@
 //!   equal the desired physical force `f_c / S_F`, with `z` from a [`BoucWenObserver`]
 //!   and the damper's elongation `x = D_s q / S_L`; "otherwise `v = 0`" when the
 //!   denominator is below a guard (SPEC-NOTES 9).
+//! - Magnitude (seed 6.9-6.11, 6.30-6.31; docs/seed-readings.md, "QFT voltage laws"):
+//!   the linear output is the magnitude of the demand, its sign is the damper's own
+//!   (`z_0` follows the sign of the velocity), so `u_d = alpha_a + alpha_b v` is read
+//!   `|U_d| = alpha_a + alpha_b v`: `v = (|f_c| - alpha_a) / alpha_b`; with no
+//!   `alpha`s, the clipped law on magnitudes, `v = v_max H(|f_c| - |f|)`.
 //! - Direct: the linear output is the command itself.
 
 use super::observer::BoucWenObserver;
@@ -83,6 +88,21 @@ impl BoucWenInverse {
     }
 }
 
+/// The two forms of [`VoltageLaw::Magnitude`]: the demand is a magnitude whose sign
+/// the damper sets (6.9, 6.31: `f_nonlin = u_d z_0`, `z_0` of the velocity's sign).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Magnitude {
+    /// `v = (|u_d| - alpha_a) / alpha_b`, one `alpha_a` (>= 0) and `alpha_b` (> 0) per
+    /// damper, in the units of the linear output (6.9-6.11, 6.30-6.31 inverted).
+    Inverse {
+        alpha_a: Vec<f64>,
+        alpha_b: Vec<f64>,
+    },
+    /// `v = v_max H(|f_c| - |f|)`: the clipped law (5.48) with the desired force taking
+    /// the measured force's sign.
+    Clipped,
+}
+
 /// How a desired force becomes a command, for every damper of the loop.
 #[derive(Debug, Clone, PartialEq)]
 pub enum VoltageLaw {
@@ -94,13 +114,33 @@ pub enum VoltageLaw {
     ModifiedClipped { f_max: Vec<f64> },
     /// Inversion of each damper's Bouc-Wen model (5.49, 7.29).
     BoucWenInverse(Vec<BoucWenInverse>),
+    /// The demand is a magnitude (6.9-6.11, 6.30-6.31): see [`Magnitude`].
+    Magnitude(Magnitude),
 }
 
 impl VoltageLaw {
     /// Check against `n_d` dampers.
     pub fn validate(&self, n_d: usize) -> MrResult<()> {
         let len = match self {
-            VoltageLaw::Direct | VoltageLaw::Clipped => return Ok(()),
+            VoltageLaw::Direct
+            | VoltageLaw::Clipped
+            | VoltageLaw::Magnitude(Magnitude::Clipped) => return Ok(()),
+            VoltageLaw::Magnitude(Magnitude::Inverse { alpha_a, alpha_b }) => {
+                for &a in alpha_a {
+                    crate::error::non_negative("alpha_a", a)?;
+                }
+                for &b in alpha_b {
+                    positive("alpha_b", b)?;
+                }
+                if alpha_b.len() != alpha_a.len() {
+                    return Err(MrError::Shape {
+                        name: "alpha_b",
+                        got: alpha_b.len(),
+                        expected: alpha_a.len(),
+                    });
+                }
+                alpha_a.len()
+            }
             VoltageLaw::ModifiedClipped { f_max } => {
                 for &f in f_max {
                     positive("f_max", f)?;
@@ -146,6 +186,20 @@ impl VoltageLaw {
                     v[j] = d.command(f_c[j], m);
                 }
             }
+            VoltageLaw::Magnitude(Magnitude::Inverse { alpha_a, alpha_b }) => {
+                for j in 0..v.len() {
+                    v[j] = (f_c[j].abs() - alpha_a[j]) / alpha_b[j];
+                }
+            }
+            VoltageLaw::Magnitude(Magnitude::Clipped) => {
+                for j in 0..v.len() {
+                    v[j] = if f_c[j].abs() > m.force[j].abs() {
+                        v_max[j]
+                    } else {
+                        0.0
+                    };
+                }
+            }
         }
     }
 }
@@ -157,5 +211,70 @@ pub fn clipped(f_c: f64, f: f64, v_max: f64) -> f64 {
         v_max
     } else {
         0.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn measurements<'a>(force: &'a [f64], zeros: &'a [f64]) -> Measurements<'a> {
+        Measurements {
+            q: zeros,
+            qd: zeros,
+            acc: zeros,
+            ag: 0.0,
+            vg: 0.0,
+            xg: 0.0,
+            force,
+            force_physical: force,
+        }
+    }
+
+    #[test]
+    fn magnitude_inverse_reads_the_demand_as_a_magnitude() {
+        // 6.9 with alpha_a = 8.66, alpha_b = 8.66: a demand of -/+ 30.31 is 2.5 V either way.
+        let mut law = VoltageLaw::Magnitude(Magnitude::Inverse {
+            alpha_a: vec![8.66, 8.66],
+            alpha_b: vec![8.66, 8.66],
+        });
+        law.validate(2).unwrap();
+        let zeros = [0.0; 3];
+        let m = measurements(&[1.0, -1.0], &zeros);
+        let mut v = [0.0; 2];
+        law.commands(&[-30.31, 30.31], &m, &[5.0, 5.0], &mut v);
+        assert!((v[0] - 2.5).abs() < 1e-12 && (v[1] - 2.5).abs() < 1e-12);
+        // Below alpha_a the (unclipped) command is negative: the stepper clips it to 0.
+        law.commands(&[4.0, -4.0], &m, &[5.0, 5.0], &mut v);
+        assert!(v[0] < 0.0 && v[1] < 0.0);
+    }
+
+    #[test]
+    fn magnitude_clipped_compares_magnitudes() {
+        let mut law = VoltageLaw::Magnitude(Magnitude::Clipped);
+        let zeros = [0.0; 3];
+        let m = measurements(&[2.0, -2.0], &zeros);
+        let mut v = [0.0; 2];
+        law.commands(&[-3.0, 1.0], &m, &[5.0, 4.0], &mut v);
+        assert_eq!(v, [5.0, 0.0]);
+    }
+
+    #[test]
+    fn magnitude_inverse_validates() {
+        let bad = VoltageLaw::Magnitude(Magnitude::Inverse {
+            alpha_a: vec![1.0],
+            alpha_b: vec![0.0],
+        });
+        assert!(bad.validate(1).is_err());
+        let short = VoltageLaw::Magnitude(Magnitude::Inverse {
+            alpha_a: vec![1.0],
+            alpha_b: vec![1.0],
+        });
+        assert!(short.validate(2).is_err());
+        let neg = VoltageLaw::Magnitude(Magnitude::Inverse {
+            alpha_a: vec![-1.0],
+            alpha_b: vec![1.0],
+        });
+        assert!(neg.validate(1).is_err());
     }
 }

@@ -6,14 +6,16 @@
 //! vg, xg` with index 0), `A (nx, nx)`, `B (nx, ny)`, `C (n_d, nx)`, `D (n_d, ny)`
 //! (`nx = 0`: give `A, B, C` empty), optional `x0`, `law` (`"clipped"`,
 //! `"modified-clipped"` with `f_max` per damper, `"bouc-wen-inverse"` with `models`
-//! (Bouc-Wen dampers) and `eps`, or `"direct"`).
+//! (Bouc-Wen dampers) and `eps`, `"magnitude"` (the demand is a magnitude, 6.9, 6.31:
+//! with `alpha_a`, `alpha_b` per damper `v = (|f_c| - alpha_a) / alpha_b`, without them
+//! `v = v_max H(|f_c| - |f|)`), or `"direct"`).
 
 use super::util::{matrix, opt, req};
 use super::Context;
 use crate::dampers::core_damper;
 use crate::errors::{binding_error, IntoPyResult};
 use mr_core::closed_loop::{Controller, Damper};
-use mr_core::control::voltage_law::BoucWenInverse;
+use mr_core::control::voltage_law::{BoucWenInverse, Magnitude};
 use mr_core::control::{DiscreteLti, LinearFeedback, Output, Outputs, VoltageLaw};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -99,13 +101,32 @@ pub(crate) fn law(py: Python<'_>, d: &Bound<'_, PyDict>, ctx: &Context) -> PyRes
             }
             VoltageLaw::BoucWenInverse(inv)
         }
+        "magnitude" => {
+            let alpha_a: Option<Vec<f64>> = opt(py, d, "alpha_a", None)?;
+            let alpha_b: Option<Vec<f64>> = opt(py, d, "alpha_b", None)?;
+            match (alpha_a, alpha_b) {
+                (None, None) => VoltageLaw::Magnitude(Magnitude::Clipped),
+                (Some(alpha_a), Some(alpha_b)) => {
+                    VoltageLaw::Magnitude(Magnitude::Inverse { alpha_a, alpha_b })
+                }
+                _ => {
+                    return Err(binding_error(
+                        py,
+                        "ParameterError",
+                        "alpha_b",
+                        "the magnitude law takes both `alpha_a` and `alpha_b` or neither"
+                            .to_string(),
+                    ))
+                }
+            }
+        }
         other => {
             return Err(binding_error(
                 py,
                 "SettingError",
                 "law",
                 format!(
-                    "voltage law {other:?}: expected clipped, modified-clipped, bouc-wen-inverse or direct"
+                    "voltage law {other:?}: expected clipped, modified-clipped, bouc-wen-inverse, magnitude or direct"
                 ),
             ))
         }
