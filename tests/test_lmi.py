@@ -122,9 +122,10 @@ def test_cvxpy_agrees_on_a_well_conditioned_plant(mode):
 @pytest.mark.parametrize("mode", ["mixed", "hinf"])
 def test_cvxpy_on_the_three_story_problem(designs, prob, mode):
     """7.30 through the independent cvxpy formulation, solved by clarabel with the
-    scaling of our design: gamma within 1 % of ours (mixed: our verified gamma; hinf:
-    the solver's optimum, which our verification rejects, our verified gamma lying a few
-    % above it). cvxpy calls its points "optimal_inaccurate" and does not verify them."""
+    scaling of our design: gamma within 1 % of ours, verified (for hinf the solver's
+    optimum fails verification by a hair and the verified gamma is refined to within
+    1 % of it; docs/seed-readings.md #27). cvxpy calls its points "optimal_inaccurate"
+    and does not verify them."""
     d = designs[mode]
     s = d.scaling
     sd = {"t": s.t, "su": s.su, "so": s.so, "sw": s.sw, "sc": s.sc}
@@ -133,9 +134,26 @@ def test_cvxpy_on_the_three_story_problem(designs, prob, mode):
     print(f"\ncvxpy/clarabel 7.30 {mode}: {status}, gamma = {gamma:.5g}; ours {d.gamma:.5g} "
           f"verified (solver optimum {d.optimum_gamma:.5g})")
     assert status in ("optimal", "optimal_inaccurate")
-    ref = d.gamma if mode == "mixed" else d.optimum_gamma
-    assert abs(gamma / ref - 1) < 0.01
+    assert abs(gamma / d.gamma - 1) < 0.01
     assert d.gamma >= gamma * (1 - 0.01)
+
+
+def test_hinf_verified_gamma_is_within_one_percent_of_the_optimum(designs, prob):
+    """The hinf mode's verified gamma (LMI 7.22 negative definite at the returned point,
+    Hamiltonian check at gamma) lies within 1 % of the solver's optimum; an independent
+    design found 3.263e6. The mixed design is the one bisection gives (unchanged)."""
+    d = designs["hinf"]
+    assert d.verification.failed == []
+    assert d.gamma >= d.optimum_gamma * (1 - 1e-6)
+    assert d.gamma / d.optimum_gamma - 1 < 0.01
+    assert abs(d.gamma / 3.263e6 - 1) < 0.01
+    # Independently of the LMIs: the closed loop's Hinf norm is below the bound.
+    Acl, B, C, D, _ = closed_loop(prob.plant, d.K)
+    assert hinf_norm(Acl, B, C, D)[0] <= d.gamma
+    m = designs["mixed"]
+    assert m.backoff < 1e-3
+    np.testing.assert_allclose(m.K, [[3794.9973725293853, 1451.547840617466,
+                                      1068.7962537432884]], rtol=1e-6)
 
 
 def test_unscaled_solvers_return_false_optima(designs, prob):

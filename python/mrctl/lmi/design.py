@@ -9,7 +9,11 @@ the gain is 7.28, and every design is verified (`mrctl.lmi.verify`) before it is
 returned. Interior-point optima of such problems sit on the boundary of the LMIs' set
 (and for 7.30, badly conditioned, often outside it): the objective is then fixed at a
 level, the LMIs' common margin maximized there, and the least level whose point verifies
-is searched for (doubling and bisection) around the solver's optimum.
+is searched for (doubling and bisection) around the solver's optimum. Where those
+margins are rounding noise near the optimum (the 3-story ``mode="hinf"`` problem, whose
+bisection otherwise stops 5 % above it), the optimum is blended with the verified point
+(the LMIs are affine in the variables: the blend stays feasible) and the blend nearest
+the optimum that verifies is kept (docs/seed-readings.md #27).
 """
 
 from __future__ import annotations
@@ -103,6 +107,35 @@ class MixedDesign:
                 "iterations": self.solver.iterations, **self.verification.as_dict()}
 
 
+def _blend(a: Variables, b: Variables, lam: float) -> Variables:
+    """``lam a + (1 - lam) b``: the LMIs are affine in the variables, so a blend of a
+    point that violates them by ``eps`` and one that meets them with margin ``m`` meets
+    them for ``lam < m / (m + eps)``."""
+    return Variables(Z1=lam * a.Z1 + (1 - lam) * b.Z1, Z2=lam * a.Z2 + (1 - lam) * b.Z2,
+                     X2=lam * a.X2 + (1 - lam) * b.X2, X3=lam * a.X3 + (1 - lam) * b.X3,
+                     Xt=lam * a.Xt + (1 - lam) * b.Xt, g=lam * a.g + (1 - lam) * b.g,
+                     J=lam * a.J + (1 - lam) * b.J)
+
+
+def _segment(attempt, sol, opt: Variables, hi: Variables, found, level_of, rtol: float):
+    """The verified point nearest the optimum on the segment from the verified ``hi`` to
+    the (unverified) optimum ``opt``, by bisection on the blend weight; ``(level,
+    found, variables)`` of the best verified blend (``hi`` itself if none)."""
+    best = (level_of(hi), found, hi)
+    lo_lam, hi_lam = 0.0, 1.0  # lam = 0: hi (verified); lam = 1: the optimum (not)
+    while True:
+        lam = 0.5 * (lo_lam + hi_lam)
+        v = _blend(opt, hi, lam)
+        f, _ = attempt(sol, v)
+        if f is None:
+            hi_lam = lam
+        else:
+            lo_lam = lam
+            best = (level_of(v), f, v)
+        if best[0] / level_of(opt) - 1.0 <= rtol or hi_lam - lo_lam < 1e-9:
+            return best
+
+
 def _bisect(at_level, lo: float, hi: float, found, hi_sol, hi_vs, rtol: float):
     """Least verified level in ``(lo, hi]`` (``hi`` verified), by bisection in log."""
     while hi / lo - 1.0 > rtol:
@@ -156,7 +189,10 @@ def mixed_h2_hinf_sof(A: ArrayLike, B1: ArrayLike, B2: ArrayLike, C1: ArrayLike,
         (``L + t I <= 0``); the least level whose point has ``t > 0`` and verifies is
         found by doubling ``gamma`` (or ``J0``) and bisection to ``level_rtol``
         (relative, on ``gamma^2`` or ``J0``). If the optimum verifies, levels below it
-        are tried the same way (halving ``gamma``), as the solver may stop short.
+        are tried the same way (halving ``gamma``), as the solver may stop short. If the
+        bisection ends farther than ``level_rtol`` from the optimum, the blend of the
+        optimum and the verified point nearest the optimum that verifies is taken
+        when it is lower.
     max_doublings : int
         Doublings of ``gamma`` (or of ``J0``) tried before giving up.
 
@@ -315,6 +351,7 @@ def _design(plant: Plant, sc: Scaling, mode: str, x0v: Array | None, gamma: floa
         raise InfeasibleDesign(f"clarabel returned no solution: status {sol1.status}",
                                argument="mode", status=sol1.status)
     found, err = attempt(sol1, vs1)
+    found_at_optimum = found
     level1 = vs1.g if gamma is None else vs1.J
     if not (np.isfinite(level1) and level1 > 0):
         level1 = 1.0
@@ -376,6 +413,19 @@ def _design(plant: Plant, sc: Scaling, mode: str, x0v: Array | None, gamma: floa
     if lo is not None:
         hi, found, hi_sol, hi_vs = _bisect(at_level, lo, hi, found, hi_sol, hi_vs,
                                            level_rtol)
+    if found_at_optimum is None and hi / level1 - 1.0 > level_rtol:
+        # The bisection did not reach its tolerance of the optimum: the margins of the
+        # solves near the optimum are rounding noise (the 3-story hinf problem). The
+        # optimum failed verification by a hair (an interior-point optimum on the
+        # boundary of the LMIs' set): blend it with the verified point, which the LMIs'
+        # affinity keeps feasible, and keep the blend nearest the optimum that verifies.
+        def level_of(v: Variables) -> float:
+            return v.g if gamma is None else v.J
+
+        seg_level, seg_found, seg_vs = _segment(attempt, hi_sol, vs1, hi_vs, found,
+                                                level_of, level_rtol)
+        if seg_level < hi:
+            hi, found, hi_vs = seg_level, seg_found, seg_vs
     sol, vs = hi_sol, hi_vs
     backoff = float(np.sqrt(hi / level1) - 1.0) if gamma is None else float(hi / level1 - 1.0)
     K, g_out, ver = found
