@@ -1,5 +1,6 @@
 """Quantitative feedback theory for SISO loops (seed ch. 6): uncertain plants, templates,
-Horowitz-Sidi bounds, loop shaping, validation, Nichols charts, the seed's controllers.
+Horowitz-Sidi bounds, loop shaping, prefilter synthesis, validation, robust stability over
+the parameter intervals (edge theorem), Nichols charts, the seed's controllers.
 
 Typical use::
 
@@ -22,7 +23,9 @@ from . import plants, presets
 from .bounds import Bound, bounds, combine, default_phases
 from .controller import Compensator, lead_lag
 from .nichols import nichols_plot
-from .plants import UncertainPlant, interval, percent, values
+from .plants import IntervalSamples, UncertainPlant, interval, percent, values
+from .prefilter import PrefilterResult, prefilter_band, synthesize_prefilter
+from .robust import EdgeReport, robust_stability
 from .shaping import (LoopCheck, ShapingResult, StabilityReport, auto_shape, check_loop,
                       closed_loop_stability)
 from .specs import (ControlEffort, InputDisturbance, OutputDisturbance, RobustStability, Spec,
@@ -32,7 +35,9 @@ from .validation import SpecResult, closed_loop_responses, validate
 
 __all__ = [
     "plants", "presets", "Bound", "bounds", "combine", "default_phases", "Compensator",
-    "lead_lag", "nichols_plot", "UncertainPlant", "interval", "percent", "values",
+    "lead_lag", "nichols_plot", "UncertainPlant", "IntervalSamples", "interval", "percent",
+    "values", "PrefilterResult", "prefilter_band", "synthesize_prefilter", "EdgeReport",
+    "robust_stability",
     "LoopCheck", "ShapingResult", "StabilityReport", "auto_shape", "check_loop",
     "closed_loop_stability", "ControlEffort", "InputDisturbance", "OutputDisturbance",
     "RobustStability", "Spec", "Tracking", "prefilter_range", "Template", "templates",

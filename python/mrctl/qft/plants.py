@@ -26,7 +26,8 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..exceptions import NonFiniteError, ParameterError, ShapeError
 
-__all__ = ["UncertainPlant", "interval", "percent", "values", "three_story_clipped",
+__all__ = ["UncertainPlant", "IntervalSamples", "interval", "percent", "values",
+           "three_story_clipped", "A2_UPPER_PRINTED", "A2_UPPER_CORRECTED",
            "three_story_model", "six_story", "RTHT_S_F", "RTHT_S_L"]
 
 CM = 1e-2  # m per cm
@@ -53,8 +54,29 @@ def _finite_array(a: ArrayLike, argument: str) -> NDArray[np.float64]:
     return arr
 
 
+class IntervalSamples(np.ndarray):
+    """Samples of a parameter interval ``[lo, hi]`` that remember the interval (``lo``,
+    ``hi``), so that robust stability can be checked over the whole interval
+    (`mrctl.qft.robust_stability`), not only at the samples."""
+
+    lo: float
+    hi: float
+
+    def __new__(cls, samples: NDArray[np.float64], lo: float, hi: float) -> "IntervalSamples":
+        obj = np.asarray(samples, dtype=np.float64).view(cls)
+        obj.lo, obj.hi = float(lo), float(hi)
+        return obj
+
+    def __array_finalize__(self, obj) -> None:
+        self.lo = getattr(obj, "lo", float("nan"))
+        self.hi = getattr(obj, "hi", float("nan"))
+
+
 def interval(lo: float, hi: float, n: int = 5) -> NDArray[np.float64]:
     """``n`` equally spaced samples of the interval ``[lo, hi]`` (both ends included).
+
+    The result remembers ``[lo, hi]`` (an `IntervalSamples`): the grid is what the
+    templates sample; `mrctl.qft.robust_stability` checks the whole interval.
 
     Raises
     ------
@@ -67,11 +89,12 @@ def interval(lo: float, hi: float, n: int = 5) -> NDArray[np.float64]:
     if int(n) != n or n < 1 or (n == 1 and lo_ != hi_):
         raise ParameterError(f"argument `n` = {n!r} must be an integer >= 2 "
                              "(1 for a point)", argument="n")
-    return np.linspace(lo_, hi_, int(n))
+    samples = np.linspace(lo_, hi_, int(n))
+    return samples if lo_ == hi_ else IntervalSamples(samples, lo_, hi_)
 
 
 def percent(nominal: float, pct: float, n: int = 3) -> NDArray[np.float64]:
-    """``n`` samples of ``nominal * (1 +- pct/100)``.
+    """``n`` samples of ``nominal * (1 +- pct/100)`` (an interval, as `interval`).
 
     Raises
     ------
@@ -88,7 +111,7 @@ def percent(nominal: float, pct: float, n: int = 3) -> NDArray[np.float64]:
 
 
 def values(*vals: float) -> NDArray[np.float64]:
-    """An explicit set of parameter values (e.g. ``values(-z0, z0)``)."""
+    """An explicit (discrete) set of parameter values (e.g. ``values(-z0, z0)``)."""
     return _finite_array(vals, "values")
 
 
@@ -121,8 +144,12 @@ class UncertainPlant:
     input_unit: str = ""
     output_unit: str = ""
     _grid: tuple[dict[str, float], ...] = field(init=False, repr=False)
+    _ranges: dict[str, tuple[float, float]] = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
+        ranges = {k: (v.lo, v.hi) for k, v in self.parameters.items()
+                  if isinstance(v, IntervalSamples)}
+        object.__setattr__(self, "_ranges", ranges)
         params = {k: _finite_array(v, f"parameters[{k!r}]") for k, v in
                   self.parameters.items()}
         missing = set(params) - set(self.nominal)
@@ -135,6 +162,12 @@ class UncertainPlant:
                      itertools.product(*(params[k] for k in names)))
         object.__setattr__(self, "_grid", grid)
         self.tf(dict(self.nominal))
+
+    @property
+    def ranges(self) -> dict[str, tuple[float, float]]:
+        """The parameters given as intervals (`interval`, `percent`): name -> (lo, hi).
+        The others are discrete sets (`values`)."""
+        return dict(self._ranges)
 
     @property
     def grid(self) -> tuple[dict[str, float], ...]:
@@ -207,13 +240,22 @@ def three_story_clipped(pct: float = 5.0, n: int = 5) -> UncertainPlant:
                           input_unit="N", output_unit="m")
 
 
+#: a_2's upper bound in 6.3.2: as printed, and k_mra + 5 k_mrb of the RD-1005 (1137.57 +
+#: 5 x 1443.5; docs/seed-readings.md #20).
+A2_UPPER_PRINTED = 6855.07
+A2_UPPER_CORRECTED = 1137.57 + 5 * 1443.5
+
+
 def three_story_model(n: int = 5, structure_pct: float = 0.0,
-                      z0_signs: Sequence[int] = (-1, 1)) -> UncertainPlant:
+                      z0_signs: Sequence[int] = (-1, 1),
+                      a2_upper: float = A2_UPPER_PRINTED) -> UncertainPlant:
     """Plant 6.35 of the 3-story building (model-based design of 6.37), SI.
 
     ``P_2(s) = S_F z_0 / (m_1 s^2 + (c_11 + a_1 S_F/S_L) s + k_11 + a_2 S_F/S_L)`` with
-    the seed's a_1 = [754.41, 4318.06] N s/m, a_2 = [1137.57, 6855.07] N/m (as printed;
-    the RD-1005 preset gives k_a + 5 k_b = 8355.07 N/m), z_0 = {-1.11, 1.11} m,
+    the seed's a_1 = [754.41, 4318.06] N s/m, a_2 = [1137.57, ``a2_upper``] N/m (default
+    6855.07 as printed, which the seed's design used; the RD-1005 gives k_mra + 5 k_mrb =
+    1137.57 + 5 x 1443.5 = 8355.07 N/m, `A2_UPPER_CORRECTED`, docs/seed-readings.md #20),
+    z_0 = {-1.11, 1.11} m,
     S_F = 60, S_L = 7.25 (4.3.4). ``structure_pct`` adds +-% on c_11 and k_11 (the seed
     states none for this design); ``z0_signs=(1,)`` keeps z_0 > 0 only. Input: u_d (N/m,
     the alpha-like gain of 6.31); output: x_r1, m. Nominal: interval midpoints and
@@ -228,7 +270,7 @@ def three_story_model(n: int = 5, structure_pct: float = 0.0,
         return [RTHT_S_F * z0], [m1, c11 + a1 * r, k11 + a2 * r]
 
     params = {"a1": interval(754.41, 4318.06, n),  # N s/m (6.35 text)
-              "a2": interval(1137.57, 6855.07, n),  # N/m (6.35 text)
+              "a2": interval(1137.57, a2_upper, n),  # N/m (6.35 text; #20)
               "z0": _signed(1.11, z0_signs),  # +-1.11 m
               "c11": percent(c11, structure_pct, 3),
               "k11": percent(k11, structure_pct, 3)}
