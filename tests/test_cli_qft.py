@@ -43,6 +43,22 @@ def test_check_matches_the_library(tmp_path):
     assert img.shape[0] > 100 and img.std() > 0.01
 
 
+def test_check_json_has_no_null_where_the_text_says_free():
+    """Where no bound lies at L0's phase, the margin is the string "free" (as the text
+    output says) and ``bound_at_L0`` is false; the JSON holds no null."""
+    for name in ("three-story-g1", "three-story-g2", "six-story-g1", "six-story-g2"):
+        r = run("check", name, "--json")
+        assert r.exit_code == 0, r.output
+        assert "null" not in r.stdout
+        out = json.loads(r.stdout)
+        for m, has in zip(out["margin_db"], out["bound_at_L0"]):
+            assert (m == "free") == (not has)
+            assert m == "free" or isinstance(m, float)
+        text = run("check", name).stdout
+        assert text.count(" free") == out["margin_db"].count("free")
+        assert out["intervals"]["method"] == "edge theorem"
+
+
 def test_check_six_story_positive_z0():
     both = json.loads(run("check", "six-story-g2", "--json").stdout)
     pos = json.loads(run("check", "six-story-g2", "--positive-z0", "--json").stdout)

@@ -87,7 +87,12 @@ def test_clipped_force_and_law_match_the_reference(build, law, design, names, me
     assert np.max(np.abs(got - f_c)) <= 1e-9 * np.max(np.abs(f_c))
     # Measured forces of the compensator's scale, so that both branches of 5.48 occur.
     m["force"] = m["force"] / 500.0 * np.std(f_c, axis=0)
-    want = np.where((f_c - m["force"]) * m["force"] > 0, 5.0, 0.0)
+    if names == ("three-story-g1",):  # 6.29 gives the signed force F_mr: 5.48 itself
+        assert c.voltage_law == "clipped"
+        want = np.where((f_c - m["force"]) * m["force"] > 0, 5.0, 0.0)
+    else:  # z_0 U_d with U_d a magnitude (docs/seed-readings.md #18): 5.48 on magnitudes
+        assert c.voltage_law == "magnitude-clipped"
+        want = np.where(np.abs(f_c) > np.abs(m["force"]), 5.0, 0.0)
     v = core_commands(c, s, m)
     # Samples where (f_c - f) f sits within round-off of 0 could flip; none here.
     assert np.array_equal(v, want)
@@ -97,17 +102,38 @@ def test_clipped_force_and_law_match_the_reference(build, law, design, names, me
 @pytest.mark.parametrize("build,names", [(three, ("three-story-g2",)),
                                          (six, ("six-story-g1", "six-story-g2"))])
 def test_model_inversion_matches_the_reference(build, names):
-    """v = (u_d - alpha_mra) / alpha_mrb with u_d from the loop controller (6.31)."""
+    """v = (|U_d| - alpha_mra) / alpha_mrb with U_d from the loop controller (6.9, 6.31
+    read with the magnitude, docs/seed-readings.md #18)."""
     s, d = build()
     c = QftController(s, d, law="model", period=PERIOD)
+    assert c.voltage_law == "magnitude-inverse"
     m = measurements(11, s.n_dof, s.n_dampers)
-    want = np.column_stack([
-        (lfilter_reference(qp.design(nm).loop_controller, 50 * m["q"][:, j], "tustin")
-         - d[j].params["alpha_a"]) / d[j].params["alpha_b"] for j, nm in enumerate(names)])
+    u_d = np.column_stack([
+        lfilter_reference(qp.design(nm).loop_controller, 50 * m["q"][:, j], "tustin")
+        for j, nm in enumerate(names)])
+    want = np.column_stack([(np.abs(u_d[:, j]) - d[j].params["alpha_a"])
+                            / d[j].params["alpha_b"] for j in range(len(names))])
     m["q"] = 50 * m["q"]  # displacements of some cm: the 3-story demand crosses alpha_mra
     got = core_commands(c, s, m)
     assert np.max(np.abs(got - want)) <= 1e-9 * np.max(np.abs(want))
-    assert np.any(got > 0) and np.any(got < 0)
+    assert np.any(got > 0)
+    # The sign of the demand does not matter (the signed reading would idle half of it):
+    # the mirrored motion gives the same commands.
+    m["q"], m["qd"] = -m["q"], -m["qd"]
+    assert np.array_equal(core_commands(c, s, m), got)
+
+
+def test_three_story_model_read_in_cm_acts():
+    """6.37 with its input read in cm (the reconstruction of docs/seed-readings.md #19):
+    the command leaves 0 V and the drift falls below passive-off's."""
+    s, d = three()
+    rec = records.bundled("el-centro").scaled(0.4)
+    kw = dict(s_l=7.25, s_f=60.0)
+    off = mrctl.simulate(s, d, "passive-off", rec, **kw)
+    cm = mrctl.simulate(s, d, QftController(s, d, law="model", input_unit="cm"), rec, **kw)
+    assert np.max(cm.v) > 1.0 and cm.indices["J1"] < off.indices["J1"]
+    with pytest.raises(ParameterError, match="input_unit"):
+        QftController(s, d, law="model", input_unit="mm")
 
 
 def test_three_story_clipped_direction():
@@ -155,7 +181,20 @@ def test_six_story_direction(ctl):
     unc = mrctl.simulate(s, d, "uncontrolled", rec, with_uncontrolled=False, dt=5e-4)
     assert r.indices["J1"] < 1 and r.indices["J2"] < 1
     assert r.peaks["q"][0] < 0.9 * unc.peaks["q"][0]
-    assert 0.2 < np.mean(r.v > 0) < 0.9  # the voltage switches
+    # The magnitude laws command most of the time, and leave V_max near |U_d| = 0.
+    assert np.mean(r.v > 0) > 0.5 and np.mean(r.v < 5.0 - 1e-9) > 0.02
+
+
+def test_six_story_table_6_1_j1():
+    """Table 6.1 with the shipped 6-story cases (4 RK4 substeps of 2.5e-4 s, records x
+    0.4): qft-model's J1 within 0.06 of the seed's 0.8185 / 0.6268 / 0.8244 (El Centro,
+    Loma Prieta, Northridge), the |U_d| law (docs/seed-readings.md #18)."""
+    from mrctl.cases import build, load_shipped
+
+    seed = {"el-centro": 0.8185, "loma-prieta": 0.6268, "northridge": 0.8244}
+    for rec, j1 in seed.items():
+        r = build(load_shipped(f"six-story-qft-model-{rec}")).run()
+        assert abs(r.indices["J1"] - j1) < 0.06, (rec, r.indices["J1"])
 
 
 def test_factories_and_options():

@@ -15,9 +15,19 @@ from ._common import RuntimeFailure, one_line, user_errors
 __all__ = ["qft"]
 
 
-def _finite(a) -> list[float | None]:
-    """A float list for JSON: inf/NaN (no bound at that frequency) as null."""
-    return [float(x) if np.isfinite(x) else None for x in np.asarray(a, float)]
+def _floats(a) -> list[float]:
+    """A float list for JSON (every entry finite)."""
+    return [float(x) for x in np.asarray(a, float)]
+
+
+def _margins(a) -> list[float | str]:
+    """Margins for JSON: a number (dB), or ``"free"`` where no bound lies at L0's phase
+    (the text output's word), never null."""
+    return [float(x) if np.isfinite(x) else FREE for x in np.asarray(a, float)]
+
+
+#: The margin's value where no bound lies at L0's phase.
+FREE = "free"
 
 
 def _names() -> list[str]:
@@ -66,10 +76,11 @@ def list_(as_json: bool) -> None:
                                                 "the nominal loop L0 = G P0 to this file.")
 @click.option("--json", "as_json", is_flag=True,
               help="Print one JSON object: per design frequency L0's gain (dB), phase "
-                   "(deg) and margin to the bounds (dB, negative inside; null where no bound "
-                   "lies at L0's phase), each spec's worst "
-                   "ratio |closed loop| / W and whether it is met, and the linear closed "
-                   "loop's stability over the plant set.")
+                   "(deg) and margin to the bounds (dB, negative inside; the string "
+                   "\"free\" where no bound lies at L0's phase, and \"bound_at_L0\" "
+                   "false there), each spec's worst ratio |closed loop| / W and whether it "
+                   "is met, and the linear closed loop's stability over the plant grid "
+                   "and over the parameter intervals (edge theorem).")
 def check(name: str, positive_z0: bool, plot_path: Path | None, as_json: bool) -> None:
     """Check the seed's QFT design NAME (see 'mrctl qft list') against its bounds.
 
@@ -87,16 +98,20 @@ def check(name: str, positive_z0: bool, plot_path: Path | None, as_json: bool) -
         loop = _qft.check_loop(d.loop_controller, bl)
         specs = d.check()
         stab = _qft.closed_loop_stability(d.loop_controller, d.plant)
+        edge = _qft.robust_stability(d.loop_controller, d.plant)
     out: dict[str, Any] = {
         "name": name, "equation": d.equation, "plants": len(d.plant),
         "frequencies_hz": (d.omegas / (2 * np.pi)).tolist(),
-        "L0_gain_db": _finite(loop.gain_db),
-        "L0_phase_deg": _finite(loop.phase_deg),
-        "margin_db": _finite(loop.margin_db),
+        "L0_gain_db": _floats(loop.gain_db),
+        "L0_phase_deg": _floats(loop.phase_deg),
+        "margin_db": _margins(loop.margin_db),
+        "bound_at_L0": [bool(np.isfinite(m)) for m in loop.margin_db],
         "specs": {k: {"met": bool(r.ok), "worst_ratio": float(np.max(r.ratio)),
-                      "ratio": _finite(r.ratio)}
+                      "ratio": _floats(r.ratio)}
                   for k, r in specs.items()},
-        "unstable_plants": len(stab.unstable), "stable": len(stab.unstable) == 0}
+        "unstable_plants": len(stab.unstable), "stable": len(stab.unstable) == 0,
+        "intervals": {"method": edge.method, "stable": edge.stable, "edges": edge.edges,
+                      "unstable_edges": len(edge.unstable)}}
     if plot_path is not None:
         import matplotlib
 
@@ -118,10 +133,13 @@ def check(name: str, positive_z0: bool, plot_path: Path | None, as_json: bool) -
     click.echo(f"{'f (Hz)':>8} {'L0 dB':>8} {'phase':>8} {'margin dB':>10}")
     for f, g, p, m in zip(out["frequencies_hz"], out["L0_gain_db"], out["L0_phase_deg"],
                           out["margin_db"]):
-        margin = "free" if m is None else f"{m:.2f}"  # no bound at L0's phase
+        margin = FREE if m == FREE else f"{m:.2f}"  # no bound at L0's phase
         click.echo(f"{f:8.3f} {g:8.2f} {p:8.1f} {margin:>10}")
     for k, r in out["specs"].items():
         click.echo(f"{k}: {'met' if r['met'] else 'FAILS'} (worst |closed loop|/W "
                    f"{r['worst_ratio']:.3f})")
     click.echo("linear closed loop: " + ("stable over the plant set" if out["stable"] else
                                           f"unstable for {out['unstable_plants']} plants"))
+    iv = out["intervals"]
+    click.echo(f"over the parameter intervals ({iv['method']}, {iv['edges']} edges): "
+               + ("stable" if iv["stable"] else f"unstable on {iv['unstable_edges']} edges"))

@@ -111,7 +111,8 @@ def synthesize_prefilter(controller: Compensator, plant: UncertainPlant, spec: T
     omega_range : (float, float), optional
         Search range of root magnitudes (default: frequencies / 100 to x 100).
     maxiter, popsize, seed : int
-        `scipy.optimize.differential_evolution` settings.
+        `scipy.optimize.differential_evolution` settings; the search stops once the
+        smallest margin reaches 40 % of the narrowest half-band (at most 0.5 dB).
 
     Returns
     -------
@@ -179,10 +180,16 @@ def synthesize_prefilter(controller: Compensator, plant: UncertainPlant, spec: T
         return -float(m.min()) + 1e-3 * float(np.mean(np.abs(
             20 * np.log10(np.abs(build(x).freqresp(w))) - mid)))
 
+    # Enough margin to stop early: 40 % of the narrowest half-band, at most 0.5 dB.
+    target = min(0.5, 0.4 * float(np.min(hi_db - lo_db)) / 2.0)
+
+    def done(xk, convergence=None):
+        return bool(margin(xk).min() >= target)
+
     if box:
         res = scipy.optimize.differential_evolution(cost, box, maxiter=maxiter,
                                                     popsize=popsize, seed=seed, tol=1e-10,
-                                                    polish=True)
+                                                    polish=False, callback=done)
         x = res.x
     else:
         x = np.zeros(0)
