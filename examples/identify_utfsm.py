@@ -4,15 +4,18 @@ The seed's chapter 3 on a real damper (../shared/data/mr_damper/utfsm2022_sinuso
 5 currents x 6 amplitude/frequency cases): each model's command-dependent form (3.1,
 3.2; slopes per ampere) is fitted over all currents of the training cases and
 validated on the other cases; the NARX network (3.2.4) is trained series-parallel and
-validated in parallel mode; the table lists the mean E_t, E_x, E_xdot (3.3-3.7, SI).
-Then: every model on 25mm0x5Hz1A.txt alone (the issue's Bouc-Wen 0.096 vs Bingham
-0.185), the current dependence of Bouc-Wen (per-level fits, trends, saturation), the
-inverse NARX driving the fitted Bouc-Wen damper, and the Dyke (1996) white-noise test
+validated in parallel mode; the table lists the mean E_t, E_x, E_xdot (3.3-3.7) in the
+seed's units, cm and s: E_x and E_xdot weight the error by |xdot| and |xddot| without
+normalization, so they depend on the length unit (docs/seed-readings.md #22).
+Then: every model on 5mm3Hz0x75A.txt alone (5 mm, 3 Hz, 0.75 A: the test nearest the
+seed's 4 Hz, 0.8 cm one), the current dependence of Bouc-Wen (per-level fits, trends,
+saturation), the inverse NARX driving the fitted Bouc-Wen damper, and the Dyke (1996) white-noise test
 (Spencer vs Bouc-Wen with the voltage filter). The 1 kHz tests are decimated by 5 to
 the 200 Hz of the others.
 
-Run: ``python examples/identify_utfsm.py [--out DIR] [--quick]`` (several minutes;
-``--quick`` uses fewer starts and skips Gavin's stiff model).
+Run: ``python examples/identify_utfsm.py [--data DIR] [--out DIR] [--quick]`` (several
+minutes; ``--quick`` uses fewer starts and skips Gavin's stiff model). ``--data`` is the
+data folder (default ``$MRCTL_DATA``, else ``../shared/data`` beside the repository).
 """
 
 from __future__ import annotations
@@ -29,10 +32,12 @@ import numpy as np  # noqa: E402
 
 from mrctl.identify import data as idd  # noqa: E402
 from mrctl.identify import narx_train, table, voltage  # noqa: E402
+from mrctl.identify.table import norms_in  # noqa: E402
 from mrctl.identify.fit import FitWarning, fit  # noqa: E402
 from mrctl.identify.forms import FORMS, get_form  # noqa: E402
 
-DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "mr_damper"
+DATA = Path(os.environ.get("MRCTL_DATA")
+            or Path(__file__).resolve().parents[1].parent / "shared" / "data")
 TRAIN_CASES = ("25mm0x5Hz", "5mm3Hz")
 VALIDATION_CASES = ("25mm0x25Hz", "10mm1Hz", "2mm5Hz", "25mm0x1Hz")
 
@@ -43,12 +48,16 @@ def _at_200hz(d):
 
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--data", type=Path, default=DATA,
+                    help="the data folder holding mr_damper/ (default $MRCTL_DATA or "
+                         "../shared/data)")
     ap.add_argument("--out", type=Path, default=None, help="folder for loop plots")
     ap.add_argument("--quick", action="store_true")
     a = ap.parse_args(argv)
     warnings.simplefilter("always", FitWarning)
     starts = 1 if a.quick else 2
-    tests = [_at_200hz(d) for d in idd.load_utfsm_set(DATA / "utfsm2022_sinusoidal")]
+    damper = a.data / "mr_damper"
+    tests = [_at_200hz(d) for d in idd.load_utfsm_set(damper / "utfsm2022_sinusoidal")]
     train = [d for d in tests if d.meta["case"] in TRAIN_CASES]
     val = [d for d in tests if d.meta["case"] in VALIDATION_CASES]
     print(f"training: {', '.join(TRAIN_CASES)} x 5 currents ({len(train)} tests); "
@@ -69,13 +78,16 @@ def main(argv=None) -> None:
     print(f"  {'narx':<16} trained in {time.perf_counter() - t0:6.1f} s, series-parallel "
           f"E_t {nx.series_parallel_E_t:.4f}, parallel {nx.parallel_E_t:.4f}\n")
     rows = table.compare(predictors, train, val)
-    print(table.format_table(rows, "Table 3.1 recomputed on utfsm2022 (means over tests)"))
+    print(table.format_table(rows, "Table 3.1 recomputed on utfsm2022 (means over tests; "
+                                   "E_x, E_xdot in cm-s, the seed's units)"))
 
-    print("\nEvery model on 25mm0x5Hz1A.txt alone (constant current, 1 A):")
-    single = [d for d in tests if d.name == "25mm0x5Hz1A.txt"][0]
+    print("\nEvery model on 5mm3Hz0x75A.txt alone (the test nearest the seed's 4 Hz, "
+          "0.8 cm; constant 0.75 A; E_x, E_xdot in cm-s):")
+    single = [d for d in tests if d.name == "5mm3Hz0x75A.txt"][0]
     for m in models:
         r = fit(m, single, starts=2 if a.quick else 4)
-        print(f"  {m:<16} E_t {r.E_t:.4f}  E_x {r.E_x:.4g}  E_xdot {r.E_xdot:.4g}"
+        n = norms_in(single, r.predict(single), "cm-s")
+        print(f"  {m:<16} E_t {n.E_t:.4f}  E_x {n.E_x:.4g}  E_xdot {n.E_xdot:.4g}"
               + (f"  (n = {r.coordinates['n']:.3f}, sigma = {r.coordinates['sigma']:.3g})"
                  if m == "bouc-wen" else ""))
 
@@ -103,7 +115,8 @@ def main(argv=None) -> None:
 
     print("\nDyke (1996) white-noise test, decimated by 10 to 300.48 Hz "
           "(train 0-8 s, validate 8-24.6 s):")
-    dk = idd.load_dyke(DATA / "dyke1996_prototype_white_noise" / "ranran_50_converted.csv", 10)
+    dk = idd.load_dyke(damper / "dyke1996_prototype_white_noise" / "ranran_50_converted.csv",
+                       10)
     dtr, dva = dk.window(0.0, 8.0), dk.window(8.0, None)
     for m in ("spencer", "bouc-wen"):
         t0 = time.perf_counter()

@@ -4,12 +4,16 @@ mixed H2/Hinf controllers of `mrctl.controllers.h2hinf` in the closed loop.
     python examples/lmi_tables.py [--scale 0.4]
 
 3-story RTHT building (RD-1005, S_L = 7.25, S_F = 60, ideal actuator, RK4 at 5e-4 s),
-El Centro, Loma Prieta and Northridge x 0.4. The gain is the verified mixed design of
-`mrctl.lmi.three_story_design("mixed")` (cached; 5-12 s once); the rows "seed K" run the
-seed's 7.31 gain with the same laws. Table 7.1: sqrt(||y_c||_2) / sqrt(||w||_2) over the
-record (SPEC-NOTES 12; `mrctl.analysis.hinf_index`, y_c of 7.30, w the ground
-acceleration); Table 7.2: the H2 cost 7.4 with S_1 = S_2 = I (x in m, m/s; u the applied
-force in N; `mrctl.analysis.h2_cost`); Table 7.3: J1..J6.
+El Centro, Loma Prieta and Northridge x 0.4. Each row is labelled as the report labels
+it (`mrctl.report.readings`): "as the seed" runs the seed's printed gain 7.31 (through
+7.29 in SI it commands about 0 V: passive-off), "reconstruction" the sensitivity row
+F = -S_F K y, "not in the seed" mrctl's verified mixed design of
+`mrctl.lmi.three_story_design("mixed")` (cached; 5-12 s once) and the baselines
+(docs/seed-readings.md #21). Table 7.1: sqrt(||y_c||_2) / sqrt(||w||_2) over the record
+(#12; `mrctl.analysis.hinf_index`, y_c of 7.30, w the ground acceleration) and the
+convention-free ratio uncontrolled / controlled; Table 7.2: the H2 cost 7.4 with S_1 =
+S_2 = I (x in m, m/s; u the applied force in N; `mrctl.analysis.h2_cost`), almost all
+the integral of u^2 (an effort measure); Table 7.3: J1..J6.
 """
 
 from __future__ import annotations
@@ -23,14 +27,18 @@ from mrctl import lmi, records, structures
 from mrctl.analysis import controlled_output, h2_cost, hinf_index
 from mrctl.controllers import make
 from mrctl.dampers import presets
+from mrctl.report import readings
 from mrctl.report import seed_values as seed
 
 RTHT = dict(s_l=7.25, s_f=60.0)
-RUNS = {"uncontrolled": ("uncontrolled", {}),
-        "h2hinf-model": ("h2hinf-model", {}), "h2hinf-clipped": ("h2hinf-clipped", {}),
-        "h2hinf-model, seed K": ("h2hinf-model", {"design": "seed"}),
-        "h2hinf-clipped, seed K": ("h2hinf-clipped", {"design": "seed"}),
-        "passive-off": ("passive-off", {}), "passive-on": ("passive-on", {})}
+_SHORT = {readings.AS_SEED: "seed 7.31", readings.RECONSTRUCTION: "-S_F K (recon.)",
+          readings.NOT_IN_SEED: "mrctl design"}
+RUNS = {"uncontrolled": ("uncontrolled", {})}
+for _reads in readings.TABLE_7_3.values():
+    for _r in _reads:
+        RUNS[f"{_r.controller.removeprefix('h2hinf-')}, {_SHORT[_r.label]}"] = (
+            _r.controller, dict(_r.options))
+RUNS.update({"passive-off": ("passive-off", {}), "passive-on": ("passive-on", {})})
 
 
 def runs(scale: float) -> dict:
@@ -55,7 +63,8 @@ def main() -> None:
     dsg = lmi.three_story_design("mixed")
     print(f"mixed design: K = {np.round(dsg.K.ravel(), 2).tolist()} N/(m/s^2), verified gamma "
           f"= {dsg.gamma:.4g}, closed-loop Hinf = {dsg.verification.hinf_norm:.4g}, J0 = "
-          f"{dsg.J0:.3g} (seed 7.31: K = [493.90, -4.20, -95.95], gamma = 131, J0 = 1.02e9)")
+          f"{dsg.J0:.3g} (seed 7.31: K = [493.90, -4.20, -95.95]; its printed gamma = 131 "
+          "cannot hold: every stabilizing static gain has ||T(0)|| = 1128)")
     out = runs(args.scale)
     cols = list(RUNS)
     print(f"\nTable 7.1: sqrt(||y_c||)/sqrt(||w||), records x {args.scale}")
@@ -66,6 +75,12 @@ def main() -> None:
     print(f"{'record':12s} " + " ".join(f"{c:>23s}" for c in cols))
     for rec_label in seed.RECORDS:
         print(f"{rec_label:12s} " + " ".join(f"{out[rec_label, c][1]:23.2f}" for c in cols))
+    print("uncontrolled / controlled (convention-free; the seed's model-based column: "
+          "1.72 / 1.81 / 1.61)")
+    for rec_label in seed.RECORDS:
+        unc = out[rec_label, "uncontrolled"][1]
+        print(f"{rec_label:12s} " + " ".join(f"{unc / out[rec_label, c][1]:23.2f}"
+                                              for c in cols))
 
     print(f"\nTable 7.2: H2 cost 7.4 (S_1 = S_2 = I), records x {args.scale}; seed bound J0 = "
           "1.02e9")

@@ -8,9 +8,13 @@ ground and floors 1 and 2, G1 (6.20) on floor 1 and G2 (6.21) on floor 2, El Cen
 Loma Prieta and Northridge x 0.4 (the seed says "scaled versions"), Rosenbrock
 (rtol 1e-6) with output every 2.5e-4 s: the dampers' Bouc-Wen z (phi = beta = 3e6
 m^-2) makes RK4 at 2.5e-4 s diverge under the switching commands on Loma Prieta.
-The seed does not say which voltage law it ran; both are shown.
+Both laws read U_d as a magnitude (docs/seed-readings.md #18): qft-model inverts
+|U_d| = alpha_mra + alpha_mrb v (the seed's 6.9: "as the seed"), qft-clipped compares
+|z_0 U_d| with |f| (the seed names no law for 6.2: a reconstruction).
 Table 6.2: the 3-story RTHT building (RD-1005, S_L = 7.25, S_F = 60, ideal actuator, RK4
-at 5e-4 s), qft-clipped (6.29) and qft-model (6.37).
+at 5e-4 s), qft-clipped (6.29) and qft-model (6.37) as printed (it commands 0 V: =
+passive-off) and read in cm (the reconstruction of #19), each row labelled as the report
+labels it (`mrctl.report.readings`).
 """
 
 from __future__ import annotations
@@ -22,6 +26,8 @@ import numpy as np
 import mrctl
 from mrctl import records, structures
 from mrctl.dampers import presets
+from mrctl.controllers import make
+from mrctl.report import readings
 from mrctl.report import seed_values as seed
 
 SIX = dict(dt=2.5e-4, method="rosenbrock")
@@ -61,7 +67,7 @@ def table_6_2(scale: float) -> None:
     s, d = structures.presets.three_story(), [presets.rd1005()]
     print(f"\nTable 6.2: 3-story RTHT building, records x {scale}, RK4 at 5e-4 s; "
           "J3 cm, J4 m/s^2, J6 N (physical)")
-    head = f"{'record':12s} {'controller':18s} {'source':18s} " + " ".join(
+    head = f"{'record':12s} {'controller':18s} {'row':36s} " + " ".join(
         f"{j:>7s}" for j in ("J1", "J2", "J3", "J4", "J5", "J6"))
     print(head)
     print("-" * len(head))
@@ -70,15 +76,22 @@ def table_6_2(scale: float) -> None:
         for (r_label, label), entry in seed.TABLE_6_2.items():
             if r_label != rec_label:
                 continue
-            print(f"{rec_label:12s} {label:18s} {'seed (RTHT)':18s} " + " ".join(
+            print(f"{rec_label:12s} {label:18s} {'seed (printed, RTHT)':36s} " + " ".join(
                 f"{entry[j]:7.2f}" for j in ("J1", "J2", "J3", "J4", "J5", "J6")))
-            name = entry["names"][0]
-            i = mrctl.simulate(s, d, name, rec, **RTHT).indices
-            print(f"{'':12s} {'':18s} {'mrctl ' + name:18s} {i['J1']:7.2f} {i['J2']:7.2f} "
-                  f"{100 * i['J3']:7.2f} {i['J4']:7.2f} {i['J5']:7.3f} {i['J6']:7.1f}")
+            for r in readings.TABLE_6_2[label]:
+                ctl = make(r.controller, s, d, **r.options) if r.options else r.controller
+                res = mrctl.simulate(s, d, ctl, rec, **RTHT)
+                i = res.indices
+                opts = " ".join(f"{k}={v}" for k, v in r.options.items())
+                row = f"{r.label}: {r.controller} {opts}"
+                idle = " (0 V throughout)" if np.max(res.v) == 0 else ""
+                print(f"{'':12s} {'':18s} {row[:36]:36s} {i['J1']:7.2f} {i['J2']:7.2f} "
+                      f"{100 * i['J3']:7.2f} {i['J4']:7.2f} {i['J5']:7.3f} {i['J6']:7.1f}"
+                      + idle)
         for b in ("passive-off", "passive-on"):
             i = mrctl.simulate(s, d, b, rec, **RTHT).indices
-            print(f"{'':12s} {'':18s} {'mrctl ' + b:18s} {i['J1']:7.2f} {i['J2']:7.2f} "
+            print(f"{'':12s} {'':18s} {'not in the seed: ' + b:36s} {i['J1']:7.2f} "
+                  f"{i['J2']:7.2f} "
                   f"{100 * i['J3']:7.2f} {i['J4']:7.2f} {i['J5']:7.3f} {i['J6']:7.1f}")
 
 

@@ -19,7 +19,7 @@ that holds the base's absolute displacement at zero would chase the drift).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -85,6 +85,16 @@ class BaseIsolationResult:
         Peak isolator force (passive, hybrid) and MR damper force (hybrid), N.
     mean_command : float
         Mean MR damper command of the hybrid run (V).
+    Q : float
+        The isolator's normal force of the run (N).
+    histories : dict
+        ``histories[case]``: ``t`` (s), ``q`` (relative to the ground) and ``abs_q``
+        (absolute) floor displacements (m), decimated as the run.
+    stick_fraction : float
+        Fraction of the passive run's samples with the base sliding slower than
+        ``10 v_s`` (the isolator sticks).
+    runs : dict
+        The three `mrctl.closed_loop.SimulationResult` (decimated histories).
     """
 
     record: str
@@ -94,6 +104,11 @@ class BaseIsolationResult:
     hybrid_vs_passive: dict[str, NDArray[np.float64]]
     peak_force: dict[str, float]
     mean_command: float
+    Q: float = float("nan")
+    histories: dict[str, dict[str, NDArray[np.float64]]] = field(default_factory=dict,
+                                                                  repr=False)
+    stick_fraction: float = float("nan")
+    runs: dict[str, Any] = field(default_factory=dict, repr=False)
 
     def table(self, quantity: str) -> str:
         """A markdown table of one quantity: peaks per case and reductions (%)."""
@@ -115,6 +130,7 @@ class BaseIsolationResult:
 
 def base_isolated_cases(record: Any, *, theorem: int = 2, dt: float = 1e-4,
                         v_max: float = 5.0, v_s: float = 1e-3, decimate: int = 10,
+                        Q: float | str = "physical", uncontrolled: Any = None,
                         **options: Any) -> BaseIsolationResult:
     """Run the base-isolated building uncontrolled, passive and hybrid under ``record``.
 
@@ -133,6 +149,14 @@ def base_isolated_cases(record: Any, *, theorem: int = 2, dt: float = 1e-4,
         Regularization velocity of the isolator's signum (m/s).
     decimate : int
         History decimation; the absolute peaks are taken over the kept steps.
+    Q : {"physical", "printed"} or float
+        The isolator's normal force (`mrctl.structures.presets.isolator_normal_force`):
+        ``g sum m_i`` (default), the seed's ``sum m_i`` read as N, or N
+        (docs/seed-readings.md #4).
+    uncontrolled : mrctl.closed_loop.SimulationResult, optional
+        The uncontrolled run of an earlier call with the same record, ``dt`` and
+        ``decimate`` (``BaseIsolationResult.runs["uncontrolled"]``): it does not depend on
+        the isolator or the controller, so it is reused instead of run again.
     **options
         Options of the ``adaptive-backstepping`` factory (gains, bounds, ...).
 
@@ -152,23 +176,27 @@ def base_isolated_cases(record: Any, *, theorem: int = 2, dt: float = 1e-4,
     g = record.ground_motion()
     corrected = Record(g.acceleration, dt=record.dt, units="m/s2",
                        name=f"{record.name} (baseline-corrected)")
-    iso, mr = dampers.base_isolator(v_s=v_s), dampers.base_isolated_damper()
+    iso, mr = dampers.base_isolator(v_s=v_s, Q=Q), dampers.base_isolated_damper()
     hybrid = presets.base_isolated("relative", dampers=[(0, 1), (0, 1)])
     passive = presets.base_isolated("relative", dampers=[(0, 1)])
     law = controllers.make("adaptive-backstepping", hybrid, [iso, mr], v_max=v_max,
                            theorem=theorem, **options)
     kw = dict(dt=dt, v_max=v_max, decimate=decimate, with_uncontrolled=False,
               ground_motion="baseline")
+    if uncontrolled is None:
+        uncontrolled = simulate(hybrid, [iso, mr], "uncontrolled", corrected, **kw)
     runs = {
-        "uncontrolled": simulate(hybrid, [iso, mr], "uncontrolled", corrected, **kw),
+        "uncontrolled": uncontrolled,
         "passive": simulate(passive, [iso], "passive-off", corrected, **kw),
         "hybrid": simulate(hybrid, [iso, mr], law, corrected, **kw),
     }
     peaks: dict[str, dict[str, NDArray[np.float64]]] = {}
+    histories: dict[str, dict[str, NDArray[np.float64]]] = {}
     for case, r in runs.items():
         t = np.asarray(r.t)
         vg, xg = ground_motion_at(corrected.t, corrected.acc, t)
         q, qd = np.asarray(r.q), np.asarray(r.qd)
+        histories[case] = {"t": t, "q": q, "abs_q": q + xg[:, None]}
         peaks[case] = {"abs_q": np.abs(q + xg[:, None]).max(axis=0),
                        "abs_qd": np.abs(qd + vg[:, None]).max(axis=0),
                        "q": np.asarray(r.peaks["q"], float),
@@ -183,7 +211,10 @@ def base_isolated_cases(record: Any, *, theorem: int = 2, dt: float = 1e-4,
     force = {"isolator_passive": float(runs["passive"].peaks["force"][0]),
              "isolator_hybrid": float(runs["hybrid"].peaks["force"][0]),
              "mr_hybrid": float(runs["hybrid"].peaks["force"][1])}
+    iso_qd = np.asarray(runs["passive"].qd)[:, 0]
     return BaseIsolationResult(
         record=record.name, floors=tuple(hybrid.floor_names), peaks=peaks,
         reduction=reduction, hybrid_vs_passive=vs_passive, peak_force=force,
-        mean_command=float(np.mean(np.asarray(runs["hybrid"].v)[:, 1])))
+        mean_command=float(np.mean(np.asarray(runs["hybrid"].v)[:, 1])),
+        Q=float(iso.params["Q"]), histories=histories, runs=runs,
+        stick_fraction=float(np.mean(np.abs(iso_qd) < 10 * v_s)))

@@ -23,24 +23,39 @@ __all__ = ["reproduce"]
 @click.option("--only", multiple=True, metavar="ID",
               help="Run only this section (repeatable); ids: "
                    + ", ".join(s.id for s in sections()) + ".")
+@click.option("--data", "data_dir", metavar="DIR", default=None, envvar="MRCTL_DATA",
+              type=click.Path(file_okay=False, path_type=Path),
+              help="The data folder of the real records and damper tests that are not "
+                   "bundled, laid out as ../shared/data (ground_motions/reference, "
+                   "mr_damper); default $MRCTL_DATA. Used by every real-data section "
+                   "(Table 3.1's real test, the records table, Taft); without it those "
+                   "rows say so.")
+@click.option("--workers", type=click.IntRange(1, 64), default=None, metavar="N",
+              help="Parallel workers (default 2, or 1 on one core): simulations on N "
+                   "threads, Table 3.1's fits in a worker process. The numbers do not "
+                   "depend on it.")
 @click.option("--json", "as_json", is_flag=True,
               help="Print one JSON object: out, files, the status of every section "
                    "(computed, partial: some part needs what is not there yet, failed), "
                    "the runs made and wall_s.")
 @click.option("--progress/--no-progress", default=True, show_default=True,
               help="Progress bar over the sections on stderr.")
-def reproduce(out_dir: Path, only: tuple[str, ...], as_json: bool, progress: bool) -> None:
-    """Reproduce the seed's tables and figures on the bundled data (under 2 minutes).
+def reproduce(out_dir: Path, only: tuple[str, ...], data_dir: Path | None,
+              workers: int | None, as_json: bool, progress: bool) -> None:
+    """Reproduce the seed's tables and figures on the bundled data (under a minute).
 
     Writes DIR/report.md and DIR/report.html: Tables 3.1, 5.2, 6.1, 6.2, 7.1, 7.2,
     7.3 and the peak responses of Figs. 5.3-5.4 computed by mrctl beside the seed's
     own values, with PNG time histories, hysteresis loops, peak responses per floor
-    and PSDs (Figs. 7.5, 7.6). A part that needs a controller not registered yet says
-    so. Exit status 1 if a section failed (the report is still written).
+    and PSDs (Figs. 7.5, 7.6). Every row says whether it runs the seed's controller as
+    the seed defines it, a stated reconstruction, or cannot be reproduced. A part that
+    needs the data folder or a controller not registered says so. Exit status 1 if a
+    section failed (the report is still written).
 
     \b
-    Example:
+    Examples:
       mrctl reproduce --out out/report
+      mrctl reproduce --out out/report --data ../shared/data
     """
     ids = [s.id for s in sections()]
     unknown = [i for i in only if i not in ids]
@@ -48,14 +63,19 @@ def reproduce(out_dir: Path, only: tuple[str, ...], as_json: bool, progress: boo
         raise click.UsageError(f"--only {unknown[0]!r}: expected one of {', '.join(ids)}")
     if out_dir.exists() and not out_dir.is_dir():
         raise click.UsageError(f"--out {out_dir}: exists and is not a folder")
+    if data_dir is not None and not data_dir.is_dir():
+        raise click.UsageError(f"--data {data_dir}: not a folder (or MRCTL_DATA); the data "
+                               "folder holds ground_motions/ and mr_damper/")
     n = len(only) if only else len(ids)
     try:
         if progress:
             with click.progressbar(length=n, label="sections",
                                    file=sys.stderr) as bar:
-                result = run_report(out_dir, only or None, progress=lambda _id: bar.update(1))
+                result = run_report(out_dir, only or None,
+                                    progress=lambda _id: bar.update(1), data=data_dir,
+                                    workers=workers)
         else:
-            result = run_report(out_dir, only or None)
+            result = run_report(out_dir, only or None, data=data_dir, workers=workers)
     except OSError as e:
         raise RuntimeFailure(f"cannot write the report under {out_dir}: "
                              f"{e.strerror or e}") from None

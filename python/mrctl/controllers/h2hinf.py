@@ -10,9 +10,14 @@ absolute floor accelerations gives the desired damper force ``F_2inf = K a_abs``
   below ``eps``;
 - ``h2hinf-clipped``: the modified clipped algorithm (Yoshida & Dyke 2004, J. Eng.
   Mech. 130(4): 386-392), ``v = V_max min(|F_2inf| / f_max, 1)`` where ``(F_2inf - f)
-  f > 0``, else 0, ``f_max`` the damper's force capacity.
+  f > 0``, else 0, ``f_max`` the damper's force capacity. The cap is part of that law:
+  with the RD-1005 (1260 N at 5 V and 5 cm/s, `bouc_wen_capacity`) times S_F = 60,
+  ``f_max = 75.6 kN`` applied, so the command reaches V_max only when the demand reaches
+  the damper's capacity and stays well below it otherwise (the report prints the peak
+  command; docs/seed-readings.md #26). Pass ``f_max`` to set another capacity.
 
-The LMI design takes 5-12 s and is cached per mode (``functools.lru_cache``). The gain
+The LMI design takes 5-12 s and is cached per mode (``functools.lru_cache``, computed
+once even when several threads ask). The gain
 is designed for the nominal 3-story preset (SPEC-NOTES 12: its verified ``gamma`` is
 far from the seed's 131); any structure with 3 floors and the damper between the
 ground and floor 1 runs it (e.g. under model error).
@@ -21,6 +26,7 @@ ground and floor 1 runs it (e.g. under model error).
 from __future__ import annotations
 
 import functools
+import threading
 from typing import Any, Sequence
 
 import numpy as np
@@ -41,11 +47,20 @@ DEFAULT_PERIOD = 5e-4
 DESIGNS = ("mixed", "hinf", "seed")
 
 
+_DESIGN_LOCK = threading.Lock()
+
+
 @functools.lru_cache(maxsize=None)
-def _lmi_gain(mode: str) -> tuple[float, ...]:
+def _design_gain(mode: str) -> tuple[float, ...]:
     from .. import lmi
 
     return tuple(np.asarray(lmi.three_story_design(mode).K, dtype=float).ravel())
+
+
+def _lmi_gain(mode: str) -> tuple[float, ...]:
+    # One design per mode even when several threads build controllers at once.
+    with _DESIGN_LOCK:
+        return _design_gain(mode)
 
 
 def gain(design: str = "mixed") -> np.ndarray:

@@ -129,22 +129,23 @@ def base_isolated_damper() -> BoucWen:
     )
 
 
-def base_isolator(v_s: float = 1e-3) -> FrictionIsolator:
+def base_isolator(v_s: float = 1e-3, Q: float | str = "physical") -> FrictionIsolator:
     """Friction isolator of the base-isolated building (4.3) as a passive device.
 
-    The parameters of `mrctl.structures.presets.base_isolator` (``Q = g sum m_i``,
-    SPEC-NOTES 4) with the signum regularized over ``v_s`` (m/s; 1 mm/s by default,
+    The parameters of `mrctl.structures.presets.base_isolator` (``Q`` physical ``g sum
+    m_i`` by default, ``"printed"`` for the seed's ``sum m_i`` read as N, or N;
+    docs/seed-readings.md #4) with the signum regularized over ``v_s`` (m/s; 1 mm/s by default,
     small beside the building's sliding velocities of 0.1-0.5 m/s). Not in
     ``PRESETS`` (those are MR dampers): it ignores the command.
 
     Examples
     --------
-    >>> base_isolator().params["Q"]
-    58839900.0
+    >>> base_isolator().params["Q"], base_isolator(Q="printed").params["Q"]
+    (58839900.0, 6000000.0)
     """
     from ..structures.presets import base_isolator as isolator
 
-    return FrictionIsolator.from_isolator(isolator(), v_s=v_s)
+    return FrictionIsolator.from_isolator(isolator(Q), v_s=v_s)
 
 
 def shear_mode_prototype_bingham() -> Bingham:
@@ -162,11 +163,23 @@ def shear_mode_prototype_bingham() -> Bingham:
     )
 
 
-def spencer1997_prototype() -> SpencerBoucWen:
+def spencer1997_prototype(accumulator_offset: bool = True) -> SpencerBoucWen:
     """Prototype damper of Spencer, Dyke, Sain & Carlson (1997), Table 1 (2.5-2.7).
 
     J. Eng. Mech. 123(3):230-238; their ``gamma`` is ``phi`` and ``A`` is ``kappa``.
     The values could not be checked against the paper with the tools at hand.
+
+    The accumulator's initial displacement ``x0 = 14.3 cm`` makes the spring ``k1 (x -
+    x0)`` push with ``k1 x0 = 71.5 N`` at rest: fitted to the damper test, it is part of
+    the device, but in a building it is a constant force on the floor (a static
+    offset of the equilibrium). Structural examples of that paper are often run without
+    it: ``accumulator_offset=False`` (preset ``"spencer1997-no-offset"``) sets ``x0 = 0``
+    (docs/seed-readings.md #29).
+
+    Examples
+    --------
+    >>> spencer1997_prototype().params["x0"], spencer1997_prototype(False).params["x0"]
+    (0.14300000000000002, 0.0)
     """
     return SpencerBoucWen(
         alpha_a=140.0 / CM,  # 140 N/cm
@@ -177,7 +190,7 @@ def spencer1997_prototype() -> SpencerBoucWen:
         c1_b=2.95 / CM,  # 2.95 N s/(cm V)
         k0=46.9 / CM,  # 46.9 N/cm
         k1=5.00 / CM,  # 5.00 N/cm
-        x0=14.3 * CM,  # 14.3 cm
+        x0=14.3 * CM if accumulator_offset else 0.0,  # 14.3 cm (accumulator offset)
         phi=363.0 / CM**2,  # gamma = 363 cm^-2
         beta=363.0 / CM**2,  # 363 cm^-2
         kappa=301.0,  # A = 301
@@ -210,6 +223,7 @@ PRESETS: dict[str, Callable[[], Damper]] = {
     "base-isolated": base_isolated_damper,
     "bingham-prototype-3v": shear_mode_prototype_bingham,
     "spencer1997": spencer1997_prototype,
+    "spencer1997-no-offset": lambda: spencer1997_prototype(accumulator_offset=False),
     "rd1097": rd1097,
 }
 

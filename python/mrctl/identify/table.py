@@ -1,8 +1,11 @@
 """Table 3.1-style comparison of fitted models and their hysteresis loops.
 
 `compare` evaluates every fitted model on training and validation tests with the
-error norms E_t, E_x, E_xdot (3.3-3.7; SI units, so E_x and E_xdot differ from the
-seed's cm-based numbers, see `mrctl.metrics`); `format_table` prints the table;
+error norms E_t, E_x, E_xdot (3.3-3.7). E_x and E_xdot weight the error by |xdot| and
+|xddot| without normalization, so their values depend on the length unit; by default
+they are computed in the seed's cm and s (the seed's E_xdot / E_t ratio of 12-20 shows
+it used them; docs/seed-readings.md #22), ``units="SI"`` gives m and s. E_t does not
+depend on the units. `format_table` prints the table;
 `plot_loops` draws the force-displacement and force-velocity loops of a test
 against each model's prediction (the seed's Figures 3.3-3.5).
 """
@@ -19,7 +22,7 @@ from numpy.typing import NDArray
 from ..metrics import ErrorNorms, error_norms
 from .data import DamperTest
 
-__all__ = ["Row", "compare", "format_table", "plot_loops"]
+__all__ = ["Row", "compare", "format_table", "plot_loops", "norms_in", "UNITS"]
 
 Predictor = Callable[[DamperTest], NDArray[np.float64]]
 
@@ -31,6 +34,7 @@ class Row:
     model: str
     train: list[ErrorNorms]
     validation: list[ErrorNorms]
+    units: str = "cm-s"
 
     @staticmethod
     def _mean(norms: Sequence[ErrorNorms], key: str) -> float:
@@ -48,20 +52,43 @@ class Row:
         return out
 
 
-def _norms(predict: Predictor, tests: Sequence[DamperTest], transient: float) -> list[ErrorNorms]:
-    out = []
-    for d in tests:
-        f = predict(d)
-        m = d.t >= d.t[0] + transient
-        out.append(error_norms(d.t[m], d.f[m], f[m], d.x[m], d.xdot[m]))
-    return out
+#: Length units of E_x, E_xdot: the factor from m.
+UNITS = {"cm-s": 100.0, "SI": 1.0}
+
+
+def _length_factor(units: str) -> float:
+    from ..exceptions import ParameterError
+
+    try:
+        return UNITS[units]
+    except KeyError:
+        raise ParameterError(f"argument `units` = {units!r}: expected 'cm-s' (the seed's) "
+                             "or 'SI'", argument="units") from None
+
+
+def norms_in(test: DamperTest, f_pred: NDArray[np.float64], units: str = "cm-s",
+             transient: float = 0.0) -> ErrorNorms:
+    """E_t, E_x, E_xdot (3.3-3.7) of a prediction on ``test`` in ``units`` ("cm-s", the
+    seed's, or "SI"); E_t is the same in both."""
+    k = _length_factor(units)
+    m = test.t >= test.t[0] + transient
+    return error_norms(test.t[m], test.f[m], np.asarray(f_pred)[m], k * test.x[m],
+                       k * test.xdot[m])
+
+
+def _norms(predict: Predictor, tests: Sequence[DamperTest], transient: float,
+           units: str) -> list[ErrorNorms]:
+    return [norms_in(d, predict(d), units, transient) for d in tests]
 
 
 def compare(predictors: Mapping[str, Predictor], train: Sequence[DamperTest],
-            validation: Sequence[DamperTest], transient: float = 0.0) -> list[Row]:
+            validation: Sequence[DamperTest], transient: float = 0.0,
+            units: str = "cm-s") -> list[Row]:
     """Norms of each model (name -> function of a test giving the predicted force),
-    sorted by validation E_t."""
-    rows = [Row(name, _norms(p, train, transient), _norms(p, validation, transient))
+    sorted by validation E_t; E_x, E_xdot in ``units`` ("cm-s", the seed's, or "SI")."""
+    _length_factor(units)
+    rows = [Row(name, _norms(p, train, transient, units),
+                _norms(p, validation, transient, units), units)
             for name, p in predictors.items()]
     return sorted(rows, key=lambda r: (r.mean("validation", "E_t")
                                        if r.validation else r.mean("train", "E_t")))
@@ -76,8 +103,13 @@ def format_table(rows: Sequence[Row], title: str = "Table 3.1 (recomputed)") -> 
         vals = [r.mean(w, k) for w in ("train", "validation") for k in ("E_t", "E_x", "E_xdot")]
         lines.append(f"{r.model:<18} " + " ".join(f"{v:8.4f}" for v in vals[:3]) + "   "
                      + " ".join(f"{v:8.4f}" for v in vals[3:]))
-    lines.append("SI units: E_x weighs the error by |xdot| in m/s, E_xdot by |xddot| in m/s2 "
-                 "(3.5-3.6)")
+    units = rows[0].units if rows else "cm-s"
+    if units == "SI":
+        lines.append("SI units: E_x weighs the error by |xdot| in m/s, E_xdot by |xddot| in "
+                     "m/s2 (3.5-3.6)")
+    else:
+        lines.append("The seed's units (cm, s): E_x weighs the error by |xdot| in cm/s, "
+                     "E_xdot by |xddot| in cm/s2 (3.5-3.6); E_t is unit-free")
     return "\n".join(lines)
 
 

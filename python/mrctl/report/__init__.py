@@ -5,6 +5,11 @@ histories, hysteresis loops, peaks per floor, PSDs (7.5, 7.6), Nichols charts wi
 bounds (6.4-6.6, 6.15-6.17) and suspension responses (5.12-5.14) as PNG, written to
 ``DIR/report.md``, ``report.html`` and ``report.json``.
 
+Every row is labelled *as the seed*, *reconstruction* or *not reproducible* (and the
+baselines *not in the seed*; `readings`). Real data that is not bundled (the utfsm
+damper tests, the classic El Centro and Taft files) is read from a data folder:
+``--data DIR`` or the ``MRCTL_DATA`` variable.
+
 Sections live in a registry (`register`, `sections`): a section is a function of a
 `Context` returning blocks (`Text`, `Table`, `Image`, `Missing`); a part that needs
 something not there yet (a controller that is not registered) is a `Missing` block
@@ -13,11 +18,12 @@ saying what and why, and is computed as soon as it is there.
 
 from __future__ import annotations
 
-from . import (base_isolated, figures, qft_nichols, seed_values, studies, suspension,
-               table_3_1)
+from . import (base_isolated, chapter7, figures, qft_nichols, readings, records_table,
+               seed_values, six_story, studies, suspension, table_3_1)
 from .registry import Context, Image, Missing, Section, Table, Text, register, sections
-from .reproduce import ReportResult, reproduce
+from .reproduce import DATA_ENV, ReportResult, reproduce
 
-__all__ = ["reproduce", "ReportResult", "register", "sections", "Section", "Context", "Text",
-           "Table", "Image", "Missing", "figures", "seed_values", "studies", "base_isolated",
+__all__ = ["reproduce", "ReportResult", "DATA_ENV", "register", "sections", "Section",
+           "Context", "Text", "Table", "Image", "Missing", "figures", "seed_values",
+           "readings", "studies", "six_story", "chapter7", "records_table", "base_isolated",
            "qft_nichols", "suspension", "table_3_1"]

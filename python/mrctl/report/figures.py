@@ -58,7 +58,8 @@ def time_history(runs: Runs, title: str = ""):
     ax[2].set_xlabel("time t (s)")
     for a in ax:
         a.grid(True, alpha=0.3)
-    ax[0].legend(fontsize=8)
+    # A fixed corner: matplotlib's "best" placement scans every point of every line.
+    ax[0].legend(fontsize=8, loc="upper right")
     fig.suptitle(title)
     fig.tight_layout()
     return fig
@@ -81,7 +82,7 @@ def hysteresis(runs: Runs, s_l: float = 1.0, title: str = ""):
     for a in ax:
         a.set_ylabel("damper force (N)")
         a.grid(True, alpha=0.3)
-    ax[1].legend(fontsize=8)
+    ax[1].legend(fontsize=8, loc="upper left")
     fig.suptitle(title)
     fig.tight_layout()
     return fig
@@ -150,33 +151,37 @@ def psd_figure(runs: Runs, output: str = "acc", title: str = "", f_max: float = 
     return fig
 
 
-_ISOLATED_LABELS = {"abs_q": ("peak absolute displacement (cm)", 100.0),
+_ISOLATED_LABELS = {"q": ("peak relative displacement (cm)", 100.0),
+                    "qd": ("peak relative velocity (cm/s)", 100.0),
+                    "abs_q": ("peak absolute displacement (cm)", 100.0),
                     "abs_qd": ("peak absolute velocity (cm/s)", 100.0)}
 
 
 def isolated_peaks(result, title: str = ""):
-    """Peak absolute displacement and velocity per floor of the base-isolated building
+    """Peak displacement and velocity per floor of the base-isolated building
     (`mrctl.analysis.base_isolation.BaseIsolationResult`), one bar per configuration
-    (uncontrolled, passive isolator, hybrid), as Figs. 5.3-5.4."""
+    (uncontrolled, passive isolator, hybrid), as Figs. 5.3-5.4: relative to the ground
+    (the figures' captions) in the top row, absolute (the seed's text) below."""
     from ..analysis.base_isolation import CASES
 
     plt = _plt()
-    fig, ax = plt.subplots(1, 2, figsize=(11, 5), sharey=True)
+    fig, axes = plt.subplots(2, 2, figsize=(11, 9), sharey=True)
     floors = list(result.floors)
     y = np.arange(len(floors))
     h = 0.8 / len(CASES)
     names = {"uncontrolled": "uncontrolled", "passive": "passive isolator",
              "hybrid": "hybrid (adaptive BS)"}
-    for a, (q, (xlabel, k)) in zip(ax, _ISOLATED_LABELS.items()):
+    for a, (q, (xlabel, k)) in zip(axes.ravel(), _ISOLATED_LABELS.items()):
         for j, c in enumerate(CASES):
             a.barh(y + (j - (len(CASES) - 1) / 2) * h, k * result.peaks[c][q], height=h,
                    label=names[c])
         a.set_xlabel(xlabel)
         a.grid(True, axis="x", alpha=0.3)
-    ax[0].set_ylabel("floor")
-    ax[0].set_yticks(y)
-    ax[0].set_yticklabels(floors, fontsize=8)
-    ax[-1].legend(fontsize=8)
+    for a in axes[:, 0]:
+        a.set_ylabel("floor")
+        a.set_yticks(y)
+        a.set_yticklabels(floors, fontsize=8)
+    axes[0, -1].legend(fontsize=8)
     fig.suptitle(title)
     fig.tight_layout()
     return fig

@@ -8,6 +8,7 @@ block naming what it needs (e.g. a controller not registered yet).
 
 from __future__ import annotations
 
+import threading
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -56,27 +57,47 @@ Block = Text | Table | Image | Missing
 
 @dataclass(frozen=True)
 class Section:
-    """A registered section."""
+    """A registered section.
+
+    ``runs(ctx)``, if given, lists the simulations the section will ask for, as
+    ``(case, controller, record, options)``: `reproduce` runs them beforehand on
+    several threads. ``process=True`` runs the section in a worker process beside the
+    others (for Python-bound work such as fits: it must not need the shared runs).
+    """
 
     id: str
     title: str
     fn: Callable[["Context"], list[Block]]
     order: float
+    runs: Callable[["Context"], list[tuple]] | None = None
+    process: bool = False
 
 
 _SECTIONS: dict[str, Section] = {}
 
 
-def register(id: str, title: str, order: float) -> Callable:
-    """Decorator: register ``fn(ctx) -> list[Block]`` as section ``id``."""
+def register(id: str, title: str, order: float,
+             runs: Callable[["Context"], list[tuple]] | None = None,
+             process: bool = False) -> Callable:
+    """Decorator: register ``fn(ctx) -> list[Block]`` as section ``id`` (see `Section`
+    for ``runs`` and ``process``)."""
 
     def wrap(fn: Callable[[Context], list[Block]]) -> Callable[[Context], list[Block]]:
         if id in _SECTIONS and _SECTIONS[id].fn is not fn:
             raise ValueError(f"report section {id!r} registered twice")
-        _SECTIONS[id] = Section(id, title, fn, order)
+        _SECTIONS[id] = Section(id, title, fn, order, runs, process)
         return fn
 
     return wrap
+
+
+def _describe(options: dict[str, Any]) -> str:
+    """Controller options as a short string for the run log."""
+    def fmt(v):
+        if isinstance(v, tuple):
+            return "[" + ", ".join(f"{x:.6g}" for x in v) + "]"
+        return str(v)
+    return ", ".join(f"{k}={fmt(v)}" for k, v in sorted(options.items()))
 
 
 def sections() -> list[Section]:
@@ -86,16 +107,33 @@ def sections() -> list[Section]:
 
 @dataclass
 class Context:
-    """What the sections share: the output folder, cached runs, and a log of what ran.
+    """What the sections share: the output folder, the data folder, cached runs, and a
+    log of what ran.
 
-    ``run(case, controller, record)`` runs the shipped case ``case`` (e.g.
+    ``run(case, controller, record, options)`` runs the shipped case ``case`` (e.g.
     ``"three-story-passive-off-el-centro"``) with that controller and record once and
-    caches the result with its record; ``log`` lists every simulation made.
+    caches the result with its record; ``log`` lists every simulation made. ``data`` is
+    the folder of the real records and damper tests that are not bundled
+    (``mrctl reproduce --data DIR`` or ``MRCTL_DATA``; laid out as ``../shared/data``).
     """
 
     out: Path
     log: list[dict[str, Any]] = field(default_factory=list)
+    data: Path | None = None
+    workers: int = 1
     _cache: dict[tuple, Any] = field(default_factory=dict)
+    _pending: dict[tuple, Any] = field(default_factory=dict)
+    _errors: dict[tuple, BaseException] = field(default_factory=dict)
+    _lock: Any = field(default_factory=threading.Lock)
+    _pool: Any = None
+
+    def data_file(self, *parts: str) -> Path | None:
+        """``<data>/<parts>`` if the data folder (``--data`` / ``MRCTL_DATA``) is set and
+        holds it, else None."""
+        if self.data is None:
+            return None
+        p = self.data.joinpath(*parts)
+        return p if p.exists() else None
 
     @staticmethod
     def registered(names: Sequence[str]) -> str | None:
@@ -103,25 +141,106 @@ class Context:
         have = set(controllers.names())
         return next((n for n in names if n in have), None)
 
-    def run(self, case: str, controller: str, record: str, **overrides: Any):
+    def run(self, case: str, controller: str, record: str,
+            options: dict[str, Any] | None = None, **overrides: Any):
         """``(SimulationResult, Record)`` of the shipped ``case`` with ``controller``
-        and the bundled ``record``; ``overrides`` update ``integration``."""
+        (and its factory ``options``) and the bundled ``record``; ``overrides`` update
+        ``integration``. Runs are cached by all of these (thread-safe: `prefetch`)."""
         from ..cases import build, load_shipped
 
-        key = (case, controller, record, tuple(sorted(overrides.items())))
-        if key not in self._cache:
+        opts = tuple(sorted((options or {}).items()))
+        key = (case, controller, record, opts, tuple(sorted(overrides.items())))
+        with self._lock:
+            if key in self._cache:
+                return self._cache[key]
+            event = self._pending.get(key)
+            mine = event is None
+            if mine:
+                event = self._pending[key] = threading.Event()
+        if not mine:
+            event.wait()
+            with self._lock:
+                if key in self._cache:
+                    return self._cache[key]
+            raise self._errors[key]
+        try:
             c = load_shipped(case)
             if overrides:
                 c = c.replace("integration", **overrides)
+            if opts:
+                c = c.replace("controller", options={**c.get("controller", "options", {}),
+                                                     **dict(opts)})
             args = build(c, controller=controller, record=record)
             t0 = time.perf_counter()
             res = args.run()
-            self.log.append({"case": case, "controller": controller, "record": record,
-                             "scale": c.get("excitation", "scale", 1.0),
-                             "dt": args.kwargs.get("dt", 5e-4), "steps": res.steps,
-                             "wall_s": time.perf_counter() - t0, **overrides})
-            self._cache[key] = (res, args.excitation)
+            entry = {"case": case, "controller": controller, "record": record,
+                     "options": _describe(dict(opts)),
+                     "scale": c.get("excitation", "scale", 1.0),
+                     "dt": args.kwargs.get("dt", 5e-4), "steps": res.steps,
+                     "wall_s": time.perf_counter() - t0, **overrides}
+            with self._lock:
+                self.log.append(entry)
+                self._cache[key] = (res, args.excitation)
+        except BaseException as e:
+            with self._lock:
+                self._errors[key] = e
+            raise
+        finally:
+            event.set()
         return self._cache[key]
+
+    def record_run(self, entry: dict[str, Any]) -> None:
+        """Add a run made outside `run` to the log (thread-safe)."""
+        with self._lock:
+            self.log.append(entry)
+
+    def _executor(self):
+        from concurrent.futures import ThreadPoolExecutor
+
+        with self._lock:
+            if self._pool is None:
+                self._pool = ThreadPoolExecutor(max_workers=max(1, self.workers))
+            return self._pool
+
+    def map(self, fn: Callable[[Any], Any], items: Sequence[Any]) -> list[Any]:
+        """``[fn(x) for x in items]`` on the ``workers`` threads (for engine runs, which
+        release the GIL), in order."""
+        if self.workers <= 1 or len(items) <= 1:
+            return [fn(x) for x in items]
+        return list(self._executor().map(fn, items))
+
+    def prefetch(self, runs: Sequence[tuple]) -> None:
+        """Start ``(case, controller, record, options)`` runs on the ``workers`` threads
+        (the engine releases the GIL), the 6-story ones first, and return at once: a
+        section that asks for a run waits for it (or runs it, if not started). A failing
+        run is left for the section that needs it to report."""
+        from ..exceptions import MrctlError
+
+        def one(spec):
+            try:
+                self.run(*spec)
+            except MrctlError:
+                pass
+
+        seen, todo = set(), []
+        for spec in runs:
+            key = (spec[0], spec[1], spec[2], tuple(sorted((spec[3] or {}).items())))
+            if key not in seen:
+                seen.add(key)
+                todo.append(spec)
+        todo.sort(key=lambda r: not r[0].startswith("six-story"))
+        if self.workers <= 1:
+            return
+        pool = self._executor()
+        for spec in todo:
+            pool.submit(one, spec)
+
+    def close(self) -> None:
+        """Wait for the started runs and stop the threads."""
+        with self._lock:
+            pool, self._pool = self._pool, None
+        if pool is not None:
+            pool.shutdown(wait=True)
 
     def figure(self, fig, name: str) -> str:
         """Save ``fig`` as ``<out>/figures/<name>.png``; the path relative to ``out``."""

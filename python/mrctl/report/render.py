@@ -25,12 +25,21 @@ def _md_block(b: Block) -> str:
     raise TypeError(type(b))
 
 
-def markdown(title: str, preamble: Sequence[Block],
-             sections: Sequence[tuple[str, str, Sequence[Block]]]) -> str:
-    """``# title``, the preamble, then ``## <id> <title>`` and each section's blocks."""
-    parts = [f"# {title}", *(_md_block(b) for b in preamble)]
-    for _id, sec_title, blocks in sections:
-        parts.append(f"## {sec_title}")
+Sections = Sequence[tuple[str, str, Sequence[Block]]]
+
+
+def _anchor(sec_id: str) -> str:
+    return "sec-" + re.sub(r"[^A-Za-z0-9_-]", "-", sec_id)
+
+
+def markdown(title: str, preamble: Sequence[Block], sections: Sections,
+             appendix: Sections = ()) -> str:
+    """``# title``, a table of contents, the preamble, then ``## <title>`` and each
+    section's blocks, then the appendix sections (e.g. the list of runs)."""
+    toc = "\n".join(f"- [{t}](#{_anchor(i)})" for i, t, _ in [*sections, *appendix])
+    parts = [f"# {title}", "**Contents**\n\n" + toc, *(_md_block(b) for b in preamble)]
+    for sec_id, sec_title, blocks in [*sections, *appendix]:
+        parts.append(f'<a id="{_anchor(sec_id)}"></a>\n\n## {sec_title}')
         parts += [_md_block(b) for b in blocks]
     return "\n\n".join(parts) + "\n"
 
@@ -65,15 +74,22 @@ _STYLE = ("body{font-family:sans-serif;max-width:1200px;margin:2em auto;padding:
           "td,th{border:1px solid #bbb;padding:2px 6px;text-align:right}"
           "th{background:#eee}img{max-width:100%}"
           "blockquote.missing{border-left:4px solid #c60;margin:1em 0;padding:.3em 1em;"
-          "background:#fff6ee}")
+          "background:#fff6ee}"
+          "nav.toc{border:1px solid #ccc;background:#fafafa;padding:.5em 1em;margin:1em 0}"
+          "nav.toc ol{margin:.3em 0}")
 
 
-def to_html(title: str, preamble: Sequence[Block],
-            sections: Sequence[tuple[str, str, Sequence[Block]]]) -> str:
-    """The same content as `markdown`, as one HTML page (figures linked, not inlined)."""
-    parts = [f"<h1>{_inline(title)}</h1>", *(_html_block(b) for b in preamble)]
-    for sec_id, sec_title, blocks in sections:
-        parts.append(f'<h2 id="{html.escape(sec_id)}">{_inline(sec_title)}</h2>')
+def to_html(title: str, preamble: Sequence[Block], sections: Sections,
+            appendix: Sections = ()) -> str:
+    """The same content as `markdown`, as one HTML page (figures linked, not inlined),
+    with a table of contents linking every section."""
+    toc = "".join(f'<li><a href="#{html.escape(_anchor(i))}">{_inline(t)}</a></li>'
+                  for i, t, _ in [*sections, *appendix])
+    parts = [f"<h1>{_inline(title)}</h1>",
+             f'<nav class="toc"><strong>Contents</strong><ol>{toc}</ol></nav>',
+             *(_html_block(b) for b in preamble)]
+    for sec_id, sec_title, blocks in [*sections, *appendix]:
+        parts.append(f'<h2 id="{html.escape(_anchor(sec_id))}">{_inline(sec_title)}</h2>')
         parts += [_html_block(b) for b in blocks]
     return ("<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\">"
             f"<title>{html.escape(title)}</title><style>{_STYLE}</style></head><body>\n"

@@ -1,106 +1,156 @@
-"""The report's sections: every table of the seed (3.1, 5.2, 6.1, 6.2, 7.1, 7.2, 7.3)
-beside the seed's values, the peak-response figures (5.3-5.4) and the response
-figures (time histories, hysteresis loops, PSDs 7.5-7.6).
+"""The report's sections of the 3-story building: Tables 5.2, 6.2 and 7.3 beside the
+seed's values, the peak-response figure (5.3-5.4 style) and the response figures (time
+histories, hysteresis loops, PSDs 7.5-7.6).
 
-The 3-story runs are the shipped cases ``three-story-<controller>-<record>`` (RD-1005,
-S_L = 7.25, S_F = 60, ideal actuator, RK4 at 5e-4 s, records x 0.4); the 6-story runs
-``six-story-<controller>-<record>`` (2.5e-4 s steps, 4 RK4 substeps). The passive-off
-(0 V) and passive-on (5 V) baselines are computed beside every controller table: the
-seed's experiments sit between them (SPEC-NOTES, reference numbers).
+The runs are the shipped cases ``three-story-<controller>-<record>`` (RD-1005, S_L =
+7.25, S_F = 60, ideal actuator, RK4 at 5e-4 s, records x 0.4). Every mrctl row is
+labelled as `mrctl.report.readings` says (as the seed / reconstruction / not in the
+seed), and the passive-off (0 V) and passive-on (5 V) baselines are computed beside
+every table: the seed's experiments sit between them (docs/seed-readings.md).
 """
 
 from __future__ import annotations
 
-import numpy as np
-
+from ..analysis import reductions
 from ..exceptions import MrctlError
-from ..analysis import controlled_output, h2_cost, hinf_index, reductions
-from . import figures
+from . import figures, readings
 from . import seed_values as seed
+from .readings import BASELINES, SEED_PRINTED, Reading
 from .registry import Block, Context, Image, Missing, Table, Text, register
+from .rows import (activity, command_cells, our_indices, record_caption, record_cell,
+                   seed_indices)
 
-__all__: list[str] = []
+__all__ = ["THREE_STORY_CASE", "three_story_runs"]
 
-BASELINES = ("passive-off", "passive-on")
-_J = ("J1", "J2", "J3", "J4", "J5", "J6")
+#: The shipped case each 3-story run takes its settings from.
+THREE_STORY_CASE = "three-story-passive-on-{rec}"
 
-
-def _fmt(v: float, digits: int = 4) -> str:
-    return f"{v:.{digits}g}" if abs(v) < 1e5 else f"{v:.3e}"
-
-
-def _seed_indices(j: dict) -> list[str]:
-    return [f"{j[k]:.2f}" for k in _J]
+_HEADER = ["record", "seed's controller", "row", "what runs", "J1", "J2", "J3 (cm)",
+           "J4 (m/s2)", "J5", "J6 (N)", "v mean (V)", "v peak (V)"]
 
 
-def _our_indices(r) -> list[str]:
-    i = r.indices
-    return [f"{i['J1']:.2f}", f"{i['J2']:.2f}", f"{100 * i['J3']:.2f}", f"{i['J4']:.2f}",
-            f"{i['J5']:.3f}", f"{i['J6']:.2f}"]
+def three_story_runs(table: dict[str, list[Reading]]) -> list[tuple]:
+    """The ``(case, controller, record, options)`` runs of a 3-story table."""
+    out = []
+    for rec in seed.RECORDS.values():
+        case = THREE_STORY_CASE.format(rec=rec)
+        for reads in [*table.values(), BASELINES]:
+            out += [(case, r.controller, rec, r.options) for r in reads]
+    return out
 
 
-def _needs(names) -> str:
-    return f"needs controller `{names[0]}` (not registered in mrctl.controllers yet)"
-
-
-def _indices_section(ctx: Context, table: dict, chapter: str) -> list[Block]:
-    header = ["record (x 0.4)", "controller", "source", "J1", "J2", "J3 (cm)", "J4 (m/s2)",
-              "J5", "J6 (N)"]
+def _indices_section(ctx: Context, printed: dict, table: dict[str, list[Reading]],
+                     chapter: str) -> list[Block]:
     rows: list[list[str]] = []
-    missing: dict[str, tuple] = {}
-    failed: list[Block] = []
+    notes: list[Block] = []
     for rec_label, rec in seed.RECORDS.items():
-        for (r_label, ctl_label), entry in table.items():
-            if r_label != rec_label:
-                continue
-            rows.append([rec_label, ctl_label, "seed (RTHT experiment)", *_seed_indices(entry)])
-            name = ctx.registered(entry["names"])
-            if name is None:
-                rows.append([rec_label, ctl_label, "mrctl", *(["-"] * 6)])
-                missing[ctl_label] = entry["names"]
-            else:
-                try:
-                    res, _ = ctx.run(f"three-story-passive-on-{rec}", name, rec)
-                except MrctlError as e:  # one failing controller does not blank the table
-                    rows.append([rec_label, ctl_label, f"mrctl ({name})", *(["failed"] * 6)])
-                    failed.append(Missing(f"{ctl_label!r} under {rec_label}",
-                                          f"the run failed: {type(e).__name__}: {e}"))
+        case = THREE_STORY_CASE.format(rec=rec)
+        cell = record_cell(rec)
+        off, _ = ctx.run(case, "passive-off", rec)
+        for ctl_label, reads in table.items():
+            rows.append([cell, ctl_label, SEED_PRINTED, "RTHT experiment with the real damper",
+                         *seed_indices(printed[rec_label, ctl_label]), "-", "-"])
+            for r in reads:
+                if ctx.registered((r.controller,)) is None:
+                    rows.append([cell, ctl_label, r.label, r.note, *(["-"] * 8)])
+                    notes.append(Missing(f"the row {ctl_label!r} ({r.label})",
+                                         f"needs controller `{r.controller}` (not "
+                                         "registered in mrctl.controllers)"))
                     continue
-                rows.append([rec_label, ctl_label, f"mrctl ({name})", *_our_indices(res)])
+                try:
+                    res, _ = ctx.run(case, r.controller, rec, r.options)
+                except MrctlError as e:  # one failing controller does not blank the table
+                    rows.append([cell, ctl_label, r.label, r.note, *(["failed"] * 8)])
+                    notes.append(Missing(f"{ctl_label!r} ({r.label}) under {rec_label}",
+                                         f"the run failed: {type(e).__name__}: {e}"))
+                    continue
+                rows.append([cell, ctl_label, r.label, r.note + activity(res, off),
+                             *our_indices(res), *command_cells(res)])
         for b in BASELINES:
-            res, _ = ctx.run(f"three-story-passive-on-{rec}", b, rec)
-            rows.append([rec_label, b, "mrctl (baseline, not in the seed)", *_our_indices(res)])
-    blocks: list[Block] = [
-        Text(f"The seed's {chapter} controllers on the 3-story RTHT building, El Centro, "
-             "Loma Prieta and Northridge x 0.4. J1, J2 against the uncontrolled building "
-             "under the same record; J3 peak 1st-floor drift; J4 peak 1st-floor absolute "
-             "acceleration; J5 peak applied damper force over the weight; J6 RMS physical "
-             "damper force (SPEC-NOTES 13). The seed's values come from a hybrid test with "
-             "the real damper: the same order, not the same digits, is expected."),
-        Table(header, rows)]
-    for label, names in missing.items():
-        blocks.append(Missing(f"the rows {label!r}", _needs(names)))
-    return blocks + failed
+            res, _ = ctx.run(case, b.controller, rec)
+            rows.append([cell, b.controller, b.label, b.note, *our_indices(res),
+                         *command_cells(res)])
+    return [
+        Text(f"The seed's {chapter} controllers on the 3-story RTHT building. J1, J2 "
+             "against the uncontrolled building under the same record; J3 peak 1st-floor "
+             "drift; J4 peak 1st-floor absolute acceleration; J5 peak applied damper force "
+             "over the weight; J6 RMS physical damper force (docs/seed-readings.md #13). "
+             "The seed's values come from a hybrid test with the real damper: the same "
+             "order, not the same digits, is expected. Rows: *seed (printed)* the seed's "
+             "table; *as the seed* its controller and data in our simulation; "
+             "*reconstruction* a stated alternative reading; *not in the seed* baselines "
+             "and mrctl's own designs. " + record_caption()),
+        Table(_HEADER, rows), *notes]
 
 
-@register("5.2", "Table 5.2: backstepping controllers", order=52)
+def _passive_on_note(ctx: Context) -> Text | None:
+    """Passive-on's J2 > 1 (RMS acceleration above the uncontrolled), where it happens."""
+    over = []
+    for rec_label, rec in seed.RECORDS.items():
+        res, _ = ctx.run(THREE_STORY_CASE.format(rec=rec), "passive-on", rec)
+        if res.indices["J2"] > 1.0:
+            over.append(f"{rec_label} (J2 = {res.indices['J2']:.2f})")
+    if not over:
+        return None
+    return Text("Passive-on has J2 > 1 under " + ", ".join(over) + ": its RMS first-floor "
+                "acceleration is above the uncontrolled building's. At 5 V the RD-1005 "
+                "(scaled by S_F = 60) nearly locks the first story: it stiffens the "
+                "building, whose first mode moves towards the record's strong band, and the "
+                "acceleration grows while the drift falls (J1 < 1).")
+
+
+@register("5.2", "Table 5.2: backstepping controllers", order=52,
+          runs=lambda ctx: three_story_runs(readings.TABLE_5_2))
 def _table_5_2(ctx: Context) -> list[Block]:
-    return _indices_section(ctx, seed.TABLE_5_2, "backstepping (5.3)")
+    blocks = _indices_section(ctx, seed.TABLE_5_2, readings.TABLE_5_2, "backstepping (5.3)")
+    note = _passive_on_note(ctx)
+    return blocks + ([note] if note else [])
+
+
+@register("6.2", "Table 6.2: QFT controllers of the 3-story building", order=62,
+          runs=lambda ctx: three_story_runs(readings.TABLE_6_2))
+def _table_6_2(ctx: Context) -> list[Block]:
+    return _indices_section(ctx, seed.TABLE_6_2, readings.TABLE_6_2, "QFT (6.3)") + [Text(
+        "The model-based row as the seed: 6.37 as printed (input in m) on the building with "
+        "K in kN/m (docs/seed-readings.md #1) never lifts |U_d| above alpha_mra = 33.27 "
+        "N/m, so it commands 0 V throughout and equals passive-off. G1 and G2 behave as if "
+        "designed on the plant with K in N/m (their DC loop gain is about 1 there and "
+        "0.002 with kN/m); reading 6.37's input in cm makes it act: that row is a "
+        "reconstruction (#19), not the seed's stated units.")]
+
+
+@register("7.3", "Table 7.3: mixed H2/Hinf controllers", order=73,
+          runs=lambda ctx: three_story_runs(readings.TABLE_7_3))
+def _table_7_3(ctx: Context) -> list[Block]:
+    return _indices_section(ctx, seed.TABLE_7_3, readings.TABLE_7_3,
+                            "mixed H2/Hinf (7.3)") + [Text(
+        "As the seed: the printed gain 7.31, K = [493.90, -4.20, -95.95], through 7.29 in SI "
+        "demands about 16 N of physical force against a 0-V damper force of about 69 N "
+        "peak, so it commands about 0 V and equals passive-off (docs/seed-readings.md "
+        "#21). The sensitivity row F = -S_F K y reproduces the seed's J4-J6 pattern; it "
+        "is a reconstruction, not the seed's stated law. mrctl's own verified mixed "
+        "design (K = [3795, 1452, 1069]) is a different controller, labelled *not in the "
+        "seed*. The modified clipped law commands V_max min(|F| / f_max, 1) with the "
+        "RD-1005's capacity f_max = 75.6 kN (applied; 1260 N at 5 V and 5 cm/s times "
+        "S_F): the v peak column shows how far below V_max that cap keeps it (#26).")]
 
 
 @register("peaks", "Peak response per floor of the 3-story building (Figs. 5.3-5.4 style)",
-          order=54)
+          order=54, runs=lambda ctx: [(THREE_STORY_CASE.format(rec="el-centro"), c,
+                                       "el-centro", {}) for c in
+                                      ("uncontrolled", "passive-off", "passive-on")])
 def _peaks(ctx: Context) -> list[Block]:
-    runs = {c: ctx.run("three-story-passive-on-el-centro", c, "el-centro")[0]
+    case = THREE_STORY_CASE.format(rec="el-centro")
+    runs = {c: ctx.run(case, c, "el-centro")[0]
             for c in ("uncontrolled", "passive-off", "passive-on")}
     red = reductions(runs["passive-on"], runs["uncontrolled"], runs["passive-off"])
     img = ctx.figure(figures.peak_per_floor(
-        runs, "3-story, El Centro x 0.4: peak response per floor (reduction of passive-on "
-              "vs uncontrolled)"), "peaks_three_story_el_centro")
+        runs, "3-story, El Centro (el-centro-ns-nga) x 0.4: peak response per floor "
+              "(reduction of passive-on vs uncontrolled)"), "peaks_three_story_el_centro")
     return [
-        Text("The figure of 5.3-5.4 for the 3-story building under El Centro x 0.4, "
-             "uncontrolled, passive-off and passive-on, per floor (peaks in SI; reductions "
-             "100 (1 - peak / reference) %)."),
+        Text("The figure of 5.3-5.4 for the 3-story building under "
+             f"{record_cell('el-centro')}, uncontrolled, passive-off and passive-on, per "
+             "floor (peaks in SI; reductions 100 (1 - peak / reference) %)."),
         Image(img, "Peak response per floor, 3-story, El Centro x 0.4"),
         Table(*_reduction_table(red)),
     ]
@@ -113,137 +163,33 @@ def _reduction_table(red) -> tuple[list[str], list[list[str]]]:
     return header, rows
 
 
-def _six_story_indices(res, weight: float) -> dict[str, float]:
-    out = {"J1": res.indices["J1"], "J2": res.indices["J2"]}
-    for i in range(2):
-        out[f"J3,{i + 1}"] = 100 * float(res.peaks["q"][i])
-        out[f"J4,{i + 1}"] = 100 * float(res.peaks["acc"][i])
-        out[f"J5,{i + 1}"] = float(res.peaks["force"][i]) / weight
-        out[f"J6,{i + 1}"] = float(np.sqrt(np.mean(res.force_physical[:, i] ** 2)))
+def _figure_readings() -> list[Reading]:
+    out: list[Reading] = []
+    for table in (readings.TABLE_5_2, readings.TABLE_6_2, readings.TABLE_7_3):
+        for reads in table.values():
+            out += [r for r in reads if r.label == readings.AS_SEED]
     return out
 
 
-@register("6.1", "Table 6.1: QFT controllers of the 6-story building", order=61)
-def _table_6_1(ctx: Context) -> list[Block]:
-    from ..structures import presets
-
-    weight = presets.six_story().weight
-    t = seed.TABLE_6_1
-    qft = [n for n in t["names"] if ctx.registered((n,))]
-    name = qft[0] if qft else None
-    cols = ["passive-off", "passive-on"] + qft
-    ours = {}
-    for rec_label, rec in seed.RECORDS.items():
-        for c in cols:
-            # The shipped 6-story cases split each 2.5e-4 s step into 4 RK4 substeps (RK4
-            # at 2.5e-4 s gives force spikes and diverges under the QFT on Loma Prieta).
-            res, _ = ctx.run(f"six-story-passive-on-{rec}", c, rec)
-            ours[rec_label, c] = _six_story_indices(res, weight)
-    header = ["index"]
-    for rec_label in seed.RECORDS:
-        header += [f"{rec_label}: seed QFT"] + [f"{rec_label}: mrctl {c}" for c in cols]
-    rows = []
-    for k, unit in t["units"].items():
-        row = [f"{k} ({unit})" if unit else k]
-        for rec_label in seed.RECORDS:
-            row.append(_fmt(t[rec_label][k]))
-            row += [_fmt(ours[rec_label, c][k]) for c in cols]
-        rows.append(row)
-    blocks: list[Block] = [
-        Text("6-story building (4.12-4.14) with two dampers at floors 1 and 2, records x "
-             "0.4 (the seed says 'scaled versions' without the factor), loop step 2.5e-4 s "
-             "in 4 RK4 substeps (6.25e-5 s: the damper's z is stiff), controllers sampled "
-             "at 5e-4 s. G1 (6.20) on damper 1, G2 (6.21) on damper 2; "
-             "the seed does not say which voltage law it ran: qft-model inverts 6.9, "
-             "qft-clipped is 5.48 on the force z_0 U_d. "
-             "Per damper floor i: J3,i peak relative displacement (cm), J4,i peak absolute "
-             "acceleration (cm/s2), J5,i peak damper force over the weight, J6,i RMS "
-             "damper force (N)."),
-        Table(header, rows)]
-    if name is None:
-        blocks.append(Missing("the QFT columns", _needs(t["names"])))
-    return blocks
+def _figure_runs(ctx: Context) -> list[tuple]:
+    case = THREE_STORY_CASE.format(rec="el-centro")
+    base = [(case, c, "el-centro", {}) for c in ("uncontrolled", "passive-off", "passive-on")]
+    return base + [(case, r.controller, "el-centro", r.options) for r in _figure_readings()]
 
 
-@register("6.2", "Table 6.2: QFT controllers of the 3-story building", order=62)
-def _table_6_2(ctx: Context) -> list[Block]:
-    return _indices_section(ctx, seed.TABLE_6_2, "QFT (6.3)")
+def _label(r: Reading) -> str:
+    return r.controller + (" (7.31)" if r.options.get("design") == "seed" else "")
 
 
-def _hinf(ctx: Context, ctl: str, rec: str) -> float:
-    res, record = ctx.run(f"three-story-passive-on-{rec}", ctl, rec)
-    w = np.interp(res.t, record.t, record.acc)
-    return hinf_index(controlled_output(res), w, res.t)
-
-
-def _index_table(ctx: Context, t: dict, index, fmt: str, text: str) -> list[Block]:
-    """A Table 7.1/7.2-style section: per record, the seed's value and ours of each
-    column's controller, then the passive baselines; ``index(ctx, controller, record)``
-    is ours."""
-    cols = t["columns"]
-    header = ["record (x 0.4)"]
-    for label in cols:
-        header += [f"{label}: seed", f"{label}: mrctl"]
-    header += ["passive-off: mrctl", "passive-on: mrctl"]
-    rows, missing = [], {}
-    for rec_label, rec in seed.RECORDS.items():
-        row = [rec_label]
-        for (label, names), s in zip(cols.items(), t[rec_label]):
-            name = ctx.registered(names)
-            row.append(format(s, fmt))
-            if name is None:
-                row.append("-")
-                missing[label] = names
-            else:
-                row.append(format(index(ctx, name, rec), fmt))
-        row += [format(index(ctx, b, rec), fmt) for b in BASELINES]
-        rows.append(row)
-    blocks: list[Block] = [Text(text), Table(header, rows)]
-    for label, names in missing.items():
-        blocks.append(Missing(f"the column {label!r}", _needs(names)))
-    return blocks
-
-
-def _h2(ctx: Context, ctl: str, rec: str) -> float:
-    return h2_cost(ctx.run(f"three-story-passive-on-{rec}", ctl, rec)[0])
-
-
-@register("7.1", "Table 7.1: Hinf performance", order=71)
-def _table_7_1(ctx: Context) -> list[Block]:
-    return _index_table(
-        ctx, seed.TABLE_7_1, _hinf, ".2f",
-        "sqrt(||y_c||_2) / sqrt(||w||_2) over the record (SPEC-NOTES 12), y_c of 7.30 "
-        "(Lambda_1 = 500 I on the relative velocities, Lambda_2 = diag(500, 150, 1000) on "
-        "the absolute accelerations), w the ground acceleration (m/s2); the seed's bound "
-        "gamma = 131.")
-
-
-@register("7.2", "Table 7.2: H2 performance", order=72)
-def _table_7_2(ctx: Context) -> list[Block]:
-    return _index_table(
-        ctx, seed.TABLE_7_2, _h2, ".3g",
-        "J_H2 of 7.4 over the record: x = [x_r, xdot_r] (m, m/s), u the applied damper "
-        "force (N, after S_F), S_1 = S_2 = I; the seed's bound J_0 = 1.02e9.")
-
-
-@register("7.3", "Table 7.3: mixed H2/Hinf controllers", order=73)
-def _table_7_3(ctx: Context) -> list[Block]:
-    return _indices_section(ctx, seed.TABLE_7_3, "mixed H2/Hinf (7.3)")
-
-
-def _response_runs(ctx: Context) -> dict:
-    names = ["uncontrolled", *BASELINES]
-    for table in (seed.TABLE_5_2, seed.TABLE_6_2, seed.TABLE_7_3):
-        for entry in table.values():
-            n = ctx.registered(entry["names"])
-            if n and n not in names:
-                names.append(n)
-    return {n: ctx.run("three-story-passive-on-el-centro", n, "el-centro")[0] for n in names}
-
-
-@register("fig", "Figures: time histories, hysteresis loops, PSDs (7.5, 7.6)", order=80)
+@register("fig", "Figures: time histories, hysteresis loops, PSDs (7.5, 7.6)", order=80,
+          runs=_figure_runs)
 def _figures(ctx: Context) -> list[Block]:
-    runs = _response_runs(ctx)
+    case = THREE_STORY_CASE.format(rec="el-centro")
+    runs = {c: ctx.run(case, c, "el-centro")[0]
+            for c in ("uncontrolled", "passive-off", "passive-on")}
+    for r in _figure_readings():
+        if ctx.registered((r.controller,)) is not None:
+            runs[_label(r)] = ctx.run(case, r.controller, "el-centro", r.options)[0]
     damped = {k: v for k, v in runs.items() if k != "uncontrolled"}
     th = ctx.figure(figures.time_history(runs, "3-story, El Centro x 0.4"),
                     "time_history_el_centro")
@@ -256,9 +202,10 @@ def _figures(ctx: Context) -> list[Block]:
                                        "El Centro x 0.4 (Fig. 7.6)"), "psd_disp_el_centro")
     shown = ", ".join(runs)
     return [
-        Text(f"The 3-story building under El Centro x 0.4: {shown} (every controller of "
-             "Tables 5.2, 6.2, 7.3 that is registered joins these figures). PSDs by Welch's "
-             "method (Hann, 16384-sample segments, resolution 0.12 Hz)."),
+        Text(f"The 3-story building under {record_cell('el-centro')}: {shown} (the seed's "
+             "controllers of Tables 5.2, 6.2, 7.3 as the seed defines them, and the "
+             "baselines). PSDs by Welch's method (Hann, 16384-sample segments, resolution "
+             "0.12 Hz)."),
         Image(th, "Time histories (Figs. 5.8, 6.18, 7.1 style)"),
         Image(hy, "Damper hysteresis loops (Figs. 5.9, 6.19, 7.2 style)"),
         Image(pa, "Acceleration PSD (Fig. 7.5)"),

@@ -18,7 +18,8 @@ from .friction_isolator import FrictionIsolator
 from .shear_building import from_matrices, shear_building
 from .structure import G, Structure
 
-__all__ = ["PRESETS", "get", "three_story", "six_story", "base_isolated", "base_isolator"]
+__all__ = ["PRESETS", "get", "three_story", "six_story", "base_isolated", "base_isolator",
+           "isolator_normal_force", "Q_READINGS"]
 
 CM = 1e-2  # m per cm
 
@@ -152,25 +153,66 @@ def base_isolated(coordinates: str = "absolute",
     )
 
 
-def base_isolator() -> FrictionIsolator:
+#: The two readings of the isolator's normal force Q (4.3; docs/seed-readings.md #4, #28).
+Q_READINGS = ("physical", "printed")
+
+
+def isolator_normal_force(Q: float | str = "physical") -> float:
+    """The normal force ``Q`` (N) of the friction isolator (4.3) under one reading.
+
+    ``"physical"``: ``Q = g sum_{i=1}^{10} m_i = 5.88e7 N``, the weight the isolator
+    carries; ``"printed"``: the seed's ``Q = sum m_i = 6e6`` read as N (the only value
+    that reproduces the narrative of Figs. 5.3-5.4: with the physical Q the isolator
+    sticks most of the time and the MR damper changes nothing); a number: ``Q`` in N.
+
+    Raises
+    ------
+    ParameterError
+        Unknown reading, or a number that is not finite and > 0.
+
+    Examples
+    --------
+    >>> isolator_normal_force(), isolator_normal_force("printed")
+    (58839900.0, 6000000.0)
+    """
+    total = _BI_FLOORS * _BI_MASS  # sum_{i=1}^{10} m_i = 6e6 kg (the seed sums the floors)
+    if isinstance(Q, str):
+        if Q == "physical":
+            return G * total  # g sum m_i, N
+        if Q == "printed":
+            return float(total)  # sum m_i as printed, read as N
+        raise ParameterError(f"argument `Q` = {Q!r}: expected 'physical', 'printed' or a "
+                             "force in N", argument="Q")
+    q = float(Q)
+    if not (np.isfinite(q) and q > 0):
+        raise ParameterError(f"argument `Q` = {Q!r}: must be finite and > 0 (N)",
+                             argument="Q")
+    return q
+
+
+def base_isolator(Q: float | str = "physical") -> FrictionIsolator:
     """Friction isolator of the base-isolated building (4.3), between ground and base.
 
-    ``mu_max = 0.185``, ``delta_mu = 0.09``, ``nu = 2.0`` (s/m), and
-    ``Q = g sum_{i=1}^{10} m_i`` (SPEC-NOTES 4: the seed's ``Q = sum m_i`` is a
-    mass): the seed sums the ten floors, not the base. The seed's ``mu = 0.1`` is
-    not used by 4.3 (the low-velocity coefficient is ``mu_max - delta_mu = 0.095``).
+    ``mu_max = 0.185``, ``delta_mu = 0.09``, ``nu = 2.0`` (s/m), and the normal force
+    ``Q`` of `isolator_normal_force`: by default the physical ``g sum_{i=1}^{10} m_i``
+    (the seed's ``Q = sum m_i`` is a mass; ``Q="printed"`` reads it as N, docs/
+    seed-readings.md #4). The seed sums the ten floors, not the base. The seed's
+    ``mu = 0.1`` is not used by 4.3 (the low-velocity coefficient is
+    ``mu_max - delta_mu = 0.095``).
 
     Examples
     --------
     >>> iso = base_isolator()
     >>> iso.Q, iso.location
     (58839900.0, (0, 1))
+    >>> base_isolator("printed").Q
+    6000000.0
     """
     return FrictionIsolator(
         mu_max=0.185,
         delta_mu=0.09,
         nu=2.0,  # s/m
-        Q=G * (_BI_FLOORS * _BI_MASS),  # g * sum_{i=1}^{10} m_i, N
+        Q=isolator_normal_force(Q),  # N
         location=(0, 1),
     )
 
