@@ -8,6 +8,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -19,6 +21,14 @@ from mrctl.exceptions import DivergenceError, SimulationError
 from mrctl.report import base_isolated, figures, registry, seed_values, table_3_1
 
 PNG = b"\x89PNG\r\n\x1a\n"
+
+#: The data folder of the real records and damper tests (not bundled), if present.
+DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data"
+HAVE_DATA = (DATA / "mr_damper" / "utfsm2022_sinusoidal").is_dir()
+
+#: The record cells of the tables.
+EC = "El Centro `el-centro-ns-nga` 180 (NS) x 0.4"
+NR = "Northridge `northridge-syl032` SYL_032 x 0.4"
 
 
 @pytest.fixture(scope="module")
@@ -127,11 +137,21 @@ def test_sections_report_what_they_need_and_the_seed_values(tmp_path, baselines_
     res = report.reproduce(tmp_path, only=["7.1"])
     md = (tmp_path / "report.md").read_text()
     assert res.status == {"7.1": "partial"}
-    assert "| El Centro | 207.15 | 94.71 |" in md  # seed vs mrctl, uncontrolled Hinf index
-    assert "Not computed: the column 'H2/Hinf (with MRD dyn.)'" in md
+    # The seed's printed value and ours, each labelled, with the convention-free ratio.
+    assert f"| {EC} | Uncontrolled | seed (printed) | convention not stated | 207.15 | - | " \
+           "1.00 |" in md
+    assert f"| {EC} | Uncontrolled | as the seed | the building without the damper | 94.71 |" \
+           in md
+    assert f"| {EC} | H2/Hinf (with MRD dyn.) | seed (printed) | convention not stated | " \
+           "120.14 | - | 1.72 |" in md
+    assert "Not computed: the row 'H2/Hinf (with MRD dyn.)' (as the seed)" in md
     assert "needs controller `h2hinf-model`" in md.lower()
+    assert "gamma = 131 satisfied" not in md
     html = (tmp_path / "report.html").read_text()
     assert html.startswith("<!DOCTYPE html>") and "<td>207.15</td>" in html
+    # A table of contents, and the results before the list of runs.
+    assert '<nav class="toc">' in html and 'href="#sec-7-1"' in html
+    assert md.index("## Table 7.1") < md.index("## What ran")
     assert {r["controller"] for r in res.runs} == {"uncontrolled", "passive-off", "passive-on"}
 
 
@@ -141,9 +161,9 @@ def test_registered_controller_fills_its_rows(tmp_path, baselines_only):
         lambda structure, dampers, *, v_max=5.0, period=None: Passive(2.0)
     report.reproduce(tmp_path, only=["5.2"])
     md = (tmp_path / "report.md").read_text()
-    assert "| El Centro | Clipped BS. | mrctl (clipped-backstepping) |" in md
-    assert "Not computed: the rows 'Clipped BS.'" not in md
-    assert "Not computed: the rows 'Mod. based BS.'" in md
+    assert f"| {EC} | Clipped BS. | as the seed | 5.42 with the clipped law 5.48 |" in md
+    assert "Not computed: the row 'Clipped BS.'" not in md
+    assert "Not computed: the row 'Mod. based BS.' (as the seed)" in md
 
 
 def test_new_section_and_failure_are_reported(tmp_path, monkeypatch):
@@ -177,9 +197,10 @@ def test_failing_controller_marks_its_rows(tmp_path, baselines_only):
     res = report.reproduce(tmp_path, only=["6.2"])
     md = (tmp_path / "report.md").read_text()
     assert res.status["6.2"] == "partial"
-    assert "| Northridge | Clipped QFT | mrctl (qft-clipped) | failed |" in md
+    assert f"| {NR} | Clipped QFT | as the seed | G1 (6.29), input x_r1 in m, force F_mr " \
+           "with the clipped law 5.48 | failed |" in md
     assert "The run failed: DivergenceError: diverged on purpose." in md
-    assert "| Northridge | passive-on | mrctl (baseline, not in the seed) | 0.50 |" in md
+    assert f"| {NR} | passive-on | not in the seed | baseline: 5 V | 0.50 |" in md
 
 
 #: Every figure type of the issue and the test that renders it.
@@ -213,11 +234,16 @@ def _fake_isolated():
 def test_isolated_peaks_figure(tmp_path):
     res = _fake_isolated()
     fig = figures.isolated_peaks(res, "t")
-    assert labels(fig) == [("peak absolute displacement (cm)", "floor"),
+    # Relative (the figures' captions) on top, absolute (the text) below.
+    assert labels(fig) == [("peak relative displacement (cm)", "floor"),
+                           ("peak relative velocity (cm/s)", ""),
+                           ("peak absolute displacement (cm)", "floor"),
                            ("peak absolute velocity (cm/s)", "")]
     assert [t.get_text() for t in fig.axes[0].get_yticklabels()][:2] == ["base", "floor 1"]
-    widths = [p.get_width() for p in fig.axes[0].patches]
+    widths = [p.get_width() for p in fig.axes[2].patches]
     np.testing.assert_allclose(widths[22:33], 100 * res.peaks["hybrid"]["abs_q"])
+    widths = [p.get_width() for p in fig.axes[0].patches]
+    np.testing.assert_allclose(widths[22:33], 100 * res.peaks["hybrid"]["q"])
     check_png(fig, tmp_path / "iso.png")
 
 
@@ -231,12 +257,38 @@ def test_nichols_figure(tmp_path):
     fig = figures.nichols(bl, d.loop_controller, d.plant, "G1")
     assert labels(fig) == [("open-loop phase (deg)", "open-loop gain (dB)")]
     ax = fig.axes[0]
-    assert ax.get_xlim() == (-360.0, 0.0)
-    # The loop's markers sit at L0 of the design frequencies.
+    # The loop's markers sit at L0 of the design frequencies, on the unwrapped curve.
     chk = qft.check_loop(d.loop_controller, bl)
-    dots = ax.lines[-1]
+    curve = next(ln for ln in ax.lines if ln.get_label() == "L0")
+    dots = next(ln for ln in ax.lines if ln.get_marker() == "o")
     np.testing.assert_allclose(dots.get_ydata(), chk.gain_db, rtol=1e-9)
+    np.testing.assert_allclose(np.mod(dots.get_xdata() - chk.phase_deg, 360.0) % 360.0, 0.0,
+                               atol=1e-6)
+    ph = curve.get_xdata()
+    assert np.all(np.isfinite(ph)) and np.max(np.abs(np.diff(ph))) < 20.0  # unwrapped
+    lo, hi = ax.get_xlim()
+    assert lo <= ph.min() and ph.max() <= hi and (hi - lo) % 360.0 == 0.0
+    # Every bound named in the legend is drawn (a line with finite points).
+    named = {ln.get_label() for ln in ax.lines if ln.get_label().endswith("rad/s")}
+    assert named == {f"{b.omega:.3g} rad/s" for b in bl}
+    for ln in ax.lines:
+        if ln.get_label().endswith("rad/s"):
+            assert np.any(np.isfinite(ln.get_ydata()))
     check_png(fig, tmp_path / "nichols.png")
+
+
+def test_nichols_samples_resonances_densely():
+    """L0 is sampled within a fraction of the bandwidth of every light resonance."""
+    from mrctl.qft import nichols, presets
+
+    d = presets.design("three-story-g1")
+    w = nichols.loop_frequencies(d.loop_controller, d.plant, 0.1, 500.0)
+    num, den = d.plant.tf(dict(d.plant.nominal))
+    for p in np.roots(den):
+        wn, zeta = abs(p), -p.real / abs(p)
+        if zeta < 0.05:
+            near = w[np.abs(w - wn) < 3 * zeta * wn]
+            assert near.size >= 20
 
 
 def test_suspension_figure(tmp_path):
@@ -274,32 +326,65 @@ def short_isolated(monkeypatch):
 
 
 def test_base_isolated_section_without_taft(tmp_path, monkeypatch, short_isolated):
-    monkeypatch.setattr(base_isolated, "_repo_root", lambda: tmp_path / "repo")
-    assert base_isolated.taft_path() is None
+    monkeypatch.delenv("MRCTL_DATA", raising=False)
     res = report.reproduce(tmp_path, only=["5.3"])
     md = (tmp_path / "report.md").read_text()
     assert res.status == {"5.3": "partial"}
-    assert "figures/base_isolated_peaks_el_centro.png" in res.files
+    for q in ("printed", "physical"):
+        assert f"figures/base_isolated_peaks_el_centro_q_{q}.png" in res.files
     assert "The seed gives no numeric values for Figs. 5.3-5.4" in md
     assert "Not computed: the Taft rows (Fig. 5.4).** The Taft record" in md
-    assert "is not bundled (licence)" in md and "examples/base_isolated_figs53_54.py" in md
+    assert "is not bundled (licence)" in md and "--data ../shared/data" in md
     assert "| floor | Unc. (cm) | Pas. (isolator) (cm) | Ad. BS (hybrid) (cm) |" in md
     assert "| floor 10 |" in md
-    assert res.runs[0]["controller"] == "uncontrolled, passive-off, adaptive-backstepping"
+    # Both readings of Q, side by side, relative and absolute.
+    assert "el-centro-ns-nga, Q printed (as the seed): peak relative displacement" in md
+    assert "el-centro-ns-nga, Q physical (not in the seed): peak absolute displacement" in md
+    assert "| el-centro-ns-nga | printed (6e+06 N) | as the seed |" in md
+    assert "| el-centro-ns-nga | physical (5.88e+07 N) | not in the seed |" in md
+    assert {r["options"] for r in res.runs} == {"Q=printed", "Q=physical"}
 
 
-def test_base_isolated_section_with_taft(tmp_path, monkeypatch, short_isolated):
-    taft = tmp_path / "repo" / base_isolated.TAFT
+def test_base_isolated_section_with_taft(tmp_path, short_isolated):
+    taft = tmp_path / "data" / Path(*base_isolated.TAFT)
     taft.parent.mkdir(parents=True)
-    # A stand-in Taft file (one column in g at 0.01 s): the section reads it when present.
+    # A stand-in Taft file (one column in g at 0.01 s): the section reads it when given.
     taft.write_text("\n".join(f"{0.05 * np.sin(2 * np.pi * k / 80):.6f}" for k in range(800)))
-    monkeypatch.setattr(base_isolated, "_repo_root", lambda: tmp_path / "repo")
-    res = report.reproduce(tmp_path, only=["5.3"])
-    md = (tmp_path / "report.md").read_text()
+    res = report.reproduce(tmp_path / "out", only=["5.3"], data=tmp_path / "data")
+    md = (tmp_path / "out" / "report.md").read_text()
     assert res.status == {"5.3": "computed"}
-    assert "figures/base_isolated_peaks_taft.png" in res.files
-    assert "Taft was read from `../shared/data/ground_motions/reference/" in md
-    assert "taft-1952-s69e: peak absolute displacement per floor" in md
+    assert "figures/base_isolated_peaks_taft_q_printed.png" in res.files
+    assert "Taft was read from the data folder: `ground_motions/reference/" in md
+    assert "taft-1952-s69e, Q printed (as the seed): peak absolute displacement per floor" in md
+
+
+def test_both_q_readings_tell_the_two_stories():
+    """docs/seed-readings.md #4: with Q = g sum m_i the isolator sticks most of the time
+    and the MR damper changes little; with the printed sum m_i (read as N) it slides and
+    the hybrid changes the passive response by more (first 15 s of El Centro)."""
+    from mrctl import records
+    from mrctl.analysis.base_isolation import base_isolated_cases
+    from mrctl.records import Record
+
+    rec = records.bundled("el-centro")
+    n = int(round(15.0 / rec.dt)) + 1
+    rec = Record(rec.acc[:n], dt=rec.dt, units="m/s2", name=rec.name)
+    printed = base_isolated_cases(rec, Q="printed")
+    physical = base_isolated_cases(rec, Q="physical",
+                                   uncontrolled=printed.runs["uncontrolled"])
+    assert printed.Q == 6e6 and physical.Q == pytest.approx(5.88399e7)
+    # 0.78 against 0.35 on these 15 s (90 % against 59 % over the whole record).
+    assert physical.stick_fraction > 0.7 and physical.stick_fraction > 2 * printed.stick_fraction
+    # Hybrid against passive, peak relative displacement per floor: up to 8.3 % with the
+    # printed Q, 2.8 % with the physical one.
+    hp_print = np.max(np.abs(printed.hybrid_vs_passive["q"]))
+    hp_phys = np.max(np.abs(physical.hybrid_vs_passive["q"]))
+    assert hp_print > 2 * hp_phys and hp_print > 5.0
+    # The reused uncontrolled run is the one the second call would have made.
+    again = base_isolated_cases(rec, Q="physical")
+    np.testing.assert_array_equal(again.peaks["uncontrolled"]["q"],
+                                  physical.peaks["uncontrolled"]["q"])
+    np.testing.assert_array_equal(again.peaks["hybrid"]["q"], physical.peaks["hybrid"]["q"])
 
 
 def test_qft_section(tmp_path):
@@ -310,10 +395,13 @@ def test_qft_section(tmp_path):
                                                   "six_story_g2")} <= set(res.files)
     # What each meets or fails (README `## QFT design`).
     assert "| 3-story G1 (6.29) | (no z_0) | met (worst/W 0.50) | met (worst/W 0.00) | " \
-           "25/25 unstable |" in md
-    assert "| 6-story G2 (6.21) | z_0 > 0 only | met" in md
-    assert "| 6-story G1 (6.20) | z_0 > 0 only | fails at 9.64, 10.81 Hz" in md
-    assert "45/90 unstable" in md
+           "25/25 unstable | unstable (4 of 4 edges) |" in md
+    # The |z_0| plant sets; the z_0 < 0 remark once; G1's miss as the seed's own.
+    assert "| 6-story G2 (6.21) | \\|z_0\\| (z_0 > 0) | met" in md
+    assert "| 6-story G1 (6.20) | \\|z_0\\| (z_0 > 0) | fails at 9.64, 10.81 Hz" in md
+    assert "6-story G1 (6.20) 45 of 90 plants unstable" in md
+    assert md.count("right-half-plane pole") == 1
+    assert "misses W_s1 at 9.64 and 10.81 Hz on the |z_0| set: the seed's own design's" in md
 
 
 def test_suspension_section(tmp_path):
@@ -331,13 +419,11 @@ def test_suspension_section(tmp_path):
 
 
 def test_table_3_1_section(tmp_path, monkeypatch):
-    real = table_3_1.utfsm_folder()
     monkeypatch.setattr(table_3_1, "_MODELS", {**table_3_1._MODELS,
                                                "Hyperbolic Tangent": ("gavin", dict(
                                                    starts=1, max_nfev=5))})
-    if real is None:
-        monkeypatch.setattr(table_3_1, "_repo_root", lambda: tmp_path / "repo")
-    res = report.reproduce(tmp_path, only=["3.1"])
+    res = report.reproduce(tmp_path, only=["3.1"], data=DATA if HAVE_DATA else None,
+                           workers=1)
     md = (tmp_path / "report.md").read_text()
     row: dict[str, list[str]] = {}
     for ln in md.splitlines():  # the first table: the simulated data
@@ -347,22 +433,35 @@ def test_table_3_1_section(tmp_path, monkeypatch):
     # 0.47 against the real damper).
     assert float(row["Bouc-Wen"][2]) < 0.02 and float(row["Bingham"][2]) > 0.2
     assert "| Neural Network | NARX 3.2.4" in md and "| 0.0188 |" in md
-    if real is None:
+    assert "E_x (cm-s)" in md
+    # A second run into the same folder reuses the fits (same numbers, marked cached).
+    report.reproduce(tmp_path, only=["3.1"], data=DATA if HAVE_DATA else None, workers=1)
+    md2 = (tmp_path / "report.md").read_text()
+    strip = [ln.rsplit("|", 2)[0] for ln in md.splitlines() if ln.startswith("| B")]
+    assert strip == [ln.rsplit("|", 2)[0] for ln in md2.splitlines() if ln.startswith("| B")]
+    assert "(cached)" in md2
+    if not HAVE_DATA:
         assert res.status == {"3.1": "partial"}
         assert "Not computed: the fits on a real damper test" in md
+        assert "--data ../shared/data" in md
     else:
         assert res.status == {"3.1": "computed"}
-        assert "On a real test: `../shared/data/mr_damper/utfsm2022_sinusoidal/" \
-               "25mm0x5Hz1A.txt`" in md
+        assert "On a real test: `mr_damper/utfsm2022_sinusoidal/5mm3Hz0x75A.txt`" in md
         real_rows = [ln for ln in md.splitlines() if ln.startswith("| B") and "status" in ln
                      and "start" not in ln]
-        e_t = {r.split("|")[1].strip(): float(r.split("|")[3]) for r in real_rows}
-        # examples/identify_utfsm.py: Bouc-Wen 0.096 against Bingham 0.185 on this test.
-        assert e_t["Bouc-Wen"] < 0.12 and 0.15 < e_t["Bingham"] < 0.22
+        cells = {r.split("|")[1].strip(): [float(c) for c in r.split("|")[3:6]]
+                 for r in real_rows}
+        # 5 mm, 3 Hz, 0.75 A: the hysteretic model beats Bingham clearly.
+        assert cells["Bouc-Wen"][0] < 0.1 and 0.15 < cells["Bingham"][0] < 0.3
+        assert cells["Bouc-Wen"][0] < 0.5 * cells["Bingham"][0]
+        # In cm-s (the seed's units) E_xdot is several times E_t, as the seed's 12-20;
+        # in SI it would be below E_t (docs/seed-readings.md #22).
+        for e_t, _e_x, e_xdot in cells.values():
+            assert e_xdot / e_t > 5
 
 
-def test_table_3_1_without_the_real_tests(tmp_path, monkeypatch):
-    monkeypatch.setattr(table_3_1, "_repo_root", lambda: tmp_path / "repo")
-    assert table_3_1.utfsm_folder() is None
-    (tmp_path / "repo" / table_3_1.UTFSM).mkdir(parents=True)
-    assert table_3_1.utfsm_folder() is None  # the folder without the test file
+def test_table_3_1_without_the_real_tests(tmp_path):
+    assert table_3_1.utfsm_folder(None) is None
+    assert table_3_1.utfsm_folder(tmp_path) is None
+    (tmp_path / table_3_1.UTFSM).mkdir(parents=True)
+    assert table_3_1.utfsm_folder(tmp_path) is None  # the folder without the test file

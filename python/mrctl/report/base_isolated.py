@@ -68,6 +68,43 @@ def _run(ctx: Context, rec, Q: str, uncontrolled=None) -> BaseIsolationResult:
     return res
 
 
+def _records(ctx: Context) -> list:
+    """El Centro (bundled) and Taft (data folder, when given)."""
+    from .. import records
+
+    recs = [records.bundled("el-centro")]
+    taft = ctx.data_file(*TAFT)
+    if taft is not None:
+        recs.append(records.load(taft, units="g", dt=0.01, name="taft-1952-s69e"))
+    return recs
+
+
+def _key(rec, reading: str) -> tuple:
+    return ("base-isolated", rec.name, reading)
+
+
+def _compute(ctx: Context, rec, reading: str):
+    """The computation of one (record, Q reading) result; the second reading reuses the
+    first's uncontrolled run (it depends on neither the isolator nor the controller)."""
+    first = next(iter(READINGS))
+
+    def compute() -> BaseIsolationResult:
+        reuse = None if reading == first else \
+            _result(ctx, rec, first).runs["uncontrolled"]
+        return _run(ctx, rec, reading, reuse)
+
+    return compute
+
+
+def _result(ctx: Context, rec, reading: str) -> BaseIsolationResult:
+    return ctx.task(_key(rec, reading), _compute(ctx, rec, reading))
+
+
+def _tasks(ctx: Context) -> list[tuple]:
+    return [(_key(rec, reading), _compute(ctx, rec, reading))
+            for reading in READINGS for rec in _records(ctx)]
+
+
 def _summary_rows(res: BaseIsolationResult, reading: str) -> list[list[str]]:
     label = READINGS[reading][0]
     rows = []
@@ -83,14 +120,10 @@ def _summary_rows(res: BaseIsolationResult, reading: str) -> list[list[str]]:
 
 
 @register("5.3", "Figures 5.3-5.4: base-isolated building, peak response per floor",
-          order=53)
+          order=53, runs=_tasks)
 def _base_isolated(ctx: Context) -> list[Block]:
-    from .. import records
-
-    recs = [records.bundled("el-centro")]
+    recs = _records(ctx)
     taft = ctx.data_file(*TAFT)
-    if taft is not None:
-        recs.append(records.load(taft, units="g", dt=0.01, name="taft-1952-s69e"))
     blocks: list[Block] = [Text(
         "The base-isolated 10-story building (4.1-4.8) in the seed's three configurations: "
         "uncontrolled (the base on its spring and dashpot k0, c0 alone, neither isolator "
@@ -105,11 +138,7 @@ def _base_isolated(ctx: Context) -> list[Block]:
         + " The figures' captions speak of the relative response, the text of the "
         "absolute one: both are plotted (relative on top).")]
     summary: list[list[str]] = []
-    first, second = READINGS  # the second reading reuses the first's uncontrolled run
-    results = {(r.name, first): x for r, x in zip(recs, ctx.map(
-        lambda r: _run(ctx, r, first), recs))}
-    results.update({(r.name, second): x for r, x in zip(recs, ctx.map(
-        lambda r: _run(ctx, r, second, results[r.name, first].runs["uncontrolled"]), recs))})
+    results = {(r.name, q): _result(ctx, r, q) for q in READINGS for r in recs}
     for rec in recs:
         slug = "el_centro" if rec.name.startswith("el-centro") else "taft"
         for reading in READINGS:
@@ -134,8 +163,8 @@ def _base_isolated(ctx: Context) -> list[Block]:
          "passive vs unc., mean over floors (%)", "isolator sticks (% of time)",
          "peak MR force (kN)", "mean command (V)"], summary,
         caption="The two readings of Q side by side: with the physical Q the isolator "
-                "sticks most of the time and the 0.22 MN damper barely changes the "
-                "response; with the printed Q the hybrid changes it by a few percent"))
+                "sticks most of the time and the hybrid stays close to passive; with the "
+                "printed Q it slides more and the hybrid departs further from passive"))
     if taft is None:
         blocks.append(Missing(
             "the Taft rows (Fig. 5.4)",

@@ -40,8 +40,19 @@ def _record_name(label: str, name: str) -> str:
     return short if bundle.ALIASES.get(short) == name else name
 
 
-def _runs(ctx: Context) -> list[tuple]:
+def _reference_tasks(ctx: Context) -> list[tuple]:
     out = []
+    for label, (parts, units, dt, what) in REFERENCE_VARIANTS.items():
+        path = ctx.data_file(*parts)
+        if path is not None:
+            out.append((("records-reference", str(path)),
+                        lambda path=path, units=units, dt=dt, what=what:
+                        _reference_runs(path, units, dt, what)))
+    return out
+
+
+def _runs(ctx: Context) -> list[tuple]:
+    out = _reference_tasks(ctx)
     for label, names in BUNDLED_VARIANTS.items():
         for name in names:
             for c in ("uncontrolled", "passive-off", "passive-on"):
@@ -97,7 +108,8 @@ def _records(ctx: Context) -> list[Block]:
         if path is None:
             missing.append(f"{what} (`{'/'.join(parts)}`)")
             continue
-        runs = _reference_runs(path, units, dt, what)
+        runs = ctx.task(("records-reference", str(path)),
+                        lambda: _reference_runs(path, units, dt, what))
         ctx.record_run({"case": "three-story (records table)", "controller":
                         "uncontrolled, passive-off, passive-on", "record": path.name,
                         "options": "", "scale": 0.4, "dt": 5e-4,

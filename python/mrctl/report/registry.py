@@ -60,8 +60,8 @@ class Section:
     """A registered section.
 
     ``runs(ctx)``, if given, lists the simulations the section will ask for, as
-    ``(case, controller, record, options)``: `reproduce` runs them beforehand on
-    several threads. ``process=True`` runs the section in a worker process beside the
+    ``(case, controller, record, options)`` (`Context.run`) or ``(key, fn)``
+    (`Context.task`): `reproduce` starts them on several threads before the sections. ``process=True`` runs the section in a worker process beside the
     others (for Python-bound work such as fits: it must not need the shared runs).
     """
 
@@ -141,18 +141,15 @@ class Context:
         have = set(controllers.names())
         return next((n for n in names if n in have), None)
 
-    def run(self, case: str, controller: str, record: str,
-            options: dict[str, Any] | None = None, **overrides: Any):
-        """``(SimulationResult, Record)`` of the shipped ``case`` with ``controller``
-        (and its factory ``options``) and the bundled ``record``; ``overrides`` update
-        ``integration``. Runs are cached by all of these (thread-safe: `prefetch`)."""
-        from ..cases import build, load_shipped
-
-        opts = tuple(sorted((options or {}).items()))
-        key = (case, controller, record, opts, tuple(sorted(overrides.items())))
+    def task(self, key: tuple, fn: Callable[[], Any]) -> Any:
+        """``fn()`` once per ``key``, cached; a caller that finds it running in another
+        thread waits for it (thread-safe: `prefetch`). An error is raised again to every
+        caller."""
         with self._lock:
             if key in self._cache:
                 return self._cache[key]
+            if key in self._errors:
+                raise self._errors[key]
             event = self._pending.get(key)
             mine = event is None
             if mine:
@@ -164,6 +161,28 @@ class Context:
                     return self._cache[key]
             raise self._errors[key]
         try:
+            value = fn()
+            with self._lock:
+                self._cache[key] = value
+        except BaseException as e:
+            with self._lock:
+                self._errors[key] = e
+            raise
+        finally:
+            event.set()
+        return value
+
+    def run(self, case: str, controller: str, record: str,
+            options: dict[str, Any] | None = None, **overrides: Any):
+        """``(SimulationResult, Record)`` of the shipped ``case`` with ``controller``
+        (and its factory ``options``) and the bundled ``record``; ``overrides`` update
+        ``integration``. Runs are cached by all of these (thread-safe: `prefetch`)."""
+        from ..cases import build, load_shipped
+
+        opts = tuple(sorted((options or {}).items()))
+        key = (case, controller, record, opts, tuple(sorted(overrides.items())))
+
+        def compute():
             c = load_shipped(case)
             if overrides:
                 c = c.replace("integration", **overrides)
@@ -173,21 +192,14 @@ class Context:
             args = build(c, controller=controller, record=record)
             t0 = time.perf_counter()
             res = args.run()
-            entry = {"case": case, "controller": controller, "record": record,
-                     "options": _describe(dict(opts)),
-                     "scale": c.get("excitation", "scale", 1.0),
-                     "dt": args.kwargs.get("dt", 5e-4), "steps": res.steps,
-                     "wall_s": time.perf_counter() - t0, **overrides}
-            with self._lock:
-                self.log.append(entry)
-                self._cache[key] = (res, args.excitation)
-        except BaseException as e:
-            with self._lock:
-                self._errors[key] = e
-            raise
-        finally:
-            event.set()
-        return self._cache[key]
+            self.record_run({"case": case, "controller": controller, "record": record,
+                             "options": _describe(dict(opts)),
+                             "scale": c.get("excitation", "scale", 1.0),
+                             "dt": args.kwargs.get("dt", 5e-4), "steps": res.steps,
+                             "wall_s": time.perf_counter() - t0, **overrides})
+            return (res, args.excitation)
+
+        return self.task(key, compute)
 
     def record_run(self, entry: dict[str, Any]) -> None:
         """Add a run made outside `run` to the log (thread-safe)."""
@@ -209,31 +221,38 @@ class Context:
             return [fn(x) for x in items]
         return list(self._executor().map(fn, items))
 
-    def prefetch(self, runs: Sequence[tuple]) -> None:
-        """Start ``(case, controller, record, options)`` runs on the ``workers`` threads
-        (the engine releases the GIL), the 6-story ones first, and return at once: a
-        section that asks for a run waits for it (or runs it, if not started). A failing
-        run is left for the section that needs it to report."""
+    def prefetch(self, runs: Sequence[Any]) -> None:
+        """Start runs on the ``workers`` threads (the engine releases the GIL) and return
+        at once: a section that asks for one waits for it (or computes it, if not
+        started). Each item is ``(case, controller, record, options)`` (`run`) or
+        ``(key, fn)`` (`task`); tasks and the 6-story runs go first. A failing item is left for the
+        section that needs it to report."""
         from ..exceptions import MrctlError
 
-        def one(spec):
+        def one(item):
             try:
-                self.run(*spec)
+                if len(item) == 2:
+                    self.task(*item)
+                else:
+                    self.run(*item)
             except MrctlError:
                 pass
 
         seen, todo = set(), []
-        for spec in runs:
-            key = (spec[0], spec[1], spec[2], tuple(sorted((spec[3] or {}).items())))
+        for item in runs:
+            key = item[0] if len(item) == 2 else (
+                item[0], item[1], item[2], tuple(sorted((item[3] or {}).items())))
             if key not in seen:
                 seen.add(key)
-                todo.append(spec)
-        todo.sort(key=lambda r: not r[0].startswith("six-story"))
+                todo.append(item)
+        # The long ones first: tasks (base-isolated runs, designs), then the 6-story runs.
+        todo.sort(key=lambda r: 0 if len(r) == 2 else 1 if r[0].startswith("six-story")
+                  else 2)
         if self.workers <= 1:
             return
         pool = self._executor()
-        for spec in todo:
-            pool.submit(one, spec)
+        for item in todo:
+            pool.submit(one, item)
 
     def close(self) -> None:
         """Wait for the started runs and stop the threads."""

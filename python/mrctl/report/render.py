@@ -15,8 +15,11 @@ def _md_block(b: Block) -> str:
     if isinstance(b, Text):
         return b.text
     if isinstance(b, Table):
-        head = "| " + " | ".join(b.header) + " |\n|" + "---|" * len(b.header)
-        body = "\n".join("| " + " | ".join(r) + " |" for r in b.rows)
+        def cell(c: str) -> str:
+            return c.replace("|", "\\|")  # a pipe inside a cell (|U_d|) is not a column
+
+        head = "| " + " | ".join(map(cell, b.header)) + " |\n|" + "---|" * len(b.header)
+        body = "\n".join("| " + " | ".join(map(cell, r)) + " |" for r in b.rows)
         return head + "\n" + body + (f"\n\n*{b.caption}*" if b.caption else "")
     if isinstance(b, Image):
         return f"![{b.caption}]({b.path})"

@@ -17,20 +17,32 @@ __all__ = ["record_cell", "record_caption", "seed_indices", "our_indices", "acti
 J = ("J1", "J2", "J3", "J4", "J5", "J6")
 
 
+def _component(meta: dict) -> str:
+    return meta["component"].split(" (PEER")[0]
+
+
 def record_cell(rec: str, scale: float = 0.4) -> str:
-    """``"El Centro: el-centro-ns-nga (RSN6 180 (NS)) x 0.4"`` for a bundled record name."""
+    """``"El Centro `el-centro-ns-nga` 180 (NS) x 0.4"`` for a bundled record name."""
     from ..records import bundle
 
     key = bundle.ALIASES.get(rec, rec)
     meta = bundle.BUNDLED[key]
     label = next((k for k, v in seed.RECORDS.items() if v == rec), rec)
-    return f"{label}: `{key}` ({meta['component']}) x {scale:g}"
+    return f"{label} `{key}` {_component(meta)} x {scale:g}"
 
 
 def record_caption(records: Any = None, scale: float = 0.4) -> str:
-    """The records of a table with their components, as one sentence."""
+    """The records of a table with their event, station and component, as one sentence."""
+    from ..records import bundle
+
     recs = list(seed.RECORDS.values()) if records is None else list(records)
-    return "Records: " + "; ".join(record_cell(r, scale) for r in recs) + "."
+    parts = []
+    for r in recs:
+        key = bundle.ALIASES.get(r, r)
+        m = bundle.BUNDLED[key]
+        parts.append(f"`{key}`: {m['event']}, {m['station']}, component {m['component']}, "
+                     f"PGA {m['pga_g']:.3f} g, x {scale:g}")
+    return "Records (bundled): " + "; ".join(parts) + "."
 
 
 def seed_indices(j: dict) -> list[str]:
@@ -63,9 +75,9 @@ def activity(r, passive_off, keys=J) -> str:
                 + (" (= passive-off, bit for bit)" if same else ""))
     rel = max(abs(r.indices[k] - passive_off.indices[k])
               / max(abs(passive_off.indices[k]), 1e-300) for k in keys if k in r.indices)
-    if rel < 5e-3:
-        return (f"; commands at most {float(np.max(v)):.2g} V: **equals passive-off** "
-                f"within {100 * rel:.2g} %")
+    if rel < 2e-2:
+        return (f"; mean command {float(np.mean(v)):.2g} V (peak {float(np.max(v)):.2g} V): "
+                f"**equals passive-off** within {100 * rel:.2g} %")
     return ""
 
 

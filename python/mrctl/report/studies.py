@@ -11,6 +11,8 @@ every table: the seed's experiments sit between them (docs/seed-readings.md).
 
 from __future__ import annotations
 
+import numpy as np
+
 from ..analysis import reductions
 from ..exceptions import MrctlError
 from . import figures, readings
@@ -80,7 +82,16 @@ def _indices_section(ctx: Context, printed: dict, table: dict[str, list[Reading]
              "table; *as the seed* its controller and data in our simulation; "
              "*reconstruction* a stated alternative reading; *not in the seed* baselines "
              "and mrctl's own designs. " + record_caption()),
-        Table(_HEADER, rows), *notes]
+        Table(_HEADER, rows), *_unique(notes)]
+
+
+def _unique(notes: list[Block]) -> list[Block]:
+    """Each note once (an unregistered controller is named once, not per record)."""
+    out: list[Block] = []
+    for n in notes:
+        if n not in out:
+            out.append(n)
+    return out
 
 
 def _passive_on_note(ctx: Context) -> Text | None:
@@ -94,9 +105,9 @@ def _passive_on_note(ctx: Context) -> Text | None:
         return None
     return Text("Passive-on has J2 > 1 under " + ", ".join(over) + ": its RMS first-floor "
                 "acceleration is above the uncontrolled building's. At 5 V the RD-1005 "
-                "(scaled by S_F = 60) nearly locks the first story: it stiffens the "
-                "building, whose first mode moves towards the record's strong band, and the "
-                "acceleration grows while the drift falls (J1 < 1).")
+                "(scaled by S_F = 60) nearly locks the first story: a near-locking damper "
+                "stiffens the first story, the response moves to higher frequencies, and "
+                "the acceleration grows while the drift falls (J1 < 1).")
 
 
 @register("5.2", "Table 5.2: backstepping controllers", order=52,
@@ -110,29 +121,87 @@ def _table_5_2(ctx: Context) -> list[Block]:
 @register("6.2", "Table 6.2: QFT controllers of the 3-story building", order=62,
           runs=lambda ctx: three_story_runs(readings.TABLE_6_2))
 def _table_6_2(ctx: Context) -> list[Block]:
-    return _indices_section(ctx, seed.TABLE_6_2, readings.TABLE_6_2, "QFT (6.3)") + [Text(
+    from ..dampers import presets as dampers
+
+    l_kn, l_n = _g2_dc_loop_gains()
+    alpha = dampers.rd1005().params["alpha_a"]
+    blocks = _indices_section(ctx, seed.TABLE_6_2, readings.TABLE_6_2, "QFT (6.3)")
+    if ctx.registered(("qft-model",)) is None:
+        return blocks
+    try:
+        idle = all(float(np.max(ctx.run(THREE_STORY_CASE.format(rec=rec), "qft-model",
+                                        rec)[0].v)) == 0.0 for rec in seed.RECORDS.values())
+    except MrctlError:  # reported in the table
+        return blocks
+    what = ("never lifts |U_d| above alpha_mra = "
+            f"{alpha:g} N/m under any of the three records, so it commands 0 V throughout "
+            "and equals passive-off" if idle else
+            f"lifts |U_d| above alpha_mra = {alpha:g} N/m only briefly")
+    return blocks + [Text(
         "The model-based row as the seed: 6.37 as printed (input in m) on the building with "
-        "K in kN/m (docs/seed-readings.md #1) never lifts |U_d| above alpha_mra = 33.27 "
-        "N/m, so it commands 0 V throughout and equals passive-off. G1 and G2 behave as if "
-        "designed on the plant with K in N/m (their DC loop gain is about 1 there and "
-        "0.002 with kN/m); reading 6.37's input in cm makes it act: that row is a "
-        "reconstruction (#19), not the seed's stated units.")]
+        f"K in kN/m (docs/seed-readings.md #1) {what}. Its DC loop "
+        f"gain G2(0) P2(0) is {l_kn:.2g} on the plant 6.35 with K in kN/m and {l_n:.2g} with "
+        "K read in N/m: the design behaves as if made on the latter. Reading 6.37's input "
+        "in cm (x 100) makes it act: that row is a reconstruction (#19), not the seed's "
+        "stated units.")]
+
+
+def _g2_dc_loop_gains() -> tuple[float, float]:
+    """``|G2(0) P2_0(0)|`` of 6.37 on the nominal 6.35 with K in kN/m and in N/m."""
+    from ..qft import presets as qp
+
+    d = qp.design("three-story-g2", z0_signs=(1,))
+    g0 = abs(d.loop_controller.freqresp(np.array([1e-9]))[0])
+    out = []
+    for k_scale in (1.0, 1e-3):
+        th = dict(d.plant.nominal)
+        th["k11"] = th["k11"] * k_scale
+        num, den = d.plant.model(**th)
+        out.append(float(g0 * abs(np.polyval(num, 0.0) / np.polyval(den, 0.0))))
+    return out[0], out[1]
+
+
+def _lmi_design() -> tuple:
+    from ..controllers import h2hinf
+
+    return tuple(h2hinf.gain("mixed").ravel())
+
+
+def _seed_demand(ctx: Context) -> tuple[float, float]:
+    """Peak physical force the seed's 7.31 demands through 7.29 (K a_abs / S_F, N) on
+    El Centro, and the passive-off damper's peak physical force (N)."""
+    from ..lmi.presets import SEED_K
+
+    case = THREE_STORY_CASE.format(rec="el-centro")
+    res, _ = ctx.run(case, "h2hinf-model", "el-centro", {"design": "seed"})
+    off, _ = ctx.run(case, "passive-off", "el-centro")
+    demand = np.asarray(res.acc) @ SEED_K.ravel() / readings.S_F
+    return float(np.max(np.abs(demand))), float(np.max(np.abs(off.force_physical[:, 0])))
 
 
 @register("7.3", "Table 7.3: mixed H2/Hinf controllers", order=73,
-          runs=lambda ctx: three_story_runs(readings.TABLE_7_3))
+          runs=lambda ctx: [(("lmi-design", "mixed"), _lmi_design),
+                            *three_story_runs(readings.TABLE_7_3)])
 def _table_7_3(ctx: Context) -> list[Block]:
+    from ..controllers.capacity import bouc_wen_capacity
+    from ..dampers import presets as dampers
+
+    demand, off = _seed_demand(ctx)
+    K = ctx.task(("lmi-design", "mixed"), _lmi_design)
+    f_max = bouc_wen_capacity(dampers.rd1005(), 5.0, s_f=readings.S_F)
     return _indices_section(ctx, seed.TABLE_7_3, readings.TABLE_7_3,
                             "mixed H2/Hinf (7.3)") + [Text(
         "As the seed: the printed gain 7.31, K = [493.90, -4.20, -95.95], through 7.29 in SI "
-        "demands about 16 N of physical force against a 0-V damper force of about 69 N "
-        "peak, so it commands about 0 V and equals passive-off (docs/seed-readings.md "
+        f"demands at most {demand:.0f} N of physical force under El Centro x 0.4, against "
+        f"the 0-V damper's {off:.0f} N peak, so it commands about 0 V and equals "
+        "passive-off (docs/seed-readings.md "
         "#21). The sensitivity row F = -S_F K y reproduces the seed's J4-J6 pattern; it "
         "is a reconstruction, not the seed's stated law. mrctl's own verified mixed "
-        "design (K = [3795, 1452, 1069]) is a different controller, labelled *not in the "
-        "seed*. The modified clipped law commands V_max min(|F| / f_max, 1) with the "
-        "RD-1005's capacity f_max = 75.6 kN (applied; 1260 N at 5 V and 5 cm/s times "
-        "S_F): the v peak column shows how far below V_max that cap keeps it (#26).")]
+        f"design (K = [{', '.join(f'{k:.0f}' for k in K)}]) is a different controller, "
+        "labelled *not in the seed*. The modified clipped law commands V_max min(|F| / "
+        f"f_max, 1) with the RD-1005's capacity f_max = {f_max / 1e3:.1f} kN (applied: at 5 V "
+        "and 5 cm/s, times S_F): the v peak column shows how far below V_max that cap "
+        "keeps it (#26).")]
 
 
 @register("peaks", "Peak response per floor of the 3-story building (Figs. 5.3-5.4 style)",
