@@ -1,7 +1,7 @@
 """Mixed H2/Hinf static output feedback (7.22, 7.27, 7.28) on the seed's 3-story
 problem (7.30), against an independent cvxpy formulation and the seed's 7.31.
 
-SPEC-NOTES 12: for any stabilizing static gain the loop's static gain from a_g to y_c is
+docs/seed-readings.md #12: for any stabilizing static gain the loop's static gain from a_g to y_c is
 ||Lambda_2 L_s|| = 1128 (every floor's absolute acceleration equals the ground's at
 w = 0), so the seed's gamma = 131 cannot hold; the LMIs' gamma is reported, verified,
 and compared, not tuned to it.
@@ -51,7 +51,7 @@ def test_three_story_design_is_verified(designs, prob, mode):
     assert v.hamiltonian_at_gamma_imaginary == 0
     assert DC_BOUND * (1 - 1e-9) <= v.hinf_norm <= d.gamma
     assert d.K.shape == (1, 3) and np.all(np.isfinite(d.K))
-    # The loop's static gain is 1128 whatever K (SPEC-NOTES 12).
+    # The loop's static gain is 1128 whatever K (docs/seed-readings.md #12).
     assert abs(static_gain(prob.plant, d.K) / DC_BOUND - 1) < 1e-9
     # The Hinf norm recomputed here (B-S on the SI realization) agrees.
     Acl, B, C, D, _ = closed_loop(prob.plant, d.K)
@@ -157,7 +157,7 @@ def test_hinf_verified_gamma_is_within_one_percent_of_the_optimum(designs, prob)
 
 
 def test_unscaled_solvers_return_false_optima(designs, prob):
-    """SPEC-NOTES 12: unscaled, SCS reports "optimal" at a gamma below the bound 1128
+    """docs/seed-readings.md #12: unscaled, SCS reports "optimal" at a gamma below the bound 1128
     that no static gain reaches; the gain it returns has the open loop's norm."""
     gamma, K, status = lmi_cvxpy.solve(*prob.matrices(), mode="mixed", solver="SCS")
     line = f"\ncvxpy/SCS 7.30 mixed unscaled: {status}, gamma = {gamma:.4g}"

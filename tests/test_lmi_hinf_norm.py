@@ -44,7 +44,7 @@ def test_three_story_open_loop_and_seed_gain():
     norm, w = hinf_norm(p.A, p.B2, p.C1, p.D12)
     ref, wref, coarse = refined_sweep(p.A, p.B2, p.C1, p.D12)
     assert abs(norm / ref - 1) < 1e-7 and abs(w / wref - 1) < 1e-5
-    # SPEC-NOTES 12: 2.048e5 at 6.87 rad/s (0.3 % damping).
+    # docs/seed-readings.md #12: 2.048e5 at 6.87 rad/s (0.3 % damping).
     assert abs(norm / 2.048e5 - 1) < 1e-3 and abs(w - 6.87) < 0.01
     # A 200-point sweep misses the 0.3 %-damped peak by far.
     w200 = np.geomspace(0.1, 1000, 200)

@@ -102,3 +102,23 @@ def test_invalid_parameter_is_named(name, bad):
     with pytest.raises(ParameterError) as e:
         SpencerBoucWen(**{**P, name: bad})
     assert e.value.argument == name
+
+
+def test_accumulator_offset_and_the_variant_without_it():
+    """Spencer et al. (1997)'s x0 = 14.3 cm makes the damper push with k1 x0 = 71.5 N at
+    rest; `spencer1997_prototype(accumulator_offset=False)` drops that constant force
+    (docs/seed-readings.md #29) and nothing else."""
+    with_x0 = presets.spencer1997_prototype()
+    without = presets.spencer1997_prototype(accumulator_offset=False)
+    t = np.linspace(0.0, 0.1, 1001)
+    zero = np.zeros_like(t)
+    k1_x0 = with_x0.params["k1"] * with_x0.params["x0"]
+    assert k1_x0 == pytest.approx(71.5)
+    np.testing.assert_allclose(with_x0.simulate(t, zero, zero, 0.0), -k1_x0, rtol=1e-12)
+    np.testing.assert_allclose(without.simulate(t, zero, zero, 0.0), 0.0, atol=1e-12)
+    x = 0.01 * np.sin(2 * np.pi * 2.5 * t)
+    xd = 0.01 * 2 * np.pi * 2.5 * np.cos(2 * np.pi * 2.5 * t)
+    np.testing.assert_allclose(with_x0.simulate(t, x, xd, 1.0) + k1_x0,
+                               without.simulate(t, x, xd, 1.0), rtol=1e-9, atol=1e-9)
+    assert {k: v for k, v in with_x0.params.items() if k != "x0"} == \
+        {k: v for k, v in without.params.items() if k != "x0"}

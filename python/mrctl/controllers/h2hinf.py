@@ -18,7 +18,7 @@ absolute floor accelerations gives the desired damper force ``F_2inf = K a_abs``
 
 The LMI design takes 5-12 s and is cached per mode (``functools.lru_cache``, computed
 once even when several threads ask). The gain
-is designed for the nominal 3-story preset (SPEC-NOTES 12: its verified ``gamma`` is
+is designed for the nominal 3-story preset (docs/seed-readings.md #12: its verified ``gamma`` is
 far from the seed's 131); any structure with 3 floors and the damper between the
 ground and floor 1 runs it (e.g. under model error).
 """
@@ -51,16 +51,16 @@ _DESIGN_LOCK = threading.Lock()
 
 
 @functools.lru_cache(maxsize=None)
-def _design_gain(mode: str) -> tuple[float, ...]:
+def _lmi_gain(mode: str) -> tuple[float, ...]:
     from .. import lmi
 
     return tuple(np.asarray(lmi.three_story_design(mode).K, dtype=float).ravel())
 
 
-def _lmi_gain(mode: str) -> tuple[float, ...]:
+def _locked_gain(mode: str) -> tuple[float, ...]:
     # One design per mode even when several threads build controllers at once.
     with _DESIGN_LOCK:
-        return _design_gain(mode)
+        return _lmi_gain(mode)
 
 
 def gain(design: str = "mixed") -> np.ndarray:
@@ -78,7 +78,7 @@ def gain(design: str = "mixed") -> np.ndarray:
         from ..lmi.presets import SEED_K
 
         return np.array(SEED_K, dtype=float).reshape(1, 3)
-    return np.array(_lmi_gain(design)).reshape(1, 3)
+    return np.array(_locked_gain(design)).reshape(1, 3)
 
 
 def _check_structure(structure: Structure) -> None:

@@ -173,8 +173,7 @@ def spencer1997_prototype(accumulator_offset: bool = True) -> SpencerBoucWen:
     x0)`` push with ``k1 x0 = 71.5 N`` at rest: fitted to the damper test, it is part of
     the device, but in a building it is a constant force on the floor (a static
     offset of the equilibrium). Structural examples of that paper are often run without
-    it: ``accumulator_offset=False`` (preset ``"spencer1997-no-offset"``) sets ``x0 = 0``
-    (docs/seed-readings.md #29).
+    it: ``accumulator_offset=False`` sets ``x0 = 0`` (docs/seed-readings.md #29).
 
     Examples
     --------
@@ -223,7 +222,6 @@ PRESETS: dict[str, Callable[[], Damper]] = {
     "base-isolated": base_isolated_damper,
     "bingham-prototype-3v": shear_mode_prototype_bingham,
     "spencer1997": spencer1997_prototype,
-    "spencer1997-no-offset": lambda: spencer1997_prototype(accumulator_offset=False),
     "rd1097": rd1097,
 }
 

@@ -22,8 +22,8 @@ absolute accelerations of floors 1, 2, 3 (m/s^2), in that order. ``u`` is the de
 damper force (N), the damper's resisting force of `mrctl.structures` (positive for a
 positive elongation rate of the first story): the gain ``K`` (1 x 3, N s^2/m) gives
 ``f_desired = K @ [a_abs1, a_abs2, a_abs3]``. The seed's units differ only in the
-initial state of 7.3 (in and in/s, SPEC-NOTES 15), converted here, and its unit-free
-gain 7.31 (seed: ``K = [493.90, -4.20, -95.95]``, ``gamma = 131``; SPEC-NOTES 12: the
+initial state of 7.3 (in and in/s, docs/seed-readings.md #15), converted here, and its unit-free
+gain 7.31 (seed: ``K = [493.90, -4.20, -95.95]``, ``gamma = 131``; docs/seed-readings.md #12: the
 bound cannot hold, every stabilized loop has ``||T(0)|| = ||Lambda_2 L_s|| = 1128``).
 """
 

@@ -20,7 +20,7 @@ Lemma 1 (Ho & Lu 2003, *IEE Proc. Control Theory Appl.* 150(3)) for the coupling
 ``X1hat`` then never enters the LMIs: the bilinear term ``B1 K~ C2 X1`` is
 ``B1 X1tilde C2`` with the free ``X1tilde = K~ X1hat`` (``K~ = K (I - D21 K)^-1``), and
 the gain is 7.28. The 7.19-7.20 misprint (``B1`` for the disturbance column) is
-corrected to ``B2`` as 7.21-7.22 have it (SPEC-NOTES 11).
+corrected to ``B2`` as 7.21-7.22 have it (docs/seed-readings.md #11).
 
 `LMIData` holds the matrices the LMIs are written with. In the plant's own
 coordinates ``W = V``, ``N = C2``, ``E = U Sigma``, ``F = E^-1``; a scaled problem

@@ -11,7 +11,7 @@ seed's plants from `mrctl.structures.presets` in SI:
 - `three_story_model`: 6.35, ``P_2 = S_F z_0 / (m_1 s^2 + (c_11 + a_1 S_F/S_L) s +
   k_11 + a_2 S_F/S_L)`` with the damper parameters a_1, a_2, z_0 (input: u_d, N/m);
 - `six_story`: 6.14 (floor 1) and 6.17 read with a_1 in the denominator
-  (SPEC-NOTES 10, as 6.13) (floor 2), with a_1, z_0 and +-10 % stiffness and damping
+  (docs/seed-readings.md #10, as 6.13) (floor 2), with a_1, z_0 and +-10 % stiffness and damping
   (input: u_d, N/m; output: x_ri, m).
 """
 
@@ -224,7 +224,7 @@ def three_story_clipped(pct: float = 5.0, n: int = 5) -> UncertainPlant:
     """Plant 6.26 of the 3-story building (clipped design of 6.29), SI.
 
     ``P_1(s) = 1 / (m_1 s^2 + c_11 s + k_11)`` from `mrctl.structures.presets.three_story`
-    (m_1 = 20253 kg, c_11 = 7243.2 N s/m, k_11 = 9.932e6 N/m, SPEC-NOTES 1), with
+    (m_1 = 20253 kg, c_11 = 7243.2 N s/m, k_11 = 9.932e6 N/m, docs/seed-readings.md #1), with
     ``c_11`` and ``k_11`` +-``pct`` % (seed: 5 %). Input: the force on floor 1, N
     (6.27); output: the first-floor displacement x_r1, m.
     """
@@ -289,7 +289,7 @@ def six_story(floor: int = 1, pct: float = 10.0, n: int = 5,
     ``k_ii = k_i + k_{i+1}`` from `mrctl.structures.presets.six_story`; a_1 =
     [0.0064, 0.0324] N s/cm, z_0 = {-0.448, 0.448} cm, stiffness and damping
     +-``pct`` % (seed: 10 %). 6.17 is read with ``a_1`` in the denominator
-    (SPEC-NOTES 10, as 6.13); ``z0_signs=(1,)`` keeps z_0 > 0 only. Input: u_d in N/m
+    (docs/seed-readings.md #10, as 6.13); ``z0_signs=(1,)`` keeps z_0 > 0 only. Input: u_d in N/m
     (6.11: f_nonlin = z_0 u_d); output: x_ri in m. Nominal: a_1 midpoint, z_0 = +0.448 cm.
 
     Raises

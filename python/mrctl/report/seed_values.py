@@ -3,7 +3,7 @@
 Tables 5.2, 6.2 and 7.3 give J1, J2, J5 (dimensionless), J3 (cm), J4 (m/s^2) and J6
 (N) per record and controller; Table 6.1 gives, for the 6-story building's QFT
 controllers (6.20-6.21), J3 (cm), J4 (cm/s^2), J5 and J6 (N) per damper floor;
-Table 7.1 the Hinf performance sqrt(||y_c||)/sqrt(||w||) (SPEC-NOTES 12) and Table
+Table 7.1 the Hinf performance sqrt(||y_c||)/sqrt(||w||) (docs/seed-readings.md #12) and Table
 7.2 the H2 cost 7.4. Each controller row names the ``mrctl.controllers`` names that
 compute it (the first registered one is used).
 """
@@ -96,7 +96,7 @@ TABLE_6_1 = {
 }
 
 #: Table 7.1: Hinf performance sqrt(||y_c||)/sqrt(||w||) (dimensionless as printed;
-#: SPEC-NOTES 12), gamma = 131. Columns -> controller names ("uncontrolled": no damper).
+#: docs/seed-readings.md #12), gamma = 131. Columns -> controller names ("uncontrolled": no damper).
 TABLE_7_1 = {
     "columns": {"Uncontrolled": ("uncontrolled",),
                 "H2/Hinf (with MRD dyn.)": ("h2hinf-model", "lmi-model"),

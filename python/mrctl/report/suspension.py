@@ -65,8 +65,8 @@ def _suspension(ctx: Context) -> list[Block]:
         runs, a_eq, "Suspension rig: upper lever without and with backstepping"),
         "suspension_responses")
     return [
-        Text("The INTECO rig (4.36-4.51, SPEC-NOTES 7) with the RD-1097-01 (4.52-4.54, "
-             "SPEC-NOTES 8), eccentricity 2 mm, from the static equilibrium (alpha_2eq = "
+        Text("The INTECO rig (4.36-4.51, docs/seed-readings.md #7) with the RD-1097-01 "
+             "(4.52-4.54, #8), eccentricity 2 mm, from the static equilibrium (alpha_2eq = "
              f"{a_eq:.3f} rad; seed 0.55 rad); RK4 at {DT:g} s, {DURATION:g} s per test. "
              "Without control the current is 0 A; with control, backstepping 5.60 (h_1 = 1, "
              "h_2 = 20 1/s: the seed gives no gains) with its current from inverting "

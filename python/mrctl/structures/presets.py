@@ -34,7 +34,7 @@ _BI_ZETA = 0.05  # structure
 def three_story() -> Structure:
     """3-story building of the real-time hybrid test, damper at the first floor (4.15-4.19).
 
-    ``K`` is the seed's 4.18 in kN/m (printed as N/m; SPEC-NOTES 1), ``C`` the
+    ``K`` is the seed's 4.18 in kN/m (printed as N/m; docs/seed-readings.md #1), ``C`` the
     printed 4.17 in N s/m. Frequencies 1.094 / 3.169 / 4.738 Hz, damping 0.31 /
     0.62 / 0.63 % (seed: 1.09 / 3.17 / 4.74 Hz). One damper between the ground and
     floor 1: ``G_s = [-1, 0, 0]^T`` as 4.19, for the damper's resisting force.
@@ -49,7 +49,7 @@ def three_story() -> Structure:
     C = np.array([[7243.2, -2070.0, 0.0],  # N s/m (4.17)
                   [-2070.0, 4138.2, -2070.0],
                   [0.0, -2070.0, 2070.0]])
-    K = 1e3 * np.array([[9932.0, -5661.0, 0.0],  # kN/m (4.18 prints N/m: SPEC-NOTES 1)
+    K = 1e3 * np.array([[9932.0, -5661.0, 0.0],  # kN/m (4.18 prints N/m: docs/seed-readings.md #1)
                         [-5661.0, 11338.0, -5661.0],
                         [0.0, -5661.0, 5661.0]])
     return from_matrices(M, C, K, dampers=[(0, 1)], name="three-story")
@@ -63,7 +63,7 @@ def six_story(dampers: Sequence[tuple[int, int]] = ((0, 1), (0, 2))) -> Structur
     """6-story WUSCEEL building with two MR dampers (4.12-4.14).
 
     ``k_i = 273 N/cm`` and ``m_i = 0.227 N s^2/cm`` give 1.33 / 3.91 / 6.27 / 8.26 /
-    9.77 / 10.72 Hz (measured: 1.29 ... 10.81 Hz, SPEC-NOTES 14). ``C`` carries the
+    9.77 / 10.72 Hz (measured: 1.29 ... 10.81 Hz, docs/seed-readings.md #14). ``C`` carries the
     measured modal damping ``h_e`` in the model's own modes (`ModalDamping`).
 
     The default dampers act between the ground and floors 1 and 2, as 4.13 places
