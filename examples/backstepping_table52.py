@@ -7,7 +7,7 @@ Northridge at 0.4.
 
 J1, J2 normalized by the uncontrolled building; J3 peak first-floor drift (cm); J4 peak
 first-floor absolute acceleration (m/s^2); J5 peak applied damper force / W; J6 RMS of
-the physical damper force (N, SPEC-NOTES 13). The seed's values come from a hybrid test
+the physical damper force (N, docs/seed-readings.md #13). The seed's values come from a hybrid test
 with the real damper: the same order of magnitude is expected, not the same digits.
 """
 

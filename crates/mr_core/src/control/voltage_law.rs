@@ -10,7 +10,7 @@
 //!   `f* = (c_a + c_b v) xdot + (k_a + k_b v)(x - x0) + (alpha_a + alpha_b v) z` (4.20)
 //!   equal the desired physical force `f_c / S_F`, with `z` from a [`BoucWenObserver`]
 //!   and the damper's elongation `x = D_s q / S_L`; "otherwise `v = 0`" when the
-//!   denominator is below a guard (SPEC-NOTES 9).
+//!   denominator is below a guard (docs/seed-readings.md #9).
 //! - Magnitude (seed 6.9-6.11, 6.30-6.31; docs/seed-readings.md, "QFT voltage laws"):
 //!   the linear output is the magnitude of the demand, its sign is the damper's own
 //!   (`z_0` follows the sign of the velocity), so `u_d = alpha_a + alpha_b v` is read
