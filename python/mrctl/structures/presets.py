@@ -18,7 +18,8 @@ from .friction_isolator import FrictionIsolator
 from .shear_building import from_matrices, shear_building
 from .structure import G, Structure
 
-__all__ = ["PRESETS", "get", "three_story", "six_story", "base_isolated", "base_isolator"]
+__all__ = ["PRESETS", "get", "three_story", "six_story", "base_isolated", "base_isolator",
+           "isolator_normal_force", "Q_READINGS"]
 
 CM = 1e-2  # m per cm
 
@@ -33,7 +34,7 @@ _BI_ZETA = 0.05  # structure
 def three_story() -> Structure:
     """3-story building of the real-time hybrid test, damper at the first floor (4.15-4.19).
 
-    ``K`` is the seed's 4.18 in kN/m (printed as N/m; SPEC-NOTES 1), ``C`` the
+    ``K`` is the seed's 4.18 in kN/m (printed as N/m; docs/seed-readings.md #1), ``C`` the
     printed 4.17 in N s/m. Frequencies 1.094 / 3.169 / 4.738 Hz, damping 0.31 /
     0.62 / 0.63 % (seed: 1.09 / 3.17 / 4.74 Hz). One damper between the ground and
     floor 1: ``G_s = [-1, 0, 0]^T`` as 4.19, for the damper's resisting force.
@@ -48,7 +49,7 @@ def three_story() -> Structure:
     C = np.array([[7243.2, -2070.0, 0.0],  # N s/m (4.17)
                   [-2070.0, 4138.2, -2070.0],
                   [0.0, -2070.0, 2070.0]])
-    K = 1e3 * np.array([[9932.0, -5661.0, 0.0],  # kN/m (4.18 prints N/m: SPEC-NOTES 1)
+    K = 1e3 * np.array([[9932.0, -5661.0, 0.0],  # kN/m (4.18 prints N/m: docs/seed-readings.md #1)
                         [-5661.0, 11338.0, -5661.0],
                         [0.0, -5661.0, 5661.0]])
     return from_matrices(M, C, K, dampers=[(0, 1)], name="three-story")
@@ -62,7 +63,7 @@ def six_story(dampers: Sequence[tuple[int, int]] = ((0, 1), (0, 2))) -> Structur
     """6-story WUSCEEL building with two MR dampers (4.12-4.14).
 
     ``k_i = 273 N/cm`` and ``m_i = 0.227 N s^2/cm`` give 1.33 / 3.91 / 6.27 / 8.26 /
-    9.77 / 10.72 Hz (measured: 1.29 ... 10.81 Hz, SPEC-NOTES 14). ``C`` carries the
+    9.77 / 10.72 Hz (measured: 1.29 ... 10.81 Hz, docs/seed-readings.md #14). ``C`` carries the
     measured modal damping ``h_e`` in the model's own modes (`ModalDamping`).
 
     The default dampers act between the ground and floors 1 and 2, as 4.13 places
@@ -152,25 +153,66 @@ def base_isolated(coordinates: str = "absolute",
     )
 
 
-def base_isolator() -> FrictionIsolator:
+#: The two readings of the isolator's normal force Q (4.3; docs/seed-readings.md #4, #28).
+Q_READINGS = ("physical", "printed")
+
+
+def isolator_normal_force(Q: float | str = "physical") -> float:
+    """The normal force ``Q`` (N) of the friction isolator (4.3) under one reading.
+
+    ``"physical"``: ``Q = g sum_{i=1}^{10} m_i = 5.88e7 N``, the weight the isolator
+    carries; ``"printed"``: the seed's ``Q = sum m_i = 6e6`` read as N (the only value
+    that reproduces the narrative of Figs. 5.3-5.4: with the physical Q the isolator
+    sticks most of the time and the MR damper changes nothing); a number: ``Q`` in N.
+
+    Raises
+    ------
+    ParameterError
+        Unknown reading, or a number that is not finite and > 0.
+
+    Examples
+    --------
+    >>> isolator_normal_force(), isolator_normal_force("printed")
+    (58839900.0, 6000000.0)
+    """
+    total = _BI_FLOORS * _BI_MASS  # sum_{i=1}^{10} m_i = 6e6 kg (the seed sums the floors)
+    if isinstance(Q, str):
+        if Q == "physical":
+            return G * total  # g sum m_i, N
+        if Q == "printed":
+            return float(total)  # sum m_i as printed, read as N
+        raise ParameterError(f"argument `Q` = {Q!r}: expected 'physical', 'printed' or a "
+                             "force in N", argument="Q")
+    q = float(Q)
+    if not (np.isfinite(q) and q > 0):
+        raise ParameterError(f"argument `Q` = {Q!r}: must be finite and > 0 (N)",
+                             argument="Q")
+    return q
+
+
+def base_isolator(Q: float | str = "physical") -> FrictionIsolator:
     """Friction isolator of the base-isolated building (4.3), between ground and base.
 
-    ``mu_max = 0.185``, ``delta_mu = 0.09``, ``nu = 2.0`` (s/m), and
-    ``Q = g sum_{i=1}^{10} m_i`` (SPEC-NOTES 4: the seed's ``Q = sum m_i`` is a
-    mass): the seed sums the ten floors, not the base. The seed's ``mu = 0.1`` is
-    not used by 4.3 (the low-velocity coefficient is ``mu_max - delta_mu = 0.095``).
+    ``mu_max = 0.185``, ``delta_mu = 0.09``, ``nu = 2.0`` (s/m), and the normal force
+    ``Q`` of `isolator_normal_force`: by default the physical ``g sum_{i=1}^{10} m_i``
+    (the seed's ``Q = sum m_i`` is a mass; ``Q="printed"`` reads it as N, docs/
+    seed-readings.md #4). The seed sums the ten floors, not the base. The seed's
+    ``mu = 0.1`` is not used by 4.3 (the low-velocity coefficient is
+    ``mu_max - delta_mu = 0.095``).
 
     Examples
     --------
     >>> iso = base_isolator()
     >>> iso.Q, iso.location
     (58839900.0, (0, 1))
+    >>> base_isolator("printed").Q
+    6000000.0
     """
     return FrictionIsolator(
         mu_max=0.185,
         delta_mu=0.09,
         nu=2.0,  # s/m
-        Q=G * (_BI_FLOORS * _BI_MASS),  # g * sum_{i=1}^{10} m_i, N
+        Q=isolator_normal_force(Q),  # N
         location=(0, 1),
     )
 
