@@ -79,7 +79,7 @@ fn bench(c: &mut Criterion) {
     g.sample_size(10);
     g.bench_function("passive_on_indices_only", |b| {
         b.iter(|| {
-            let mut ctl = Passive::new(vec![5.0], 5e-4).unwrap();
+            let mut ctl = Passive::new(vec![5.0], Some(5e-4)).unwrap();
             black_box(simulate(&plant, &set, &ground, Some(&mut ctl), &settings).unwrap())
         })
     });
@@ -92,7 +92,7 @@ fn bench(c: &mut Criterion) {
     hist.decimate = Some(1);
     g.bench_function("passive_on_histories", |b| {
         b.iter(|| {
-            let mut ctl = Passive::new(vec![5.0], 5e-4).unwrap();
+            let mut ctl = Passive::new(vec![5.0], Some(5e-4)).unwrap();
             black_box(simulate(&plant, &set, &ground, Some(&mut ctl), &hist).unwrap())
         })
     });

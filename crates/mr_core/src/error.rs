@@ -70,6 +70,21 @@ pub enum MrError {
     /// The adaptive integrator hit its step budget.
     #[error("maximum number of steps ({n_steps}) reached at t = {t} s")]
     MaxStepsReached { t: f64, n_steps: usize },
+    /// A controller's design does not fit the run it is bound to.
+    #[error("controller `{name}` is designed for {law} {what}, the run has {run}")]
+    Mismatch {
+        name: &'static str,
+        what: &'static str,
+        law: usize,
+        run: usize,
+    },
+    /// A controller outside the core (a user's callback) failed at a sample; the
+    /// caller holds its own error.
+    #[error("the controller failed at t = {t} s")]
+    ControllerFailed { t: f64 },
+    /// A caller-driven loop was stepped past what it can do (the end of its record).
+    #[error("cannot step: {reason} (at t = {t} s)")]
+    Stepping { t: f64, reason: &'static str },
 }
 
 /// Result alias of the core.

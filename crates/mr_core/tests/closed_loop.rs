@@ -72,7 +72,7 @@ fn scaled_viscous_damper_adds_c_sf_over_sl() {
     let plant = Plant::new(1, 1, &[m], &[c], &[k], &[-1.0], &[1.0], &[1.0]).unwrap();
     let dashpot = Damper::Bingham(Bingham::new(0.0, 0.0, c_d, 0.0, 0.0, None).unwrap());
     let set = DamperSet::new(vec![ScaledDamper::new(dashpot, s_l, s_f).unwrap()]);
-    let mut ctl = Passive::new(vec![0.0], 5e-4).unwrap();
+    let mut ctl = Passive::new(vec![0.0], Some(5e-4)).unwrap();
     let r = simulate(
         &plant,
         &set,
@@ -110,7 +110,7 @@ fn energy_balance_with_bouc_wen_damper() {
     )
     .unwrap()]);
     let ground = sine_record(2.0, 2.0 * PI * 1.2, 8.0, 0.01);
-    let mut ctl = Passive::new(vec![2.0], 5e-4).unwrap();
+    let mut ctl = Passive::new(vec![2.0], Some(5e-4)).unwrap();
     let mut s = Settings::new(vec![5.0]);
     s.dt = 2.5e-4;
     let r = simulate(&plant, &set, &ground, Some(&mut ctl), &s).unwrap();
@@ -146,7 +146,7 @@ fn commands_are_held_between_samples_and_saturated() {
     let ground = sine_record(0.1, 3.0, 1.0, 0.01);
     let dt = 1e-3;
     // Ramp v = t, sampled every 10 steps, clipped to 0.5.
-    let mut ctl = Scheduled::new(vec![0.0, 1.0], vec![0.0, 1.0], 1, 10.0 * dt).unwrap();
+    let mut ctl = Scheduled::new(vec![0.0, 1.0], vec![0.0, 1.0], 1, Some(10.0 * dt)).unwrap();
     let mut s = Settings::new(vec![0.5]);
     s.dt = dt;
     let r = simulate(&plant, &set, &ground, Some(&mut ctl), &s).unwrap();
@@ -211,7 +211,7 @@ fn uncontrolled_mode_has_no_damper_force() {
     let ground = sine_record(0.1, 3.0, 2.0, 0.01);
     let mut s = Settings::new(vec![5.0]);
     s.uncontrolled = true;
-    let mut ctl = Passive::new(vec![5.0], 5e-4).unwrap();
+    let mut ctl = Passive::new(vec![5.0], Some(5e-4)).unwrap();
     let r = simulate(&plant, &set, &ground, Some(&mut ctl), &s).unwrap();
     let bare = Plant::new(1, 0, &[1.0], &[0.1], &[10.0], &[], &[1.0], &[]).unwrap();
     let r0 = simulate(
@@ -237,7 +237,7 @@ fn setting_errors() {
         other => panic!("expected SettingError on {want}, got {other:?}"),
     };
     // Period not a multiple of dt.
-    let mut ctl = Passive::new(vec![1.0], 7.5e-4).unwrap();
+    let mut ctl = Passive::new(vec![1.0], Some(7.5e-4)).unwrap();
     setting(
         simulate(
             &plant,
@@ -249,7 +249,7 @@ fn setting_errors() {
         "period",
     );
     // Period shorter than dt.
-    let mut ctl = Passive::new(vec![1.0], 1e-4).unwrap();
+    let mut ctl = Passive::new(vec![1.0], Some(1e-4)).unwrap();
     setting(
         simulate(
             &plant,
@@ -261,7 +261,7 @@ fn setting_errors() {
         "period",
     );
     assert!(matches!(
-        Passive::new(vec![1.0], 0.0),
+        Passive::new(vec![1.0], Some(0.0)),
         Err(MrError::Setting { name: "period", .. })
     ));
     for dt in [0.0, -1e-3, f64::NAN, 2.0] {

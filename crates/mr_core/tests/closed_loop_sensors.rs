@@ -307,7 +307,7 @@ fn sensor_setting_errors() {
 /// A run with constant command `v` and `failures`.
 fn failed(v: f64, failures: Vec<Failure>) -> MrResult<mr_core::closed_loop::ClosedLoopResult> {
     let (plant, set) = building();
-    let mut ctl = Passive::new(vec![v], 2.0 * DT)?;
+    let mut ctl = Passive::new(vec![v], Some(2.0 * DT))?;
     let mut s = Settings::new(vec![5.0]);
     s.dt = DT;
     s.failures = failures;
@@ -395,7 +395,7 @@ fn cases() -> Vec<Case> {
             plant: plant.clone(),
             dampers: set.clone(),
             ground: records[i % 2].clone(),
-            controller: Some(Box::new(Passive::new(vec![i as f64], DT).unwrap())),
+            controller: Some(Box::new(Passive::new(vec![i as f64], Some(DT)).unwrap())),
             settings: s,
             with_uncontrolled: i % 3 == 0,
             histories: i == 5,
@@ -412,7 +412,7 @@ fn batch_is_thread_count_independent_and_equals_single_runs() {
     assert_eq!(one, two);
     assert_eq!(one, many);
     for (i, (case, r)) in cases().into_iter().zip(&one).enumerate() {
-        let mut ctl = Passive::new(vec![i as f64], DT).unwrap();
+        let mut ctl = Passive::new(vec![i as f64], Some(DT)).unwrap();
         let single = simulate(
             &case.plant,
             &case.dampers,

@@ -13,8 +13,10 @@ use super::controller::Controller;
 use super::damper_set::DamperSet;
 use super::ground::GroundMotion;
 use super::indices::{j1, j2, Indices};
+use super::outputs::{ClosedLoopResult, Peaks};
 use super::plant::Plant;
-use super::stepper::{simulate, ClosedLoopResult, Peaks, Settings};
+use super::settings::Settings;
+use super::stepper::{simulate, LoopState, Problem};
 use crate::error::MrError;
 
 /// One run of a batch.
@@ -41,8 +43,9 @@ pub struct CaseResult {
     pub j2: Option<f64>,
     /// Peaks of the run.
     pub peaks: Peaks,
-    /// Peaks of the uncontrolled run (when it was asked for).
+    /// Peaks and J3-J6 of the uncontrolled run (when it was asked for).
     pub uncontrolled: Option<Peaks>,
+    pub uncontrolled_indices: Option<Indices>,
     /// Integration steps of the run.
     pub n_steps: usize,
     /// The full result, when the case asked for histories.
@@ -64,30 +67,49 @@ impl std::fmt::Display for BatchError {
 
 impl std::error::Error for BatchError {}
 
-/// Run one case.
-fn run(mut case: Case) -> Result<CaseResult, MrError> {
-    let unc = if case.with_uncontrolled && case.controller.is_some() {
-        let mut s = case.settings.clone();
-        s.uncontrolled = true;
-        s.decimate = None;
-        let r = simulate(&case.plant, &case.dampers, &case.ground, None, &s)?;
-        Some(r.peaks)
-    } else {
-        None
-    };
+/// Run one case: the controller bound to the run first (its errors come before any
+/// run), then the uncontrolled structure on the same record when asked (J1 and J2 are
+/// computed here, the one place), then the controlled run. A case without controller
+/// is its own reference (J1 = J2 = 1).
+pub fn run_case(mut case: Case) -> Result<CaseResult, MrError> {
     if !case.histories {
         case.settings.decimate = None;
     }
-    let c = case
+    let p = Problem {
+        plant: &case.plant,
+        dampers: &case.dampers,
+        ground: &case.ground,
+        settings: &case.settings,
+    };
+    let controlled = case.controller.is_some();
+    let mut ctl = case
         .controller
         .as_mut()
         .map(|b| b.as_mut() as &mut dyn Controller);
-    let r = simulate(&case.plant, &case.dampers, &case.ground, c, &case.settings)?;
+    let mut st = LoopState::new(&p, ctl.as_deref_mut(), true)?;
+    let unc = if case.with_uncontrolled && controlled {
+        let mut s = case.settings.clone();
+        s.uncontrolled = true;
+        s.decimate = None;
+        Some(simulate(
+            &case.plant,
+            &case.dampers,
+            &case.ground,
+            None,
+            &s,
+        )?)
+    } else {
+        None
+    };
+    let steps = st.remaining().unwrap_or(0);
+    st.advance(&p, ctl, steps)?;
+    let r = st.finish(&p);
     let (j1, j2) = match &unc {
         Some(u) => (
-            Some(j1(&r.peaks.acc, &u.acc)),
-            Some(j2(&r.peaks.acc_rms, &u.acc_rms)),
+            Some(j1(&r.peaks.acc, &u.peaks.acc)),
+            Some(j2(&r.peaks.acc_rms, &u.peaks.acc_rms)),
         ),
+        None if case.with_uncontrolled => (Some(1.0), Some(1.0)),
         None => (None, None),
     };
     Ok(CaseResult {
@@ -95,7 +117,8 @@ fn run(mut case: Case) -> Result<CaseResult, MrError> {
         j1,
         j2,
         peaks: r.peaks.clone(),
-        uncontrolled: unc,
+        uncontrolled_indices: unc.as_ref().map(|u| u.indices),
+        uncontrolled: unc.map(|u| u.peaks),
         n_steps: r.n_steps,
         histories: if case.histories { Some(r) } else { None },
     })
@@ -118,7 +141,7 @@ pub fn simulate_batch(cases: Vec<Case>, threads: usize) -> Result<Vec<CaseResult
                 s.spawn(move || {
                     chunk
                         .into_iter()
-                        .map(|(i, c)| (i, run(c)))
+                        .map(|(i, c)| (i, run_case(c)))
                         .collect::<Vec<_>>()
                 })
             })

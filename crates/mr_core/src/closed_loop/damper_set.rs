@@ -1,12 +1,14 @@
-//! The dampers of a closed loop: any of the fixed-state models of `mr_core::dampers`
-//! behind one enum, each with the RTHT scaling of 4.3.4 (`S_L`, `S_F`), driven on
-//! slices of the loop's combined state vector.
+//! The devices of a closed loop: any of the fixed-state models of `mr_core::dampers`,
+//! the ideal actuator and the external device slot ([`super::devices`]) behind one
+//! enum, each with the RTHT scaling of 4.3.4 (`S_L`, `S_F`), driven on slices of the
+//! loop's combined state vector.
 //!
 //! Scaling: the damper's piston displacement is the structure's elongation over
 //! `S_L` (`x_p = x_1r / S_L`, velocity likewise) and the force applied to the
 //! structure is `S_F` times the damper's (`f_mr = S_F f_mr*`); the seed uses
 //! `S_L = 7.25`, `S_F = 60`; both default to 1 (a full-scale damper).
 
+use super::devices::{ExternalForce, IdealActuator};
 use crate::dampers::{
     Bingham, BoucWen, Dahl, DamperInput, DamperModel, ExtendedBingham, Gavin, Guo, LuGre,
     SpencerBoucWen, SuspensionTanh,
@@ -14,7 +16,7 @@ use crate::dampers::{
 use crate::error::{positive, MrResult};
 use crate::ode::StateVec;
 
-/// One damper model of any fixed-state kind.
+/// One device model of any fixed-state kind.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Damper {
     BoucWen(BoucWen),
@@ -27,6 +29,10 @@ pub enum Damper {
     LuGre(LuGre),
     SuspensionTanh(SuspensionTanh),
     FrictionIsolator(crate::dampers::FrictionIsolator),
+    /// A force-commanded ideal actuator (its command is a force, N).
+    IdealActuator(IdealActuator),
+    /// An external device: its force comes from the caller each period.
+    External(ExternalForce),
 }
 
 /// Run `$body` with `$m` bound to the inner model of `$self`.
@@ -43,6 +49,8 @@ macro_rules! dispatch {
             Damper::LuGre($m) => $body,
             Damper::SuspensionTanh($m) => $body,
             Damper::FrictionIsolator($m) => $body,
+            Damper::IdealActuator($m) => $body,
+            Damper::External($m) => $body,
         }
     };
 }
@@ -56,6 +64,21 @@ fn load<M: DamperModel>(m: &M, s: &[f64]) -> M::State {
 }
 
 impl Damper {
+    /// The range `(lo, hi)` the loop clips this device's command to, given the run's
+    /// bound `v_max`: `[0, v_max]` for an MR damper's voltage or current (and for the
+    /// command an external device receives), `[-f_max, f_max]` for an actuator's force.
+    pub fn command_range(&self, v_max: f64) -> (f64, f64) {
+        match self {
+            Damper::IdealActuator(a) => (-a.f_max(), a.f_max()),
+            _ => (0.0, v_max),
+        }
+    }
+
+    /// Whether the device's force comes from the caller ([`Damper::External`]).
+    pub fn is_external(&self) -> bool {
+        matches!(self, Damper::External(_))
+    }
+
     /// Number of state components.
     pub fn state_len(&self) -> usize {
         dispatch!(self, m => m.initial_state().len())

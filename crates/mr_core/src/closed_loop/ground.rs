@@ -99,6 +99,39 @@ impl GroundMotion {
         Ok(g)
     }
 
+    /// A caller-given acceleration: the window `[t0, t0 + dt]` of one controller
+    /// period, from rest, holding `a0` until [`GroundMotion::shift`] gives the next
+    /// sample (the acceleration is linear between the samples, as for a record).
+    pub fn stream(t0: f64, dt: f64, a0: f64) -> MrResult<Self> {
+        crate::error::finite("ag", a0)?;
+        crate::error::positive("dt", dt)?;
+        Ok(Self {
+            t0,
+            dt,
+            inv_dt: 1.0 / dt,
+            ag: vec![a0, a0],
+            vg: vec![0.0, 0.5 * dt * (a0 + a0)],
+            xg: vec![0.0, dt * dt * (a0 / 3.0 + a0 / 6.0)],
+            given: false,
+        })
+    }
+
+    /// Move a [`GroundMotion::stream`] window on: it now starts at `t0` (the end of
+    /// the last one) with the last sample, and ends with `a_next` (m/s^2, finite).
+    pub fn shift(&mut self, t0: f64, a_next: f64) -> MrResult<()> {
+        crate::error::finite("ag", a_next)?;
+        let dt = self.dt;
+        let (a0, v0, x0) = (self.ag[1], self.vg[1], self.xg[1]);
+        self.t0 = t0;
+        self.ag[0] = a0;
+        self.ag[1] = a_next;
+        self.vg[0] = v0;
+        self.vg[1] = v0 + 0.5 * dt * (a0 + a_next);
+        self.xg[0] = x0;
+        self.xg[1] = x0 + dt * v0 + dt * dt * (a0 / 3.0 + a_next / 6.0);
+        Ok(())
+    }
+
     /// Ground velocity and displacement `(xdot_g, x_g)` at `t` (held outside the
     /// record: the values at its ends).
     pub fn motion_at(&self, t: f64) -> (f64, f64) {

@@ -254,6 +254,11 @@ impl Plant {
         self.omega_max
     }
 
+    /// `D_s`, row-major `(n_d, n)`.
+    pub fn d_s(&self) -> &[f64] {
+        &self.d_s
+    }
+
     /// The influence vector `L_s`.
     pub fn l_s(&self) -> &[f64] {
         &self.l_s

@@ -52,8 +52,8 @@
 //!   sample (the exact integral of the held right-hand side, forward Euler in effect);
 //!   the command at sample `k` uses the estimates before that update.
 
-use super::observer::BoucWenObserver;
-use crate::closed_loop::{Controller, Measurements};
+use super::observer::{BoucWenObserver, MAX_SUBSTEP};
+use crate::closed_loop::{check_period, Controller, Measurements, RunContext};
 use crate::dampers::BoucWen;
 use crate::error::{all_finite, finite, non_negative, positive, MrError, MrResult};
 
@@ -165,6 +165,7 @@ pub struct AdaptiveBackstepping {
     n: usize,
     n_d: usize,
     v_max: f64,
+    design_period: Option<f64>,
     period: f64,
     /// Theorem 2: `Delta1` and `Delta0 + Delta1 D_v + F`.
     delta1: f64,
@@ -194,18 +195,13 @@ fn sgn(a: f64) -> f64 {
 
 impl AdaptiveBackstepping {
     /// The controller of `design` for the MR damper `model` (a Bouc-Wen model without
-    /// command filter) with `D_s` row `d` (length `n`), RTHT scales `s_l, s_f`, command
-    /// bounds `v_max` (one per damper, > 0), sampled every `period` s.
-    #[allow(clippy::too_many_arguments)]
+    /// command filter), sampled every `period` s (`None`: every integration step). The
+    /// run gives the MR damper's `D_s` row, its RTHT scales and the command bounds,
+    /// and is checked against the design's indices, at binding.
     pub fn new(
         design: AdaptiveBacksteppingDesign,
         model: BoucWen,
-        d: Vec<f64>,
-        n_d: usize,
-        s_l: f64,
-        s_f: f64,
-        v_max: &[f64],
-        period: f64,
+        period: Option<f64>,
     ) -> MrResult<Self> {
         let g = &design;
         positive("m0", g.m0)?;
@@ -219,24 +215,7 @@ impl AdaptiveBackstepping {
         non_negative("c0", g.c0)?;
         non_negative("k0", g.k0)?;
         positive("eps", g.eps)?;
-        positive("s_l", s_l)?;
-        positive("s_f", s_f)?;
-        positive("period", period)?;
-        all_finite("D_s", &d)?;
-        let n = d.len();
-        for (name, i, len) in [
-            ("base", g.base, n),
-            ("first", g.first, n),
-            ("mr", g.mr, n_d),
-        ] {
-            if i >= len {
-                return Err(MrError::Parameter {
-                    name,
-                    value: i as f64,
-                    reason: "index out of range",
-                });
-            }
-        }
+        let design_period = check_period(period)?;
         if g.base == g.first {
             return Err(MrError::Parameter {
                 name: "first",
@@ -244,24 +223,12 @@ impl AdaptiveBackstepping {
                 reason: "must differ from the base's index",
             });
         }
-        if let Some(i) = g.isolator {
-            if i >= n_d || i == g.mr {
-                return Err(MrError::Parameter {
-                    name: "isolator",
-                    value: i as f64,
-                    reason: "must be a damper index other than the MR damper's",
-                });
-            }
-        }
-        if v_max.len() != n_d {
-            return Err(MrError::Shape {
-                name: "v_max",
-                got: v_max.len(),
-                expected: n_d,
+        if g.isolator == Some(g.mr) {
+            return Err(MrError::Parameter {
+                name: "isolator",
+                value: g.mr as f64,
+                reason: "must be a damper index other than the MR damper's",
             });
-        }
-        for &v in v_max {
-            positive("v_max", v)?;
         }
         if model.eta().is_some() {
             return Err(MrError::Parameter {
@@ -287,17 +254,18 @@ impl AdaptiveBackstepping {
             }
         };
         Ok(Self {
-            observer: BoucWenObserver::new(model.law, period)?,
+            observer: BoucWenObserver::new(model.law, design_period.unwrap_or(MAX_SUBSTEP))?,
             theta: g.theta0,
-            v_max: v_max[g.mr],
+            v_max: 0.0,
             design,
             model,
-            d,
-            inv_s_l: 1.0 / s_l,
-            inv_s_f: 1.0 / s_f,
-            n,
-            n_d,
-            period,
+            d: Vec::new(),
+            inv_s_l: 1.0,
+            inv_s_f: 1.0,
+            n: 0,
+            n_d: 0,
+            design_period,
+            period: design_period.unwrap_or(f64::NAN),
             delta1,
             robust,
             v_prev: 0.0,
@@ -319,6 +287,46 @@ impl AdaptiveBackstepping {
 impl Controller for AdaptiveBackstepping {
     fn period(&self) -> f64 {
         self.period
+    }
+
+    fn bind(&mut self, ctx: &RunContext) -> MrResult<()> {
+        let g = &self.design;
+        for (name, i, len) in [
+            ("base", g.base, ctx.n),
+            ("first", g.first, ctx.n),
+            ("mr", g.mr, ctx.n_d),
+        ] {
+            if i >= len {
+                return Err(MrError::Parameter {
+                    name,
+                    value: i as f64,
+                    reason: "index out of range of the run's structure",
+                });
+            }
+        }
+        if let Some(i) = g.isolator {
+            if i >= ctx.n_d {
+                return Err(MrError::Parameter {
+                    name: "isolator",
+                    value: i as f64,
+                    reason: "index out of range of the run's dampers",
+                });
+            }
+        }
+        let v_max = ctx.positive_v_max()?;
+        let j = g.mr;
+        let (s_l, s_f) = (positive("s_l", ctx.s_l[j])?, positive("s_f", ctx.s_f[j])?);
+        let d = ctx.d_row(j);
+        all_finite("D_s", d)?;
+        self.period = ctx.period(self.design_period);
+        self.observer = BoucWenObserver::new(self.model.law, self.period)?;
+        self.d = d.to_vec();
+        self.inv_s_l = 1.0 / s_l;
+        self.inv_s_f = 1.0 / s_f;
+        self.n = ctx.n;
+        self.n_d = ctx.n_d;
+        self.v_max = v_max[j];
+        Ok(())
     }
 
     fn reset(&mut self) {
@@ -454,10 +462,20 @@ mod tests {
         }
     }
 
-    fn build(g: AdaptiveBacksteppingDesign) -> MrResult<AdaptiveBackstepping> {
-        let mut d = vec![0.0; 11];
+    fn build_with(g: AdaptiveBacksteppingDesign, v_max: &[f64]) -> MrResult<AdaptiveBackstepping> {
+        let mut c = AdaptiveBackstepping::new(g, damper(), Some(1e-3))?;
+        // 11 floors, two devices (isolator and MR damper) both between ground and base.
+        let mut ctx = RunContext::test(11, v_max);
+        let mut d = vec![0.0; 22];
         d[0] = 1.0;
-        AdaptiveBackstepping::new(g, damper(), d, 2, 1.0, 1.0, &[5.0, 5.0], 1e-3)
+        d[11] = 1.0;
+        ctx.d_s = Box::leak(d.into_boxed_slice());
+        c.bind(&ctx)?;
+        Ok(c)
+    }
+
+    fn build(g: AdaptiveBacksteppingDesign) -> MrResult<AdaptiveBackstepping> {
+        build_with(g, &[5.0, 5.0])
     }
 
     #[test]
@@ -474,10 +492,7 @@ mod tests {
             f(&mut g);
             assert!(build(g).is_err());
         }
-        let mut d = vec![0.0; 11];
-        d[0] = 1.0;
-        let g = design(Theorem::One);
-        assert!(AdaptiveBackstepping::new(g, damper(), d, 2, 1.0, 1.0, &[5.0, 0.0], 1e-3).is_err());
+        assert!(build_with(design(Theorem::One), &[5.0, 0.0]).is_err());
     }
 
     #[test]

@@ -40,7 +40,7 @@
 //! (measurements out of range) commands 0.
 
 use super::voltage_law::VoltageLaw;
-use crate::closed_loop::{Controller, Measurements};
+use crate::closed_loop::{check_period, Controller, Measurements, RunContext};
 use crate::error::{all_finite, positive, MrError, MrResult};
 
 /// The backstepping controller of 5.42 with the voltage law 5.48 or 5.49.
@@ -54,6 +54,7 @@ pub struct Backstepping {
     h_2: f64,
     law: VoltageLaw,
     v_max: [f64; 1],
+    design_period: Option<f64>,
     period: f64,
     f_mr: f64,
 }
@@ -62,8 +63,9 @@ impl Backstepping {
     /// From the first floor's mass `m_1` (kg, > 0), the first rows of the stiffness
     /// and damping matrices (`n` values each, finite), the gains `h_1, h_2` (1/s, > 0),
     /// the voltage `law` (`Clipped` 5.48, `BoucWenInverse` 5.49 with one damper, or
-    /// `Direct`), the command bound `v_max` (> 0) and the period (s, > 0).
-    #[allow(clippy::too_many_arguments)]
+    /// `Direct`) and the period (s, > 0; `None`: every integration step). The run
+    /// must have one damper between the ground and the first floor (checked at
+    /// binding, which also gives the command bound `V_max`).
     pub fn new(
         m_1: f64,
         k_row: Vec<f64>,
@@ -71,14 +73,12 @@ impl Backstepping {
         h_1: f64,
         h_2: f64,
         law: VoltageLaw,
-        v_max: f64,
-        period: f64,
+        period: Option<f64>,
     ) -> MrResult<Self> {
         positive("m_1", m_1)?;
         positive("h_1", h_1)?;
         positive("h_2", h_2)?;
-        positive("v_max", v_max)?;
-        positive("period", period)?;
+        let design_period = check_period(period)?;
         if k_row.is_empty() {
             return Err(MrError::Shape {
                 name: "k_row",
@@ -103,8 +103,9 @@ impl Backstepping {
             h_1,
             h_2,
             law,
-            v_max: [v_max],
-            period,
+            v_max: [0.0],
+            design_period,
+            period: design_period.unwrap_or(f64::NAN),
             f_mr: 0.0,
         })
     }
@@ -139,6 +140,22 @@ impl Backstepping {
 impl Controller for Backstepping {
     fn period(&self) -> f64 {
         self.period
+    }
+
+    fn bind(&mut self, ctx: &RunContext) -> MrResult<()> {
+        ctx.check_devices("backstepping", 1)?;
+        ctx.check_floors("backstepping", self.n())?;
+        let first_floor = ctx.d_s.first() == Some(&1.0) && ctx.d_s[1..].iter().all(|&v| v == 0.0);
+        if !first_floor {
+            return Err(MrError::Setting {
+                name: "D_s",
+                value: ctx.d_s.first().copied().unwrap_or(f64::NAN),
+                reason: "the backstepping law of 5.42 needs its damper between the ground and the first floor (D_s = [1, 0, ...])",
+            });
+        }
+        self.v_max = [positive("v_max", ctx.v_max[0])?];
+        self.period = ctx.period(self.design_period);
+        self.law.bind(ctx, self.period)
     }
 
     fn reset(&mut self) {
@@ -194,17 +211,18 @@ mod tests {
     }
 
     fn three_story(law: VoltageLaw) -> Backstepping {
-        Backstepping::new(
+        let mut c = Backstepping::new(
             20253.0,
             vec![9.932e6, -5.661e6, 0.0],
             vec![7243.2, -2070.0, 0.0],
             1e-3,
             1e-6,
             law,
-            5.0,
-            5e-4,
+            Some(5e-4),
         )
-        .unwrap()
+        .unwrap();
+        c.bind(&RunContext::test(3, &[5.0])).unwrap();
+        c
     }
 
     #[test]
@@ -258,9 +276,9 @@ mod tests {
                 h_1,
                 h_2,
                 VoltageLaw::Clipped,
-                v_max,
-                1e-3,
+                Some(1e-3),
             )
+            .and_then(|mut c| c.bind(&RunContext::test(2, &[v_max])).map(|_| c))
         };
         assert!(matches!(
             mk(-1.0, 1.0, 5.0),
@@ -282,8 +300,7 @@ mod tests {
                 1.0,
                 1.0,
                 VoltageLaw::Clipped,
-                5.0,
-                1e-3
+                Some(1e-3)
             ),
             Err(MrError::Shape { name: "c_row", .. })
         ));

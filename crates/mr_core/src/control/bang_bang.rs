@@ -15,8 +15,8 @@
 //! (Jansen & Dyke's `v_i = V_max H(-z^T P B_i f_i)` with `P = 1/2 diag(K, M)`). The
 //! law reads only the velocity across damper `i` and its force: decentralized.
 
-use crate::closed_loop::{Controller, Measurements};
-use crate::error::{all_finite, matrix, positive, MrError, MrResult};
+use crate::closed_loop::{check_period, Controller, Measurements, RunContext};
+use crate::error::{all_finite, matrix, MrError, MrResult};
 
 /// `v_i = V_max H(xdot_i f_i)`, `xdot_i = d_i . q' + g_i xdot_g`.
 #[derive(Debug, Clone, PartialEq)]
@@ -26,33 +26,26 @@ pub struct BangBang {
     /// Ground-velocity coefficient per damper: `D_s,i L_s` (absolute energy) or 0.
     g: Vec<f64>,
     v_max: Vec<f64>,
+    design_period: Option<f64>,
     period: f64,
     n: usize,
 }
 
 impl BangBang {
-    /// From the damper rows `d` (row-major `n_d x n`, `n_d = v_max.len()`), the ground
-    /// coefficients `g` (one per damper), the bounds `v_max` (> 0) and the `period` (s).
-    pub fn new(d: Vec<f64>, g: Vec<f64>, v_max: Vec<f64>, period: f64, n: usize) -> MrResult<Self> {
-        positive("period", period)?;
-        for &v in &v_max {
-            positive("v_max", v)?;
-        }
-        let n_d = v_max.len();
+    /// From the damper rows `d` (row-major `n_d x n`) and the ground coefficients `g`
+    /// (one per damper, `n_d = g.len()`), sampled every `period` s (`None`: every
+    /// integration step); the bounds `V_max` come from the run.
+    pub fn new(d: Vec<f64>, g: Vec<f64>, n: usize, period: Option<f64>) -> MrResult<Self> {
+        let design_period = check_period(period)?;
+        let n_d = g.len();
         matrix("D_s", &d, n_d, n)?;
-        if g.len() != n_d {
-            return Err(MrError::Shape {
-                name: "g",
-                got: g.len(),
-                expected: n_d,
-            });
-        }
         all_finite("g", &g)?;
         Ok(Self {
             d,
             g,
-            v_max,
-            period,
+            v_max: vec![0.0; n_d],
+            design_period,
+            period: design_period.unwrap_or(f64::NAN),
             n,
         })
     }
@@ -61,6 +54,14 @@ impl BangBang {
 impl Controller for BangBang {
     fn period(&self) -> f64 {
         self.period
+    }
+
+    fn bind(&mut self, ctx: &RunContext) -> MrResult<()> {
+        ctx.check_devices("bang-bang", self.g.len())?;
+        ctx.check_floors("bang-bang", self.n)?;
+        self.v_max = ctx.positive_v_max()?;
+        self.period = ctx.period(self.design_period);
+        Ok(())
     }
 
     fn reset(&mut self) {}
@@ -108,14 +109,9 @@ mod tests {
     #[test]
     fn on_exactly_when_dissipating() {
         // Dampers ground-floor 1 and floor 1-2 (D_s rows), absolute energy on the first.
-        let mut c = BangBang::new(
-            vec![1.0, 0.0, -1.0, 1.0],
-            vec![1.0, 0.0],
-            vec![5.0, 2.0],
-            1e-3,
-            2,
-        )
-        .unwrap();
+        let mut c =
+            BangBang::new(vec![1.0, 0.0, -1.0, 1.0], vec![1.0, 0.0], 2, Some(1e-3)).unwrap();
+        c.bind(&RunContext::test(2, &[5.0, 2.0])).unwrap();
         let mut v = [0.0; 2];
         // xdot_1 = 0.1 + 0.2 > 0 with f_1 > 0: on; xdot_2 = 0.3 - 0.1 > 0, f_2 < 0: off.
         c.sample(
@@ -136,10 +132,11 @@ mod tests {
 
     #[test]
     fn rejects_bad_settings() {
-        assert!(BangBang::new(vec![1.0], vec![0.0], vec![0.0], 1e-3, 1).is_err());
-        assert!(BangBang::new(vec![1.0], vec![0.0], vec![5.0], 0.0, 1).is_err());
-        assert!(BangBang::new(vec![1.0, 0.0], vec![0.0], vec![5.0], 1e-3, 1).is_err());
-        assert!(BangBang::new(vec![1.0], vec![], vec![5.0], 1e-3, 1).is_err());
-        assert!(BangBang::new(vec![f64::NAN], vec![0.0], vec![5.0], 1e-3, 1).is_err());
+        let mut c = BangBang::new(vec![1.0], vec![0.0], 1, Some(1e-3)).unwrap();
+        assert!(c.bind(&RunContext::test(1, &[0.0])).is_err());
+        assert!(BangBang::new(vec![1.0], vec![0.0], 1, Some(0.0)).is_err());
+        assert!(BangBang::new(vec![1.0, 0.0], vec![0.0], 1, Some(1e-3)).is_err());
+        assert!(BangBang::new(vec![1.0], vec![], 1, Some(1e-3)).is_err());
+        assert!(BangBang::new(vec![f64::NAN], vec![0.0], 1, Some(1e-3)).is_err());
     }
 }

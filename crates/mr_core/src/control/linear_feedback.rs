@@ -7,8 +7,8 @@
 use super::lti::DiscreteLti;
 use super::outputs::Outputs;
 use super::voltage_law::VoltageLaw;
-use crate::closed_loop::{Controller, Measurements};
-use crate::error::{positive, MrError, MrResult};
+use crate::closed_loop::{check_period, Controller, Measurements, RunContext};
+use crate::error::{MrError, MrResult};
 
 /// `y -> (A, B, C, D) -> f_c -> v`.
 #[derive(Debug, Clone, PartialEq)]
@@ -17,6 +17,7 @@ pub struct LinearFeedback {
     lti: DiscreteLti,
     law: VoltageLaw,
     v_max: Vec<f64>,
+    design_period: Option<f64>,
     period: f64,
     y: Vec<f64>,
     f_c: Vec<f64>,
@@ -24,35 +25,22 @@ pub struct LinearFeedback {
 
 impl LinearFeedback {
     /// From the measured `outputs` (the inputs of `lti`, in order), `lti` with one
-    /// output per damper, the voltage `law`, the command bounds `v_max` (one per
-    /// damper, the law's `V_max`) and the sampling `period` (s, the period `lti` was
-    /// discretized at), for `n` floors.
+    /// output per damper, the voltage `law` and the sampling `period` (s, the period
+    /// `lti` was discretized at; `None`: the run's integration step). The run's sizes,
+    /// command bounds and scales come at [`Controller::bind`].
     pub fn new(
         outputs: Outputs,
         lti: DiscreteLti,
         law: VoltageLaw,
-        v_max: Vec<f64>,
-        period: f64,
-        n: usize,
+        period: Option<f64>,
     ) -> MrResult<Self> {
-        let n_d = v_max.len();
-        positive("period", period)?;
-        for &v in &v_max {
-            positive("v_max", v)?;
-        }
-        outputs.validate(n, n_d)?;
+        let n_d = lti.n_outputs();
+        let design_period = check_period(period)?;
         if lti.n_inputs() != outputs.len() {
             return Err(MrError::Shape {
                 name: "outputs",
                 got: outputs.len(),
                 expected: lti.n_inputs(),
-            });
-        }
-        if lti.n_outputs() != n_d {
-            return Err(MrError::Shape {
-                name: "C",
-                got: lti.n_outputs(),
-                expected: n_d,
             });
         }
         law.validate(n_d)?;
@@ -62,9 +50,15 @@ impl LinearFeedback {
             outputs,
             lti,
             law,
-            v_max,
-            period,
+            v_max: vec![0.0; n_d],
+            design_period,
+            period: design_period.unwrap_or(f64::NAN),
         })
+    }
+
+    /// Dampers commanded.
+    pub fn n_dampers(&self) -> usize {
+        self.f_c.len()
     }
 
     /// The desired forces of the last sample (N).
@@ -76,6 +70,19 @@ impl LinearFeedback {
 impl Controller for LinearFeedback {
     fn period(&self) -> f64 {
         self.period
+    }
+
+    fn bind(&mut self, ctx: &RunContext) -> MrResult<()> {
+        ctx.check_devices("linear-feedback", self.n_dampers())?;
+        self.outputs.validate(ctx.n, ctx.n_d)?;
+        self.period = ctx.period(self.design_period);
+        self.law.bind(ctx, self.period)?;
+        self.v_max = if self.law.uses_v_max() {
+            ctx.positive_v_max()?
+        } else {
+            ctx.v_max.to_vec()
+        };
+        Ok(())
     }
 
     fn reset(&mut self) {

@@ -11,8 +11,8 @@
 //! `B_i` the column of damper `i` in `z' = A z + B f + E a_g`, `f_i` the measured
 //! (applied) force. The core receives the rows `w_i = (P B_i)^T`.
 
-use crate::closed_loop::{Controller, Measurements};
-use crate::error::{matrix, positive, MrError, MrResult};
+use crate::closed_loop::{check_period, Controller, Measurements, RunContext};
+use crate::error::{matrix, MrError, MrResult};
 
 /// `v_i = V_max H(-(w_i . z) f_i)` with `z = [q; q']`.
 #[derive(Debug, Clone, PartialEq)]
@@ -20,24 +20,23 @@ pub struct Lyapunov {
     /// `(P B)^T`, row-major `n_d x 2n`.
     w: Vec<f64>,
     v_max: Vec<f64>,
+    design_period: Option<f64>,
     period: f64,
     n: usize,
 }
 
 impl Lyapunov {
-    /// From `w = (P B)^T` (row-major `n_d x 2n`, `n_d = v_max.len()`), the bounds
-    /// `v_max` (> 0), the `period` (s) and `n` floors.
-    pub fn new(w: Vec<f64>, v_max: Vec<f64>, period: f64, n: usize) -> MrResult<Self> {
-        positive("period", period)?;
-        for &v in &v_max {
-            positive("v_max", v)?;
-        }
-        let n_d = v_max.len();
+    /// From `w = (P B)^T` (row-major `n_d x 2n`) for `n` floors, sampled every
+    /// `period` s (`None`: every integration step); the bounds `V_max` come from the
+    /// run.
+    pub fn new(w: Vec<f64>, n_d: usize, n: usize, period: Option<f64>) -> MrResult<Self> {
+        let design_period = check_period(period)?;
         matrix("PB", &w, n_d, 2 * n)?;
         Ok(Self {
             w,
-            v_max,
-            period,
+            v_max: vec![0.0; n_d],
+            design_period,
+            period: design_period.unwrap_or(f64::NAN),
             n,
         })
     }
@@ -46,6 +45,14 @@ impl Lyapunov {
 impl Controller for Lyapunov {
     fn period(&self) -> f64 {
         self.period
+    }
+
+    fn bind(&mut self, ctx: &RunContext) -> MrResult<()> {
+        ctx.check_devices("lyapunov", self.v_max.len())?;
+        ctx.check_floors("lyapunov", self.n)?;
+        self.v_max = ctx.positive_v_max()?;
+        self.period = ctx.period(self.design_period);
+        Ok(())
     }
 
     fn reset(&mut self) {}
@@ -80,7 +87,8 @@ mod tests {
     #[test]
     fn switches_on_the_sign_of_dv_dt() {
         // One floor: z = [q, qd], w = (P B)^T = [1, 2].
-        let mut c = Lyapunov::new(vec![1.0, 2.0], vec![5.0], 1e-3, 1).unwrap();
+        let mut c = Lyapunov::new(vec![1.0, 2.0], 1, 1, Some(1e-3)).unwrap();
+        c.bind(&RunContext::test(1, &[5.0])).unwrap();
         let mut v = [0.0];
         let m = |q: &'static [f64], qd: &'static [f64], f: &'static [f64]| Measurements {
             q,
@@ -103,9 +111,14 @@ mod tests {
 
     #[test]
     fn rejects_bad_settings() {
-        assert!(Lyapunov::new(vec![1.0], vec![5.0], 1e-3, 1).is_err());
-        assert!(Lyapunov::new(vec![1.0, 2.0], vec![-5.0], 1e-3, 1).is_err());
-        assert!(Lyapunov::new(vec![1.0, f64::INFINITY], vec![5.0], 1e-3, 1).is_err());
-        assert!(Lyapunov::new(vec![1.0, 2.0], vec![5.0], f64::NAN, 1).is_err());
+        assert!(Lyapunov::new(vec![1.0], 1, 1, Some(1e-3)).is_err());
+        let mut c = Lyapunov::new(vec![1.0, 2.0], 1, 1, Some(1e-3)).unwrap();
+        assert!(c.bind(&RunContext::test(1, &[-5.0])).is_err());
+        assert!(matches!(
+            c.bind(&RunContext::test(2, &[5.0])),
+            Err(MrError::Mismatch { .. })
+        ));
+        assert!(Lyapunov::new(vec![1.0, f64::INFINITY], 1, 1, Some(1e-3)).is_err());
+        assert!(Lyapunov::new(vec![1.0, 2.0], 1, 1, Some(f64::NAN)).is_err());
     }
 }

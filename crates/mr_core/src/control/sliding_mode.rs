@@ -17,7 +17,7 @@
 //! damper model"), then saturated to `[0, V_max]` (non-finite: 0).
 
 use super::voltage_law::VoltageLaw;
-use crate::closed_loop::{Controller, Measurements};
+use crate::closed_loop::{check_period, Controller, Measurements, RunContext};
 use crate::error::{matrix, positive, MrError, MrResult};
 
 /// `f_c = -G z - K sat(S z / Phi)`, then a voltage law.
@@ -33,6 +33,7 @@ pub struct SlidingMode {
     phi: Vec<f64>,
     law: VoltageLaw,
     v_max: Vec<f64>,
+    design_period: Option<f64>,
     period: f64,
     n: usize,
     sat: Vec<f64>,
@@ -41,34 +42,23 @@ pub struct SlidingMode {
 
 impl SlidingMode {
     /// From `S`, `G` (row-major `n_d x 2n`), `K` (row-major `n_d x n_d`, diagonal
-    /// `>= 0`), the boundary layers `phi` (> 0, one per damper), the voltage `law`,
-    /// the bounds `v_max` (> 0, `n_d = v_max.len()`), the `period` (s), `n` floors.
-    #[allow(clippy::too_many_arguments)]
+    /// `>= 0`), the boundary layers `phi` (> 0, one per damper, `n_d = phi.len()`),
+    /// the voltage `law`, `n` floors, sampled every `period` s (`None`: every
+    /// integration step); the bounds `V_max` come from the run.
     pub fn new(
         s: Vec<f64>,
         g: Vec<f64>,
         k: Vec<f64>,
         phi: Vec<f64>,
         law: VoltageLaw,
-        v_max: Vec<f64>,
-        period: f64,
         n: usize,
+        period: Option<f64>,
     ) -> MrResult<Self> {
-        positive("period", period)?;
-        for &v in &v_max {
-            positive("v_max", v)?;
-        }
-        let n_d = v_max.len();
+        let design_period = check_period(period)?;
+        let n_d = phi.len();
         matrix("S", &s, n_d, 2 * n)?;
         matrix("G", &g, n_d, 2 * n)?;
         matrix("K", &k, n_d, n_d)?;
-        if phi.len() != n_d {
-            return Err(MrError::Shape {
-                name: "phi",
-                got: phi.len(),
-                expected: n_d,
-            });
-        }
         for &p in &phi {
             positive("phi", p)?;
         }
@@ -88,8 +78,9 @@ impl SlidingMode {
             k,
             phi,
             law,
-            v_max,
-            period,
+            v_max: vec![0.0; n_d],
+            design_period,
+            period: design_period.unwrap_or(f64::NAN),
             n,
             sat: vec![0.0; n_d],
             f_c: vec![0.0; n_d],
@@ -113,6 +104,15 @@ fn dot_state(row: &[f64], q: &[f64], qd: &[f64]) -> f64 {
 impl Controller for SlidingMode {
     fn period(&self) -> f64 {
         self.period
+    }
+
+    fn bind(&mut self, ctx: &RunContext) -> MrResult<()> {
+        ctx.check_devices("sliding-mode", self.phi.len())?;
+        ctx.check_floors("sliding-mode", self.n)?;
+        self.period = ctx.period(self.design_period);
+        self.law.bind(ctx, self.period)?;
+        self.v_max = ctx.positive_v_max()?;
+        Ok(())
     }
 
     fn reset(&mut self) {
@@ -160,11 +160,11 @@ mod tests {
             vec![10.0],
             vec![0.5],
             VoltageLaw::Clipped,
-            vec![5.0],
-            1e-3,
             1,
+            Some(1e-3),
         )
         .unwrap();
+        c.bind(&RunContext::test(1, &[5.0])).unwrap();
         let mut v = [0.0];
         let m = |q: &'static [f64], qd: &'static [f64], f: &'static [f64]| Measurements {
             q,
@@ -195,10 +195,10 @@ mod tests {
                 vec![k],
                 vec![phi],
                 VoltageLaw::Clipped,
-                vec![v],
-                1e-3,
                 1,
+                Some(1e-3),
             )
+            .and_then(|mut c| c.bind(&RunContext::test(1, &[v])))
             .is_ok()
         };
         assert!(ok(1.0, 0.5, 5.0));
@@ -211,9 +211,8 @@ mod tests {
             vec![1.0],
             vec![0.5],
             VoltageLaw::Clipped,
-            vec![5.0],
-            1e-3,
             1,
+            Some(1e-3),
         );
         assert!(bad_shape.is_err());
     }

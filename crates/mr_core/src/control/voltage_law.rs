@@ -13,8 +13,8 @@
 //!   denominator is below a guard (SPEC-NOTES 9).
 //! - Direct: the linear output is the command itself.
 
-use super::observer::BoucWenObserver;
-use crate::closed_loop::Measurements;
+use super::observer::{BoucWenObserver, MAX_SUBSTEP};
+use crate::closed_loop::{Measurements, RunContext};
 use crate::dampers::BoucWen;
 use crate::error::{positive, MrError, MrResult};
 
@@ -33,28 +33,32 @@ pub struct BoucWenInverse {
 }
 
 impl BoucWenInverse {
-    /// The inverse of `model` at elongation `d . q / s_l`, force scale `s_f`, sampled
-    /// every `period` s; commands 0 when `|den| < eps` (N/V, > 0).
-    pub fn new(
-        model: BoucWen,
-        d: Vec<f64>,
-        s_l: f64,
-        s_f: f64,
-        eps: f64,
-        period: f64,
-    ) -> MrResult<Self> {
-        positive("s_l", s_l)?;
-        positive("s_f", s_f)?;
+    /// The inverse of `model`, commanding 0 when `|den| < eps` (N/V, > 0); its
+    /// damper's `D_s` row, scales and sampling period come from the run
+    /// ([`BoucWenInverse::bind`]).
+    pub fn new(model: BoucWen, eps: f64) -> MrResult<Self> {
         positive("eps", eps)?;
-        crate::error::all_finite("D_s", &d)?;
         Ok(Self {
-            observer: BoucWenObserver::new(model.law, period)?,
+            observer: BoucWenObserver::new(model.law, MAX_SUBSTEP)?,
             model,
-            d,
-            inv_s_l: 1.0 / s_l,
-            inv_s_f: 1.0 / s_f,
+            d: Vec::new(),
+            inv_s_l: 1.0,
+            inv_s_f: 1.0,
             eps,
         })
+    }
+
+    /// Invert at elongation `d . q / s_l` (`d` the damper's row of `D_s`), force
+    /// scale `s_f`, the observer sampled every `period` s.
+    pub fn bind(&mut self, d: &[f64], s_l: f64, s_f: f64, period: f64) -> MrResult<()> {
+        positive("s_l", s_l)?;
+        positive("s_f", s_f)?;
+        crate::error::all_finite("D_s", d)?;
+        self.observer = BoucWenObserver::new(self.model.law, period)?;
+        self.d = d.to_vec();
+        self.inv_s_l = 1.0 / s_l;
+        self.inv_s_f = 1.0 / s_f;
+        Ok(())
     }
 
     /// The observer's current `zhat`.
@@ -115,6 +119,26 @@ impl VoltageLaw {
                 got: len,
                 expected: n_d,
             });
+        }
+        Ok(())
+    }
+
+    /// Whether the law commands `v_max` itself (which must then be finite and > 0).
+    pub fn uses_v_max(&self) -> bool {
+        matches!(
+            self,
+            VoltageLaw::Clipped | VoltageLaw::ModifiedClipped { .. }
+        )
+    }
+
+    /// Bind to the run of `ctx`, sampled every `period` s: each inverted damper takes
+    /// its `D_s` row and RTHT scales.
+    pub fn bind(&mut self, ctx: &RunContext, period: f64) -> MrResult<()> {
+        self.validate(ctx.n_d)?;
+        if let VoltageLaw::BoucWenInverse(inv) = self {
+            for (j, d) in inv.iter_mut().enumerate() {
+                d.bind(ctx.d_row(j), ctx.s_l[j], ctx.s_f[j], period)?;
+            }
         }
         Ok(())
     }

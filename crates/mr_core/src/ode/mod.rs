@@ -18,6 +18,7 @@ pub use controller::PiController;
 pub use dopri5::Dopri5;
 pub use rk4::Rk4;
 pub use rosenbrock::Rosenbrock;
+pub(crate) use state::axpy;
 pub use state::StateVec;
 pub use system::OdeSystem;
 

@@ -43,18 +43,25 @@ impl<S: StateVec> Rk4<S> {
         sys.rhs(t + h2, &self.tmp, &mut self.k3);
         axpy_into(&mut self.tmp, y, h, &self.k3);
         sys.rhs(t + h, &self.tmp, &mut self.k4);
-        let h6 = h / 6.0;
-        for ((((yi, &a), &b), &c), &d) in y
-            .as_mut_slice()
-            .iter_mut()
-            .zip(self.k1.as_slice())
-            .zip(self.k2.as_slice())
-            .zip(self.k3.as_slice())
-            .zip(self.k4.as_slice())
-        {
-            *yi += h6 * (a + 2.0 * (b + c) + d);
-        }
+        combine(
+            y.as_mut_slice(),
+            h,
+            self.k1.as_slice(),
+            self.k2.as_slice(),
+            self.k3.as_slice(),
+            self.k4.as_slice(),
+        );
         self.n_evals += 4;
+    }
+}
+
+/// The RK4 update `y += h/6 (k1 + 2 (k2 + k3) + k4)` from the four stages (shared by
+/// [`Rk4::step`] and the closed loop's RK4, which computes `k1` with its outputs).
+#[inline(always)]
+pub(crate) fn combine(y: &mut [f64], h: f64, k1: &[f64], k2: &[f64], k3: &[f64], k4: &[f64]) {
+    let h6 = h / 6.0;
+    for ((((yi, &a), &b), &c), &d) in y.iter_mut().zip(k1).zip(k2).zip(k3).zip(k4) {
+        *yi += h6 * (a + 2.0 * (b + c) + d);
     }
 }
 

@@ -51,12 +51,13 @@ impl StateVec for Vec<f64> {
 /// `out = y + h * k`, component-wise.
 #[inline(always)]
 pub(crate) fn axpy_into<S: StateVec>(out: &mut S, y: &S, h: f64, k: &S) {
-    for ((o, &a), &b) in out
-        .as_mut_slice()
-        .iter_mut()
-        .zip(y.as_slice())
-        .zip(k.as_slice())
-    {
+    axpy(out.as_mut_slice(), y.as_slice(), h, k.as_slice());
+}
+
+/// `out = y + h * k` on slices (the shortest of the three sets the length).
+#[inline(always)]
+pub(crate) fn axpy(out: &mut [f64], y: &[f64], h: f64, k: &[f64]) {
+    for ((o, &a), &b) in out.iter_mut().zip(y).zip(k) {
         *o = a + h * b;
     }
 }

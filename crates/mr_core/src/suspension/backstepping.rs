@@ -1,5 +1,9 @@
-//! Backstepping for the semiactive suspension rig (seed 5.4.1, 5.50-5.62), and the
-//! sampled-controller interface of the rig simulation.
+//! Backstepping for the semiactive suspension rig (seed 5.4.1, 5.50-5.62), a
+//! [`Controller`] of the rig's sampled loop ([`super::simulate_controlled`]).
+//!
+//! The rig's [`Measurements`] are its generalized coordinates: `q = [alpha_1,
+//! alpha_2]` (the levers' angles, rad), `q' = [omega_1, omega_2]` (rad/s), and the
+//! damper force `f_mr` (N) as `force`; the current (A) is the one command.
 //!
 //! The upper lever (the car body) in `z_1 = alpha_2 - alpha_2,eq`, `z_2 = omega_2`
 //! (5.52-5.54): `z_2' = f + g f_mr` with
@@ -23,32 +27,16 @@
 //! [`SuspensionTanh::current_for`]: crate::dampers::SuspensionTanh::current_for
 
 use super::rig::SuspensionRig;
-use crate::error::{finite, positive, MrResult};
-
-/// What a rig controller sees at a sample (the levers' state, ideal sensors).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct RigMeasurements {
-    pub alpha_1: f64,
-    pub omega_1: f64,
-    pub alpha_2: f64,
-    pub omega_2: f64,
-}
-
-/// A sampled controller of the rig: every `period()` seconds a current (A).
-pub trait RigController {
-    /// Sampling period (s).
-    fn period(&self) -> f64;
-    /// Back to the initial internal state.
-    fn reset(&mut self);
-    /// The current command at time `t`; the simulation clips it to `[0, i_max]` and
-    /// holds it until the next sample.
-    fn sample(&mut self, t: f64, m: &RigMeasurements) -> MrResult<f64>;
-}
+use crate::closed_loop::{Controller, Measurements, RunContext};
+use crate::error::{finite, positive, MrError, MrResult};
 
 /// The backstepping controller 5.60 with the current of the inverted 4.52-4.54.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SuspensionBackstepping {
-    rig: SuspensionRig,
+    /// The rig model the law inverts ([`SuspensionBackstepping::for_rig`]).
+    rig: Option<SuspensionRig>,
+    /// The equilibrium angle given, or `None`: the rig's own.
+    alpha_eq_given: Option<f64>,
     alpha_eq: f64,
     h_1: f64,
     h_2: f64,
@@ -59,33 +47,47 @@ pub struct SuspensionBackstepping {
 }
 
 impl SuspensionBackstepping {
-    /// For the rig model `rig` (its geometry, lever and damper), the equilibrium angle
-    /// `alpha_eq` (rad, finite), gains `h_1, h_2` (1/s, > 0), the current limit `i_max`
-    /// (A, > 0), the period (s, > 0) and the guard `eps` on `|g|` (1/(kg m), > 0).
-    pub fn new(
-        rig: SuspensionRig,
-        alpha_eq: f64,
-        h_1: f64,
-        h_2: f64,
-        i_max: f64,
-        period: f64,
-        eps: f64,
-    ) -> MrResult<Self> {
-        finite("alpha_eq", alpha_eq)?;
+    /// The law with gains `h_1, h_2` (1/s, > 0), the period (s, > 0), the guard `eps`
+    /// on `|g|` (1/(kg m), > 0) and the upper lever's equilibrium angle `alpha_eq`
+    /// (rad, finite; `None`: the rig's static equilibrium). The rig it inverts and the
+    /// current limit come at [`SuspensionBackstepping::for_rig`].
+    pub fn new(h_1: f64, h_2: f64, period: f64, eps: f64, alpha_eq: Option<f64>) -> MrResult<Self> {
+        if let Some(a) = alpha_eq {
+            finite("alpha_eq", a)?;
+        }
         positive("h_1", h_1)?;
         positive("h_2", h_2)?;
-        positive("i_max", i_max)?;
         positive("period", period)?;
         positive("eps", eps)?;
         Ok(Self {
-            rig,
-            alpha_eq,
+            rig: None,
+            alpha_eq_given: alpha_eq,
+            alpha_eq: f64::NAN,
             h_1,
             h_2,
-            i_max,
+            i_max: f64::NAN,
             period,
             eps,
             f_mr: 0.0,
+        })
+    }
+
+    /// Invert the model `rig` (its geometry, lever and damper), commanding at most
+    /// `i_max` (A, > 0).
+    pub fn for_rig(&mut self, rig: &SuspensionRig, i_max: f64) -> MrResult<()> {
+        positive("i_max", i_max)?;
+        self.alpha_eq = self.alpha_eq_given.unwrap_or(rig.equilibrium()[1]);
+        self.rig = Some(*rig);
+        self.i_max = i_max;
+        Ok(())
+    }
+
+    /// The rig it inverts, once given.
+    fn rig(&self) -> MrResult<&SuspensionRig> {
+        self.rig.as_ref().ok_or(MrError::Setting {
+            name: "controller",
+            value: f64::NAN,
+            reason: "the suspension backstepping law has no rig model (SuspensionBackstepping::for_rig)",
         })
     }
 
@@ -94,38 +96,53 @@ impl SuspensionBackstepping {
         self.f_mr
     }
 
-    /// `(f_mr, x_p, xdot_p)`: the force 5.60 (N) and the damper's motion at `m`.
-    pub fn force_law(&self, m: &RigMeasurements) -> (f64, f64, f64) {
-        let (free, d2, x_p, xdot_p) = self
-            .rig
-            .upper_lever(m.alpha_1, m.omega_1, m.alpha_2, m.omega_2);
-        let j_2 = self.rig.params.j_2;
+    /// `(f_mr, x_p, xdot_p)`: the force 5.60 (N) and the damper's motion at the
+    /// levers' state `(alpha_1, omega_1, alpha_2, omega_2)`.
+    pub fn force_law(&self, a1: f64, w1: f64, a2: f64, w2: f64) -> MrResult<(f64, f64, f64)> {
+        let rig = self.rig()?;
+        let (free, d2, x_p, xdot_p) = rig.upper_lever(a1, w1, a2, w2);
+        let j_2 = rig.params.j_2;
         let f = free / j_2;
         let g = -d2 / j_2;
         let (h_1, h_2) = (self.h_1, self.h_2);
-        let num = (m.alpha_2 - self.alpha_eq) * (1.0 + h_1 * h_2) + (h_1 + h_2) * m.omega_2 + f;
+        let num = (a2 - self.alpha_eq) * (1.0 + h_1 * h_2) + (h_1 + h_2) * w2 + f;
         let f_mr = if g.abs() < self.eps { 0.0 } else { -num / g };
-        (f_mr, x_p, xdot_p)
+        Ok((f_mr, x_p, xdot_p))
     }
 }
 
-impl RigController for SuspensionBackstepping {
+impl Controller for SuspensionBackstepping {
     fn period(&self) -> f64 {
         self.period
+    }
+
+    fn bind(&mut self, ctx: &RunContext) -> MrResult<()> {
+        ctx.check_floors("suspension-backstepping", 2)?;
+        ctx.check_devices("suspension-backstepping", 1)?;
+        self.rig().map(|_| ())
+    }
+
+    fn reads_ground_motion(&self) -> bool {
+        false
     }
 
     fn reset(&mut self) {
         self.f_mr = 0.0;
     }
 
-    fn sample(&mut self, _t: f64, m: &RigMeasurements) -> MrResult<f64> {
-        let (f_mr, x_p, xdot_p) = self.force_law(m);
+    fn sample(&mut self, _t: f64, m: &Measurements, v_out: &mut [f64]) -> MrResult<()> {
+        let (f_mr, x_p, xdot_p) = self.force_law(m.q[0], m.qd[0], m.q[1], m.qd[1])?;
         if !(f_mr.is_finite() && x_p.is_finite() && xdot_p.is_finite()) {
             self.f_mr = 0.0;
-            return Ok(0.0);
+            v_out[0] = 0.0;
+            return Ok(());
         }
         self.f_mr = f_mr;
-        self.rig.damper.current_for(f_mr, x_p, xdot_p, self.i_max)
+        v_out[0] = self
+            .rig()?
+            .damper
+            .current_for(f_mr, x_p, xdot_p, self.i_max)?;
+        Ok(())
     }
 }
 
@@ -133,7 +150,6 @@ impl RigController for SuspensionBackstepping {
 mod tests {
     use super::*;
     use crate::dampers::SuspensionTanh;
-    use crate::error::MrError;
     use crate::suspension::RigParameters;
 
     fn rig() -> SuspensionRig {
@@ -146,20 +162,16 @@ mod tests {
         // With f_mr of 5.60 applied, omega_2' = -(1 + h1 h2) z_1 - (h1 + h2) z_2.
         let r = rig();
         let [_, a2eq] = r.equilibrium();
-        let c = SuspensionBackstepping::new(r, a2eq, 2.0, 3.0, 1.0, 1e-3, 1e-9).unwrap();
-        let m = RigMeasurements {
-            alpha_1: 0.39,
-            omega_1: 0.2,
-            alpha_2: a2eq + 0.01,
-            omega_2: -0.1,
-        };
-        let (f_mr, _, _) = c.force_law(&m);
-        let (free, d2, _, _) = r.upper_lever(m.alpha_1, m.omega_1, m.alpha_2, m.omega_2);
+        let mut c = SuspensionBackstepping::new(2.0, 3.0, 1e-3, 1e-9, None).unwrap();
+        c.for_rig(&r, 1.0).unwrap();
+        let (a1, w1, a2, w2) = (0.39, 0.2, a2eq + 0.01, -0.1);
+        let (f_mr, _, _) = c.force_law(a1, w1, a2, w2).unwrap();
+        let (free, d2, _, _) = r.upper_lever(a1, w1, a2, w2);
         let w2dot = (free - f_mr * d2) / r.params.j_2;
         let target = -(1.0 + 6.0) * 0.01 - 5.0 * -0.1;
         assert!((w2dot - target).abs() < 1e-12, "{w2dot} {target}");
         // The rig's own torque balance agrees with upper_lever.
-        let y = [m.alpha_1, m.omega_1, m.alpha_2, m.omega_2, 0.0];
+        let y = [a1, w1, a2, w2, 0.0];
         let (_, m2, out) = r.torques(&y, 0.0, 0.0, 0.5);
         assert!((m2 - (free - out.f_mr * d2)).abs() < 1e-12);
     }
@@ -167,9 +179,10 @@ mod tests {
     #[test]
     fn bad_settings_are_errors() {
         let r = rig();
-        let e = SuspensionBackstepping::new(r, 0.55, -1.0, 1.0, 1.0, 1e-3, 1e-9);
+        let e = SuspensionBackstepping::new(-1.0, 1.0, 1e-3, 1e-9, Some(0.55));
         assert!(matches!(e, Err(MrError::Parameter { name: "h_1", .. })));
-        let e = SuspensionBackstepping::new(r, 0.55, 1.0, 1.0, 0.0, 1e-3, 1e-9);
+        let mut c = SuspensionBackstepping::new(1.0, 1.0, 1e-3, 1e-9, Some(0.55)).unwrap();
+        let e = c.for_rig(&r, 0.0);
         assert!(matches!(e, Err(MrError::Parameter { name: "i_max", .. })));
     }
 }

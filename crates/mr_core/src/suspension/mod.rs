@@ -7,7 +7,7 @@ pub mod eccentric;
 pub mod rig;
 pub mod simulate;
 
-pub use backstepping::{RigController, RigMeasurements, SuspensionBackstepping};
+pub use backstepping::SuspensionBackstepping;
 pub use eccentric::eccentric_input;
 pub use rig::{RigOutputs, RigParameters, SuspensionRig};
 pub use simulate::{simulate, simulate_controlled, RigHistories};

@@ -2,11 +2,16 @@
 //!
 //! Between samples `t_k, t_k+1` the road input `e`, `e'` is interpolated linearly and
 //! the current is held at `i_k` (zero-order hold, as a sampled controller's command).
-//! [`simulate_controlled`] takes the current from a [`RigController`] instead, sampled
-//! every `period()` seconds at the sample times (ZOH) and clipped to `[0, i_max]`.
+//! [`simulate_controlled`] takes the current from a [`Controller`] of the closed loop
+//! instead (the same trait, binding, command clipping and divergence check as the
+//! building's loop), sampled every `period()` seconds at the sample times (ZOH) and
+//! clipped to `[0, i_max]`. The rig's measurements are its generalized coordinates
+//! `q = [alpha_1, alpha_2]`, `q' = [omega_1, omega_2]`, their rates as `acc`, and the
+//! damper force (at the held current) as `force`.
 
-use super::backstepping::{RigController, RigMeasurements};
 use super::rig::SuspensionRig;
+use crate::closed_loop::integrate::check_finite;
+use crate::closed_loop::{clip_command, Controller, Measurements, RunContext};
 use crate::error::{all_finite, positive, strictly_increasing, MrError, MrResult};
 use crate::ode::{OdeSystem, Rk4};
 
@@ -75,41 +80,58 @@ pub fn simulate(
     run(rig, t, e, edot, substeps, state0, |k, _| Ok(i[k]))
 }
 
-/// As [`simulate`], the current from the sampled controller `ctl` (reset first): at the
+/// As [`simulate`], the current from the sampled controller `ctl` (bound to the rig:
+/// two degrees of freedom, one damper with the command range `[0, i_max]`, the first
+/// sample spacing as the period of a controller that gives none; then reset): at the
 /// first sample and then whenever `period()` has elapsed, `ctl` reads the levers' state
-/// and its command, clipped to `[0, i_max]` (A, > 0; a non-finite command gives 0), is
-/// held until its next sample.
+/// and its command, clipped to `[0, i_max]` (A, > 0; a non-finite command stops the
+/// run), is held until its next sample.
 #[allow(clippy::too_many_arguments)]
 pub fn simulate_controlled(
     rig: &SuspensionRig,
     t: &[f64],
     e: &[f64],
     edot: &[f64],
-    ctl: &mut dyn RigController,
+    ctl: &mut dyn Controller,
     i_max: f64,
     substeps: usize,
     state0: Option<[f64; 5]>,
 ) -> MrResult<RigHistories> {
     positive("i_max", i_max)?;
+    let dt = if t.len() > 1 { t[1] - t[0] } else { 1.0 };
+    ctl.bind(&RunContext {
+        n: 2,
+        n_d: 1,
+        dt,
+        v_max: &[i_max],
+        s_l: &[1.0],
+        s_f: &[1.0],
+        d_s: &[0.0, 0.0],
+        l_s: &[0.0, 0.0],
+    })?;
     let period = positive("period", ctl.period())?;
     ctl.reset();
     let mut next = f64::NEG_INFINITY;
     let mut held = 0.0;
+    let mut v = [0.0];
     run(rig, t, e, edot, substeps, state0, |k, y| {
         // A sample is due when t_k reaches the next sample time (to rounding).
         if t[k] >= next - 1e-9 * period {
-            let m = RigMeasurements {
-                alpha_1: y[0],
-                omega_1: y[1],
-                alpha_2: y[2],
-                omega_2: y[3],
+            let mut dy = [0.0; 5];
+            rig.derivative(y, e[k], edot[k], held, &mut dy);
+            let (_, _, out) = rig.torques(y, e[k], edot[k], held);
+            let m = Measurements {
+                q: &[y[0], y[2]],
+                qd: &[y[1], y[3]],
+                acc: &[dy[1], dy[3]],
+                ag: 0.0,
+                vg: 0.0,
+                xg: 0.0,
+                force: &[out.f_mr],
+                force_physical: &[out.f_mr],
             };
-            let v = ctl.sample(t[k], &m)?;
-            held = if v.is_finite() {
-                v.clamp(0.0, i_max)
-            } else {
-                0.0
-            };
+            ctl.sample(t[k], &m, &mut v)?;
+            held = clip_command(0, v[0], 0.0, i_max)?;
             next = if next.is_finite() {
                 next + period
             } else {
@@ -193,13 +215,7 @@ fn run(
         for s in 0..substeps {
             rk.step(&sys, t[k] + s as f64 * hs, &mut y, hs);
         }
-        if let Some(c) = y.iter().position(|v| !v.is_finite()) {
-            return Err(MrError::Diverged {
-                t: t[k + 1],
-                component: c,
-                value: y[c],
-            });
-        }
+        check_finite(t[k + 1], &y)?;
     }
     Ok(h)
 }
@@ -236,16 +252,18 @@ mod tests {
     /// A controller commanding a constant current, counting its samples.
     struct Constant(f64, f64, usize);
 
-    impl RigController for Constant {
+    impl Controller for Constant {
         fn period(&self) -> f64 {
             self.1
         }
         fn reset(&mut self) {
             self.2 = 0;
         }
-        fn sample(&mut self, _t: f64, _m: &RigMeasurements) -> MrResult<f64> {
+        fn sample(&mut self, _t: f64, m: &Measurements, v: &mut [f64]) -> MrResult<()> {
+            assert_eq!((m.q.len(), m.force.len()), (2, 1));
             self.2 += 1;
-            Ok(self.0)
+            v[0] = self.0;
+            Ok(())
         }
     }
 

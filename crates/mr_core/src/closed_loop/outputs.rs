@@ -1,0 +1,265 @@
+//! What a closed-loop run keeps: running peaks and RMS over every step, and the
+//! histories of the kept steps ([`Recorder`], the one place they are allocated).
+
+use super::damper_set::DamperSet;
+use super::indices::Indices;
+
+/// Peak (and RMS) values of a run, over every integration step.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Peaks {
+    /// Per floor: peak |q_i| (m).
+    pub q: Vec<f64>,
+    /// Per floor: peak |q'_i| (m/s).
+    pub qd: Vec<f64>,
+    /// Per floor: peak absolute acceleration (m/s^2).
+    pub acc: Vec<f64>,
+    /// Per floor: RMS absolute acceleration (m/s^2), the norm of J2.
+    pub acc_rms: Vec<f64>,
+    /// Per floor: peak interstory drift (m).
+    pub drift: Vec<f64>,
+    /// Per damper: peak applied force |S_F f*| (N).
+    pub force: Vec<f64>,
+    /// Per damper: peak physical force |f*| (N).
+    pub force_physical: Vec<f64>,
+    /// Per damper: RMS physical force (N), the J6 of each damper.
+    pub force_physical_rms: Vec<f64>,
+}
+
+/// Result of a run. Histories are row-major `(n_kept, width)`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ClosedLoopResult {
+    /// Times of the kept steps (s).
+    pub t: Vec<f64>,
+    /// Relative displacements `(n_kept, n)` (m).
+    pub q: Vec<f64>,
+    /// Relative velocities `(n_kept, n)` (m/s).
+    pub qd: Vec<f64>,
+    /// Absolute accelerations `(n_kept, n)` (m/s^2).
+    pub acc: Vec<f64>,
+    /// Physical damper forces `f*` `(n_kept, n_d)` (N).
+    pub force_physical: Vec<f64>,
+    /// Applied damper forces `S_F f*` `(n_kept, n_d)` (N).
+    pub force: Vec<f64>,
+    /// Saturated commands `(n_kept, n_d)`.
+    pub v: Vec<f64>,
+    /// With the RTHT actuator: desired piston displacements `x_d = x_1r / S_L`
+    /// `(n_kept, n_d)` (m); empty with the ideal actuator.
+    pub x_d: Vec<f64>,
+    /// With the RTHT actuator: commanded displacements `x_c` `(n_kept, n_d)` (m).
+    pub x_c: Vec<f64>,
+    /// With the RTHT actuator: piston displacements `x_p` `(n_kept, n_d)` (m).
+    pub x_p: Vec<f64>,
+    /// Peak values over every step.
+    pub peaks: Peaks,
+    /// J3-J6 of Table 5.1.
+    pub indices: Indices,
+    /// Number of integration steps taken.
+    pub n_steps: usize,
+}
+
+/// Update running peaks `p` with the absolute values of `a`.
+#[inline(always)]
+fn peak(p: &mut [f64], a: &[f64]) {
+    // A compare instead of `f64::max` (no NaN can get here: a non-finite state
+    // stops the run first).
+    for (pi, ai) in p.iter_mut().zip(a) {
+        let m = ai.abs();
+        if m > *pi {
+            *pi = m;
+        }
+    }
+}
+
+/// Add the squares of `a` to `s`.
+#[inline(always)]
+fn add_squares(s: &mut [f64], a: &[f64]) {
+    for (si, ai) in s.iter_mut().zip(a) {
+        *si += ai * ai;
+    }
+}
+
+/// Append `src` to `dst` (reserved) element by element: cheaper than a `memcpy`
+/// call for the short rows of a history.
+#[inline(always)]
+fn put(dst: &mut Vec<f64>, src: &[f64]) {
+    for &x in src {
+        dst.push(x);
+    }
+}
+
+/// Whether `a` and `b` hold the same bits (-0.0 and 0.0 differ).
+fn same_bits(a: &[f64], b: &[f64]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+}
+
+/// The values of one step that the recorder keeps.
+pub(crate) struct Row<'a> {
+    pub q: &'a [f64],
+    pub qd: &'a [f64],
+    pub acc: &'a [f64],
+    pub drift: &'a [f64],
+    pub f: &'a [f64],
+    pub f_phys: &'a [f64],
+    /// The held commands.
+    pub v: &'a [f64],
+    /// With the RTHT actuator: `(x_d, x_c, x_p)` per damper.
+    pub piston: Option<(&'a [f64], &'a [f64], &'a [f64])>,
+}
+
+/// Running peaks, sums of squares and the kept histories of a run.
+#[derive(Debug, Clone)]
+pub(crate) struct Recorder {
+    res: ClosedLoopResult,
+    /// Keep every `every`-th step (`None`: no histories).
+    every: Option<usize>,
+    /// Steps to the next kept row, and the next kept row.
+    to_keep: usize,
+    row: usize,
+    /// The kept rows where the command changes, and the commands from each on.
+    v_rows: Vec<usize>,
+    v_log: Vec<f64>,
+    /// Steps recorded so far (for the RMS).
+    samples: usize,
+    total_mass: f64,
+}
+
+impl Recorder {
+    /// A recorder for `n` floors and `nd` dampers keeping every `every`-th step,
+    /// with room for `steps` steps (`None`: unknown, the histories grow) and the
+    /// RTHT piston histories when `piston`. The only allocation of the histories.
+    pub fn new(
+        n: usize,
+        nd: usize,
+        every: Option<usize>,
+        steps: Option<usize>,
+        piston: bool,
+        total_mass: f64,
+    ) -> Self {
+        let n_kept = match (every, steps) {
+            (Some(k), Some(s)) => s / k + 1,
+            _ => 0,
+        };
+        let n_piston = if piston { n_kept * nd } else { 0 };
+        let res = ClosedLoopResult {
+            t: Vec::with_capacity(n_kept),
+            q: Vec::with_capacity(n_kept * n),
+            qd: Vec::with_capacity(n_kept * n),
+            acc: Vec::with_capacity(n_kept * n),
+            force_physical: Vec::with_capacity(n_kept * nd),
+            force: Vec::with_capacity(n_kept * nd),
+            v: Vec::with_capacity(n_kept * nd),
+            x_d: Vec::with_capacity(n_piston),
+            x_c: Vec::with_capacity(n_piston),
+            x_p: Vec::with_capacity(n_piston),
+            peaks: Peaks {
+                q: vec![0.0; n],
+                qd: vec![0.0; n],
+                acc: vec![0.0; n],
+                acc_rms: vec![0.0; n],
+                drift: vec![0.0; n],
+                force: vec![0.0; nd],
+                force_physical: vec![0.0; nd],
+                force_physical_rms: vec![0.0; nd],
+            },
+            indices: Indices::new(&[], &[], &[], &[], total_mass),
+            n_steps: 0,
+        };
+        Self {
+            res,
+            every,
+            to_keep: 0,
+            row: 0,
+            v_rows: Vec::new(),
+            v_log: Vec::new(),
+            samples: 0,
+            total_mass,
+        }
+    }
+
+    /// Record one step: peaks and sums always, the histories on a kept step.
+    #[inline(always)]
+    pub fn record(&mut self, r: &Row) {
+        let p = &mut self.res.peaks;
+        peak(&mut p.q, r.q);
+        peak(&mut p.qd, r.qd);
+        peak(&mut p.acc, r.acc);
+        add_squares(&mut p.acc_rms, r.acc);
+        peak(&mut p.drift, r.drift);
+        peak(&mut p.force, r.f);
+        peak(&mut p.force_physical, r.f_phys);
+        add_squares(&mut p.force_physical_rms, r.f_phys);
+        self.samples += 1;
+        if let Some(every) = self.every {
+            let keep = self.to_keep == 0;
+            self.to_keep = if keep { every } else { self.to_keep } - 1;
+            if keep {
+                // t, the applied forces and the commands are filled in at the end.
+                let nd = r.v.len();
+                let last = self.v_log.len().saturating_sub(nd);
+                if self.v_rows.is_empty() || !same_bits(&self.v_log[last..], r.v) {
+                    self.v_rows.push(self.row);
+                    self.v_log.extend_from_slice(r.v);
+                }
+                let res = &mut self.res;
+                put(&mut res.q, r.q);
+                put(&mut res.qd, r.qd);
+                put(&mut res.acc, r.acc);
+                put(&mut res.force_physical, r.f_phys);
+                if let Some((x_d, x_c, x_p)) = r.piston {
+                    res.x_d.extend_from_slice(x_d);
+                    res.x_c.extend_from_slice(x_c);
+                    res.x_p.extend_from_slice(x_p);
+                }
+                self.row += 1;
+            }
+        }
+    }
+
+    /// The result after `n_steps` steps from `t0` with step `dt`: the histories
+    /// derived from the kept rows (times, applied forces `S_F f*`, commands), the RMS
+    /// over the recorded steps (the rectangle rule of `(1/tau) int y^2 dt`) and J3-J6.
+    pub fn finish(
+        mut self,
+        dampers: &DamperSet,
+        t0: f64,
+        dt: f64,
+        n_steps: usize,
+    ) -> ClosedLoopResult {
+        let res = &mut self.res;
+        res.n_steps = n_steps;
+        if let Some(every) = self.every {
+            let nd = dampers.len();
+            let rows = self.row;
+            res.t
+                .extend((0..rows).map(|r| t0 + (r * every) as f64 * dt));
+            if nd > 0 {
+                let s_f: Vec<f64> = dampers.dampers().iter().map(|d| d.s_f()).collect();
+                for row in res.force_physical.chunks_exact(nd) {
+                    for (&fi, &sf) in row.iter().zip(&s_f) {
+                        res.force.push(sf * fi);
+                    }
+                }
+                for (j, &start) in self.v_rows.iter().enumerate() {
+                    let end = self.v_rows.get(j + 1).copied().unwrap_or(rows);
+                    let v = &self.v_log[j * nd..(j + 1) * nd];
+                    for _ in start..end {
+                        res.v.extend_from_slice(v);
+                    }
+                }
+            }
+        }
+        let samples = self.samples.max(1) as f64;
+        let p = &mut res.peaks;
+        for s in p.acc_rms.iter_mut().chain(p.force_physical_rms.iter_mut()) {
+            *s = (*s / samples).sqrt();
+        }
+        res.indices = Indices::new(
+            &p.drift,
+            &p.acc,
+            &p.force,
+            &p.force_physical_rms,
+            self.total_mass,
+        );
+        self.res
+    }
+}
