@@ -4,7 +4,7 @@ The 3-story RTHT building (``structures.presets.three_story``) with the RD-1005
 Bouc-Wen damper (filter, S_L = 7.25, S_F = 60), passive-on (5 V) and uncontrolled,
 under the classic El Centro NS x 0.4 (53.76 s) at dt = 5e-4 s (107 520 RK4 steps),
 through (a) ``mrctl.closed_loop.simulate`` (histories at every step) and
-``_core.simulate_closed_loop`` with ``decimate=0`` (peaks and indices only), (b) the
+``_core.simulate`` with ``decimate=0`` (peaks and indices only), (b) the
 plain-Python reference loop tests/reference/closed_loop.py, (c) the same equations
 compiled by numba (benches/closed_loop_models.py). Checks first that the three agree
 on the peak drifts, then prints ns per step and the ratios against the issue's goals.
@@ -42,14 +42,16 @@ sys.path.insert(0, str(HERE.parent / "tests"))
 
 import mrctl  # noqa: E402
 from mrctl import _core, structures  # noqa: E402
-from mrctl.closed_loop import simulate  # noqa: E402
+from mrctl.closed_loop import Settings, simulate  # noqa: E402
+from mrctl.closed_loop.simulate import run_args  # noqa: E402
+from mrctl.controllers import Passive  # noqa: E402
 from mrctl.dampers import presets  # noqa: E402
 
 RECORD = (Path(__file__).resolve().parents[1] / ".." / "shared" / "data" / "ground_motions"
           / "reference" / "elcentro1940_NS_classic_dt0.02_mps2.txt")
 DT_RECORD, SCALE, DT, V_ON, S_L, S_F = 0.02, 0.4, 5e-4, 5.0, 7.25, 60.0
 GOAL_X_NUMPY, GOAL_X_NUMBA, GOAL_NS, GOAL_SCALING = 100.0, 1.0, 1000.0, 1.8
-CASES = {"passive-on": (("passive", V_ON), True), "uncontrolled": (None, False)}
+CASES = {"passive-on": (Passive(V_ON), True), "uncontrolled": (None, False)}
 
 
 def record(scale=SCALE):
@@ -67,11 +69,12 @@ def best_of(fn, repeat):
 
 
 def core_run(structure, damper, t, ag, spec, decimate=0):
-    """One run of the engine without the Python wrapper (``decimate=0``: no histories)."""
-    s = structure
-    return _core.simulate_closed_loop(s.M, s.C, s.K, s.G_s, s.L_s, s.D_s, [damper._model],
-                                      t, ag, dt=DT, controller=spec, v_max=V_ON, s_l=S_L,
-                                      s_f=S_F, decimate=decimate)
+    """One run of the engine without the Python wrapper (``decimate=0``: no histories):
+    the run's dict built as `mrctl.simulate` builds it, then the one core call."""
+    run = run_args(structure, [damper], spec, (t, ag),
+                   Settings(dt=DT, v_max=V_ON, s_l=S_L, s_f=S_F, decimate=decimate,
+                            with_uncontrolled=False))
+    return _core.simulate(run)
 
 
 def ref_peak_drift(xs):
@@ -139,7 +142,7 @@ def timings(args):
               f"{w['nb0']:9.0f}{w['np'] / w['mr']:9.1f}{w['nb'] / w['mr']:9.2f}"
               f"{w['nb0'] / w['core']:10.2f}  {w['err']:7.0e}")
     print("mrctl: closed_loop.simulate (histories at every step); (_core): "
-          "_core.simulate_closed_loop, decimate=0 (peaks/indices only); numpy: the plain-"
+          "_core.simulate, decimate=0 (peaks/indices only); numpy: the plain-"
           "Python reference loop (histories); numba: same equations @njit with histories, "
           "(nb pk) peaks only. x numpy, x numba: mrctl's speed-up (simulate vs histories "
           "loops); (core/pk): numba peaks-only over _core peaks-only; agree: worst relative "
@@ -160,7 +163,7 @@ def where(args):
     """Split one passive-on run's time from Python: wrapper, histories, dampers."""
     structure, damper = structures.presets.three_story(), presets.rd1005()
     t, ag = record()
-    spec = ("passive", V_ON)
+    spec = Passive(V_ON)
     runs = {
         "simulate (histories, Python wrapper)": lambda: simulate(
             structure, [damper], "passive-on", (t, ag), dt=DT, v_max=V_ON, s_l=S_L, s_f=S_F,
@@ -185,7 +188,10 @@ def where(args):
         print(f"  {name:<40}{1e9 * best[name] / steps:9.0f}{faults[name]:17d}")
     # the part of a call that holds the GIL (conversions, Plant::new, the result dict):
     # a 2-sample record, 40 steps
-    t_fix, _ = best_of(lambda: core_run(structure, damper, t[:2], ag[:2], spec), 2000)
+    run2 = run_args(structure, [damper], spec, (t[:2], ag[:2]),
+                    Settings(dt=DT, v_max=V_ON, s_l=S_L, s_f=S_F, decimate=0,
+                             with_uncontrolled=False))
+    t_fix, _ = best_of(lambda: _core.simulate(run2), 2000)
     print(f"  fixed cost of a _core call (2-sample record, 40 steps): {1e6 * t_fix:.1f} us, "
           f"{100 * t_fix / best['_core, indices only (decimate=0)']:.2f} % of a run")
 
@@ -199,7 +205,7 @@ def batch(args):
     t, ag1 = record(1.0)
     k = args.k
     scales = batch_cases(k)
-    spec = ("passive", V_ON)
+    spec = Passive(V_ON)
     one = lambda sc: core_run(structure, damper, t, sc * ag1, spec)["J3"]  # noqa: E731
     one(0.4)  # warm
     t1 = t2 = np.inf
@@ -254,7 +260,7 @@ def memory_child(n, keep):
     t, ag1 = record(1.0)
     kept = []
     for sc in batch_cases(n):
-        out = core_run(structure, damper, t, sc * ag1, ("passive", V_ON),
+        out = core_run(structure, damper, t, sc * ag1, Passive(V_ON),
                        decimate=0 if keep == "indices" else 1)
         kept.append({j: out[j] for j in ("J3", "J4", "J5", "J6")} if keep == "indices"
                     else out)

@@ -1,5 +1,6 @@
 """What the controller tests of issue 4 share (tests/test_ctl_*.py): random measurement
-sequences for `_core.controller_samples`, and the seed's comparison on the 3-story RTHT
+sequences for `_core.controller_samples` (a typed controller bound to a run of the
+structure's size), and the seed's comparison on the 3-story RTHT
 building as a test of direction (J1, J2 < 1, J3 below the uncontrolled peak, J5
 within the damper's capacity)."""
 
@@ -33,10 +34,9 @@ def core_commands(controller, structure, m: dict, *, v_max=5.0, s_l=7.25, s_f=60
                   period=1e-3):
     n, n_d = structure.n_dof, structure.n_dampers
     return _core.controller_samples(
-        controller._spec(n_d, v_max), n=n, n_d=n_d,
-        period=controller.period if controller.period is not None else period,
-        v_max=[v_max] * n_d, s_l=[s_l] * n_d, s_f=[s_f] * n_d,
-        d_s=np.asarray(structure.D_s, float), **m)
+        controller, n=n, n_d=n_d, dt=period, v_max=[v_max] * n_d, s_l=[s_l] * n_d,
+        s_f=[s_f] * n_d, d_s=np.asarray(structure.D_s, float),
+        l_s=np.asarray(structure.L_s, float).tolist(), **m)
 
 
 def first_seconds(name: str, T: float = T_TEST):

@@ -36,6 +36,15 @@ def dampers():
     return [presets.base_isolator(), presets.base_isolated_damper()]
 
 
+def design_of(c):
+    """The design of an `AdaptiveBackstepping` with the keys the reference reads."""
+    return {"theorem": c.theorem, "damper_velocity": c.damper_velocity, "m0": c.m0,
+            "h1": c.h1, "h2": c.h2, "lambda": c.lam, "r": list(c.r),
+            "theta0": list(c.theta0), "c0": c.c0, "k0": c.k0, "base": c.base,
+            "first": c.first, "mr": c.mr_index, "isolator": c.isolator_index, "eps": c.eps,
+            "friction": c.friction}
+
+
 def random_states(k, seed):
     rng = np.random.default_rng(seed)
     q = rng.normal(0.0, 0.1, (k, N))
@@ -60,11 +69,11 @@ def test_law_matches_reference(theorem, velocity, phi):
     c = controllers.make("adaptive-backstepping", s, ds, v_max=v_max, period=period,
                          theorem=theorem, damper_velocity=velocity, r=R_BIG,
                          theta0=(1.5e6, 1.0e7, 2.0e7, 8.0e8))
-    kind, spec = c._spec(N_D, v_max)
+    spec = design_of(c)
     st = random_states(80, seed=theorem + 10 * (velocity == "absolute"))
-    got = _core.controller_samples((kind, spec), n=N, n_d=N_D, period=period,
-                                   v_max=[v_max] * N_D, s_l=[1.0] * N_D, s_f=[1.0] * N_D,
-                                   d_s=s.D_s, **st)
+    got = _core.controller_samples(c, n=N, n_d=N_D, dt=period, v_max=[v_max] * N_D,
+                                   s_l=[1.0] * N_D, s_f=[1.0] * N_D, d_s=s.D_s,
+                                   l_s=[1.0] * N, **st)
     model = ds[1].params
     law = ref.Controller(spec, model, s.D_s[1], period, v_max)
     want = np.array([law.sample(st["q"][i], st["qd"][i], st["xg"][i], st["vg"][i],

@@ -40,8 +40,8 @@ def random_measurements(seed: int, k: int = K) -> dict:
 
 
 def run_core(c, m: dict, period=1e-3):
-    return _core.controller_samples(c._spec(1, 5.0), n=N, n_d=1, period=period, v_max=[5.0],
-                                    s_l=[S_L], s_f=[S_F], d_s=D_S, **m)[:, 0]
+    return _core.controller_samples(c, n=N, n_d=1, dt=period, v_max=[5.0], s_l=[S_L],
+                                    s_f=[S_F], d_s=D_S, l_s=[1.0] * N, **m)[:, 0]
 
 
 def design(building, law, **kw):
@@ -198,12 +198,17 @@ def test_bad_input(building):
     six = structures.presets.six_story()
     with pytest.raises(ParameterError):
         make("clipped-backstepping", six, [presets.six_story_damper()] * 2)
-    # a spec for the wrong number of dampers
-    with pytest.raises(ShapeError):
-        Backstepping(m1, k, c)._spec(2, 5.0)
+    # bound to a run with the wrong number of dampers
+    with pytest.raises(ShapeError) as e:
+        _core.controller_samples(Backstepping(m1, k, c), n=N, n_d=2, dt=1e-3,
+                                 v_max=[5.0] * 2, s_l=[1.0] * 2, s_f=[1.0] * 2,
+                                 d_s=np.vstack([D_S, D_S]), l_s=[1.0] * N,
+                                 **{**random_measurements(0, 2),
+                                    "force": np.zeros((2, 2)),
+                                    "force_physical": np.zeros((2, 2))})
+    assert e.value.argument == "controller"
+    # the core checks the gains of its law when it is built
     with pytest.raises(ParameterError) as e:
-        _core.controller_samples(("backstepping", {"m_1": m1, "k_row": list(k), "law": "clipped",
-                                                   "c_row": list(c), "h_1": 1.0}),
-                                 n=N, n_d=1, period=1e-3, v_max=[5.0], s_l=[1.0], s_f=[1.0],
-                                 d_s=D_S, **random_measurements(0, 2))
+        _core.Backstepping(m1, list(k), list(c), h_1=1.0, h_2=0.0, law="clipped", model=None,
+                           eps=1e-6, period=None)
     assert e.value.argument == "h_2"

@@ -29,7 +29,7 @@ def cases():
     short, long = _record(6.0), _record(12.0)
     out = []
     for i, ctl in enumerate(["uncontrolled", "passive-off", "passive-on",
-                             mrctl.closed_loop.Passive(2.5), "passive-on"]):
+                             mrctl.controllers.Passive(2.5), "passive-on"]):
         case = dict(structure=b, dampers=d, controller=ctl,
                     excitation=short if i % 2 else long, **RTHT)
         if i == 4:

@@ -9,7 +9,7 @@ import pytest
 import mrctl
 from mrctl import cases, structures
 from mrctl.cases import build, load_case, load_shipped, parse_case
-from mrctl.closed_loop.controllers import Passive
+from mrctl.controllers import Passive
 from mrctl.controllers import _registry
 from mrctl.exceptions import CaseFileError
 

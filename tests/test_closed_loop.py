@@ -1,4 +1,4 @@
-"""The closed-loop engine (``mrctl._core.simulate_closed_loop``) on the seed's
+"""The closed-loop engine (``mrctl._core.simulate``) on the seed's
 3-story RTHT building (4.15-4.22, ideal actuator) under El Centro NS x 0.4.
 
 - passive-off / passive-on against the independent plain-Python RK4 of
@@ -29,6 +29,7 @@ from mrctl.exceptions import (
     SettingError,
     ShapeError,
 )
+from core_run import core_run
 from reference import closed_loop as ref
 
 RECORD = (Path(__file__).resolve().parents[1] / ".." / "shared" / "data" / "ground_motions"
@@ -50,14 +51,17 @@ def record():
 def run(record, controller, **kw):
     m, c, k = ref.matrices()
     t, ag = record
-    return _core.simulate_closed_loop(
-        m, c, k, G_S, L_S, D_S, [presets.rd1005()._model], t, ag, dt=DT,
-        controller=controller, s_l=ref.S_L, s_f=ref.S_F, **kw)
+    return core_run(m, c, k, G_S, L_S, D_S, [presets.rd1005()], t, ag, dt=DT,
+                    controller=controller, s_l=ref.S_L, s_f=ref.S_F, **kw)
+
+
+def passive(v):
+    return _core.Passive([v], period=None)
 
 
 @pytest.mark.parametrize("volts", [0.0, 5.0])
 def test_passive_against_reference(record, volts):
-    r = run(record, ("passive", [volts]))
+    r = run(record, passive(volts))
     t, x, xd, acc, fs, dissipated = ref.simulate(record[1], DT_RECORD, DT, volts)
     assert r["t"].shape == t.shape
     assert dissipated > 0.0  # G_s = -1 with the resisting force: the damper dissipates
@@ -80,9 +84,8 @@ def test_uncontrolled_against_reference(record):
 
 def test_spec_notes_reference_figures(record):
     unc = run(record, None)
-    off = run(record, ("passive", [0.0]))
-    on = run(record, ("passive", [5.0]), uncontrolled_peak_acc=unc["peak_acc"],
-             uncontrolled_acc_rms=unc["acc_rms"])
+    off = run(record, passive(0.0))
+    on = run(record, passive(5.0), with_uncontrolled=True)
     # SPEC-NOTES "Reference numbers": 5.52, 4.31, 1.09 cm; J5 = 0.113 passive-on.
     assert abs(100 * unc["J3"] - 5.52) <= 0.01
     assert abs(100 * off["J3"] - 4.31) <= 0.01
@@ -118,10 +121,10 @@ def test_scheduled_commands_are_held(record):
     t, ag = record[0][:101], record[1][:101]
     m, c, k = ref.matrices()
     period = 20 * DT
-    r = _core.simulate_closed_loop(
+    r = core_run(
         m, c, k, G_S, L_S, D_S, [presets.rd1005()], t, ag, dt=DT,
-        controller=("scheduled", [0.0, 2.0], np.array([[0.0], [10.0]])), v_max=3.0,
-        period=period, s_l=ref.S_L, s_f=ref.S_F)
+        controller=_core.Scheduled([0.0, 2.0], np.array([[0.0], [10.0]]), period=period),
+        v_max=3.0, s_l=ref.S_L, s_f=ref.S_F)
     held = np.minimum(5.0 * (np.floor(r["t"] / period + 1e-9) * period), 3.0)
     np.testing.assert_allclose(r["v"][:, 0], held, rtol=0, atol=1e-12)
 
@@ -135,7 +138,7 @@ def test_bad_input(record):
         args = dict(m=m, c=c, k=k, g_s=G_S, l_s=L_S, d_s=D_S, dampers=d, t_record=t, ag=ag)
         opts = {key: kw.pop(key) for key in list(kw) if key not in args}
         args.update(kw)
-        return _core.simulate_closed_loop(*args.values(), **opts)
+        return core_run(*args.values(), **opts)
 
     with pytest.raises(ParameterError) as e:
         call(dampers=["not a damper"])
@@ -150,13 +153,13 @@ def test_bad_input(record):
         call(k=np.eye(2))
     assert e.value.argument == "K"
     with pytest.raises(SettingError) as e:
-        call(controller=("passive", [1.0]), period=1.5 * DT)
+        call(controller=_core.Passive([1.0], period=1.5 * DT))
     assert e.value.argument == "period"
     with pytest.raises(SettingError) as e:  # omega_max = 2.98e4 rad/s: dt omega = 15
         call(k=1e6 * k)
     assert e.value.argument == "dt"
-    with pytest.raises(SettingError) as e:
-        call(controller=("bang-bang", [1.0]))
+    with pytest.raises(ParameterError) as e:
+        call(controller=("bang-bang", [1.0]))  # not a controller
     assert e.value.argument == "controller"
     bad = ag.copy()
     bad[7] = np.nan

@@ -62,7 +62,4 @@ def test_bad_input_raises_before_the_run():
     with pytest.raises(ShapeError):
         mrctl.simulate(structures.presets.six_story(), [presets.six_story_damper()] * 2, c, rec)
     with pytest.raises(ShapeError):  # the core checks one coefficient per damper
-        mrctl._core.controller_samples(("bang_bang", {"g": [0.0, 0.0]}), n=3, n_d=1,
-                                       period=1e-3, v_max=[5.0], s_l=[1.0], s_f=[1.0],
-                                       d_s=np.array([[1.0, 0, 0]]),
-                                       **random_measurements(3, 1, 0, k=2))
+        mrctl._core.BangBang(np.array([[1.0, 0, 0]]), [0.0, 0.0], period=1e-3)

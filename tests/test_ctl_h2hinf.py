@@ -38,8 +38,8 @@ def measurements(seed: int) -> dict:
 
 
 def core_commands(c, m):
-    return _core.controller_samples(c._spec(1, 5.0), n=3, n_d=1, period=c.period,
-                                    v_max=[5.0], s_l=[7.25], s_f=[60.0], d_s=D_S, **m)
+    return _core.controller_samples(c, n=3, n_d=1, dt=c.period, v_max=[5.0], s_l=[7.25],
+                                    s_f=[60.0], d_s=D_S, l_s=[1.0] * 3, **m)
 
 
 @pytest.mark.parametrize("design", ["mixed", "seed"])

@@ -82,7 +82,9 @@ def test_bad_input_raises_before_the_run():
     with pytest.raises(ShapeError):
         mrctl.simulate(structures.presets.six_story(), [presets.six_story_damper()] * 2, c, rec)
     with pytest.raises(ShapeError):  # the core checks the gain's shape too
-        mrctl._core.controller_samples(("lyapunov", {"PB": np.ones((1, 5))}), n=3, n_d=1,
-                                       period=1e-3, v_max=[5.0], s_l=[1.0], s_f=[1.0],
-                                       d_s=np.array([[1.0, 0, 0]]),
+        mrctl._core.Lyapunov(np.ones((1, 5)), period=1e-3)
+    with pytest.raises(ShapeError):  # and binds it to the run's size
+        mrctl._core.controller_samples(mrctl._core.Lyapunov(np.ones((1, 4)), period=1e-3),
+                                       n=3, n_d=1, dt=1e-3, v_max=[5.0], s_l=[1.0],
+                                       s_f=[1.0], d_s=np.array([[1.0, 0, 0]]), l_s=[1.0] * 3,
                                        **random_measurements(3, 1, 0, k=2))

@@ -41,9 +41,9 @@ def measurements(seed: int, n: int, n_d: int) -> dict:
 
 def core_commands(c, s, m, v_max=5.0, s_f=60.0):
     nd = s.n_dampers
-    return _core.controller_samples(c._spec(nd, v_max), n=s.n_dof, n_d=nd, period=c.period,
-                                    v_max=[v_max] * nd, s_l=[7.25] * nd, s_f=[s_f] * nd,
-                                    d_s=np.asarray(s.D_s, float), **m)
+    return _core.controller_samples(c, n=s.n_dof, n_d=nd, dt=c.period, v_max=[v_max] * nd,
+                                    s_l=[7.25] * nd, s_f=[s_f] * nd,
+                                    d_s=np.asarray(s.D_s, float), l_s=[1.0] * s.n_dof, **m)
 
 
 def lfilter_reference(comp, x, method):

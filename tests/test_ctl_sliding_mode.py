@@ -95,10 +95,6 @@ def test_bad_input_raises_before_the_run():
     assert e.value.argument == "measured"
     with pytest.raises(ShapeError):
         mrctl.simulate(structures.presets.six_story(), [presets.six_story_damper()] * 2, c, rec)
-    spec = dict(c._spec(1, 5.0)[1])
-    spec["K"] = -spec["K"]  # a negative switching gain, caught by the core
-    with pytest.raises(ParameterError):
-        mrctl._core.controller_samples(("sliding_mode", spec), n=3, n_d=1, period=1e-3,
-                                       v_max=[5.0], s_l=[7.25], s_f=[60.0],
-                                       d_s=np.array([[1.0, 0, 0]]),
-                                       **random_measurements(3, 1, 0, k=2))
+    with pytest.raises(ParameterError):  # a negative switching gain, caught by the core
+        mrctl._core.SlidingMode(c.S, c.G, -np.diag(c.f_sw), c.phi.tolist(), law="clipped",
+                                models=None, eps=1e-6, period=1e-3)

@@ -33,9 +33,8 @@ def random_measurements(seed: int, k: int = K) -> dict:
 
 
 def run_core(c: LinearFeedback, m: dict, v_max=(5.0, 5.0), s_l=(7.25, 7.25), s_f=(60.0, 60.0)):
-    return _core.controller_samples(c._spec(ND, max(v_max)), n=N, n_d=ND, period=c.period,
-                                    v_max=list(v_max), s_l=list(s_l), s_f=list(s_f), d_s=D_S,
-                                    **m)
+    return _core.controller_samples(c, n=N, n_d=ND, dt=c.period, v_max=list(v_max),
+                                    s_l=list(s_l), s_f=list(s_f), d_s=D_S, l_s=[1.0] * N, **m)
 
 
 OUTPUTS = [("drift", 1), ("drift_velocity", 0), ("acc", 2), ("abs_q", 0), ("abs_qd", 1),

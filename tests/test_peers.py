@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 from mrctl import records, structures
-from mrctl.closed_loop import Uncontrolled, simulate
+from mrctl.closed_loop import simulate
+from mrctl.controllers import Uncontrolled
 from mrctl.dampers import presets
 
 control = pytest.importorskip("control")

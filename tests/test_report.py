@@ -13,7 +13,7 @@ import pytest
 
 from mrctl import report
 from mrctl.cases import build, load_shipped
-from mrctl.closed_loop.controllers import Passive
+from mrctl.controllers import Passive
 from mrctl.controllers import _registry
 from mrctl.exceptions import DivergenceError, SimulationError
 from mrctl.report import base_isolated, figures, registry, seed_values, table_3_1
@@ -169,7 +169,8 @@ def test_failing_controller_marks_its_rows(tmp_path, baselines_only):
     class Diverging:
         period = None
 
-        def _spec(self, n_dampers, v_max):
+        @property
+        def _law(self):
             raise DivergenceError("diverged on purpose", argument=None)
 
     baselines_only["qft-clipped"] = lambda structure, dampers, *, v_max=5.0, period=None: \

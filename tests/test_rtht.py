@@ -1,4 +1,4 @@
-"""The RTHT actuator loop of 4.3.5 (``simulate_closed_loop(actuator="rtht")``): the
+"""The RTHT actuator loop of 4.3.5 (``_core.simulate``, ``actuator="rtht"``): the
 hydraulic actuator with bumpless transfer (4.25-4.29) and the feed-forward
 compensator (4.30-4.35), transfer functions read as SPEC-NOTES item 5, on the seed's
 3-story building under El Centro NS x 0.4.
@@ -22,6 +22,7 @@ from scipy import signal
 from mrctl import _core
 from mrctl.dampers import presets
 from mrctl.exceptions import ParameterError, SettingError
+from core_run import core_run
 from reference import closed_loop as ref
 from reference import rtht as ref_rtht
 
@@ -43,9 +44,8 @@ def record():
 
 def run(t, ag, controller, dt=DT, **kw):
     m, c, k = ref.matrices()
-    return _core.simulate_closed_loop(
-        m, c, k, G_S, L_S, D_S, [presets.rd1005()._model], t, ag, dt=dt,
-        controller=controller, s_l=ref.S_L, s_f=ref.S_F, **kw)
+    return core_run(m, c, k, G_S, L_S, D_S, [presets.rd1005()], t, ag, dt=dt,
+                    controller=controller, s_l=ref.S_L, s_f=ref.S_F, **kw)
 
 
 def rms(a):
@@ -106,8 +106,8 @@ def test_against_reference(record, compensated):
     # force <= 1.6e-6; at the seed's 5e-4 s: displacements <= 9.2e-6, force <= 1.3e-4
     # (the uncompensated loop; the compensated one is about 10x closer).
     for dt, tol_x, tol_f in [(5e-5, 1e-6, 1e-5), (DT, 1e-4, 1e-3)]:
-        got = run(t, ag, ("scheduled", t_table, np.array(v_table)[:, None]), dt=dt,
-                  period=period, decimate=round(0.01 / dt), actuator="rtht",
+        got = run(t, ag, _core.Scheduled(t_table, np.array(v_table)[:, None], period=period),
+                  dt=dt, decimate=round(0.01 / dt), actuator="rtht",
                   compensator=compensated)
         np.testing.assert_allclose(got["t"], want["t"], rtol=0, atol=1e-12)
         # The last sample (t = 3 s) is a controller sample: the engine records it with
@@ -126,9 +126,9 @@ def runs(record):
     t, ag = record
     out = {}
     for volts in (0.0, 5.0):
-        out["ideal", volts] = run(t, ag, ("passive", [volts]))
-        out["rtht", volts] = run(t, ag, ("passive", [volts]), actuator="rtht")
-        out["uncompensated", volts] = run(t, ag, ("passive", [volts]), actuator="rtht",
+        out["ideal", volts] = run(t, ag, _core.Passive([volts], period=None))
+        out["rtht", volts] = run(t, ag, _core.Passive([volts], period=None), actuator="rtht")
+        out["uncompensated", volts] = run(t, ag, _core.Passive([volts], period=None), actuator="rtht",
                                           compensator=False)
     return out
 
@@ -168,11 +168,11 @@ def test_peak_drifts_near_ideal(runs):
 def test_settings_errors(record):
     t, ag = record[0][:51], record[1][:51]
     with pytest.raises(SettingError) as e:
-        run(t, ag, ("passive", [5.0]), actuator="hydraulic")
+        run(t, ag, _core.Passive([5.0], period=None), actuator="hydraulic")
     assert e.value.argument == "actuator"
     # The compensator's poles (~2.9e3 rad/s) leave RK4's stability region at 1e-3 s.
     with pytest.raises(SettingError) as e:
-        run(t, ag, ("passive", [5.0]), dt=1e-3, actuator="rtht")
+        run(t, ag, _core.Passive([5.0], period=None), dt=1e-3, actuator="rtht")
     assert e.value.argument == "dt"
-    r = run(t, ag, ("passive", [5.0]), dt=1e-3, actuator="rtht", compensator=False)
+    r = run(t, ag, _core.Passive([5.0], period=None), dt=1e-3, actuator="rtht", compensator=False)
     assert r["x_p"].shape == (r["t"].size, 1)

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from mrctl import records, simulate, structures
-from mrctl.closed_loop import Passive
+from mrctl.controllers import Passive
 from mrctl.dampers import presets
 from mrctl.exceptions import SettingError, ShapeError
 

@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 
 from mrctl import records, structures
-from mrctl.closed_loop import Passive, Scheduled, Uncontrolled, simulate
+from mrctl.closed_loop import simulate
+from mrctl.controllers import Passive, Scheduled, Uncontrolled
 from mrctl.dampers import presets
 from mrctl.exceptions import ParameterError, ShapeError
 

@@ -22,7 +22,7 @@ def test_every_public_name_is_stubbed():
 
 def test_closed_loop_keywords_are_stubbed():
     defs = _defs()
-    for name in ("simulate_closed_loop", "controller_samples"):
+    for name in ("simulate", "simulate_batch", "controller_samples"):
         stub = defs[name].args
         stubbed = {a.arg for a in stub.args + stub.kwonlyargs}
         sig = getattr(core, name).__text_signature__ or ""

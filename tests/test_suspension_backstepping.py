@@ -7,6 +7,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+import mrctl
 from mrctl import structures
 from mrctl.controllers import make
 from mrctl.dampers import presets
@@ -102,9 +103,11 @@ def test_bad_input(rig):
         rig.simulate_wheel(t, 10.0, controller=SuspensionBackstepping(), i_max=0.0)
     with pytest.raises(ParameterError):
         rig.simulate_wheel(t, 10.0, controller=object())
-    with pytest.raises(SettingError):
+    with pytest.raises(ParameterError) as e:  # a controller of a building, not of the rig
         rig._core.simulate_controlled(t, np.zeros(t.size), np.zeros(t.size),
-                                      ("clipped", {}), i_max=1.0)
+                                      mrctl.controllers.Passive(0.5), i_max=1.0, substeps=1,
+                                      state0=None)
+    assert e.value.argument == "controller"
     # the factory designs for the rig only
     c = make("suspension-backstepping", rig, [presets.rd1097()], v_max=1.0)
     assert isinstance(c, SuspensionBackstepping)

@@ -134,85 +134,143 @@ class NARX:
     @property
     def feedback_memory(self) -> int: ...
 
-def simulate_closed_loop(
-    m: NDArray[np.float64],
-    c: NDArray[np.float64],
-    k: NDArray[np.float64],
-    g_s: NDArray[np.float64],
-    l_s: NDArray[np.float64],
-    d_s: NDArray[np.float64],
-    dampers: Sequence[Any],
-    t_record: Sequence[float] | NDArray[np.float64],
-    ag: Sequence[float] | NDArray[np.float64],
-    *,
-    vg: Sequence[float] | NDArray[np.float64] | None = None,
-    xg: Sequence[float] | NDArray[np.float64] | None = None,
-    dt: float = 5e-4,
-    controller: tuple[Any, ...] | None = None,
-    v_max: float | Sequence[float] = 5.0,
-    decimate: int = 1,
-    s_l: float | Sequence[float] = 1.0,
-    s_f: float | Sequence[float] = 1.0,
-    period: float | None = None,
-    uncontrolled_peak_acc: Sequence[float] | None = None,
-    uncontrolled_acc_rms: Sequence[float] | None = None,
-    actuator: Literal["ideal", "rtht"] = "ideal",
-    compensator: bool = True,
-    noise: dict[str, float | Sequence[float]] | None = None,
-    quantization: dict[str, float | Sequence[float]] | None = None,
-    delay_samples: int = 0,
-    delay_steps: int = 0,
-    seed: int = 0,
-    failures: Sequence[tuple[Any, ...] | None] | None = None,
-    method: Literal["rk4", "dopri5", "rosenbrock", "rosenbrock-fixed"] = "rk4",
-    substeps: int = 1,
-    rtol: float = 1e-6,
-    atol: float = 1e-9,
-    h_max: float = ...,
-) -> dict[str, Any]:
-    """Closed-loop run of M q'' + C q' + K q = G_s f - M L_s a_g (4.15) with RK4 at dt
-    (or ``method`` over each step dt); ``vg``, ``xg`` the ground velocity and
-    displacement at the record's samples (default: exact integrals of ``ag``).
+class IdealActuator(_DamperCore):
+    """Ideal force actuator: command = force (N), saturated to [-f_max, f_max], lag tau."""
 
-    Sensors of the controller's measurements: ``noise`` (standard deviations) and
-    ``quantization`` (steps) map a channel group (``q, qd, acc, ag, vg, xg, force,
-    force_physical``) to one value or one per channel; a delay in controller samples
-    or in steps (not both); ``seed`` of the noise. ``failures``: one ``None``,
-    ``("stuck", t_f, v)`` or ``("lost", t_f)`` per damper.
+    def __init__(self, *, f_max: float, tau: float) -> None: ...
 
-    ``controller`` is ``("passive", v)``, ``("scheduled", t_table, v_table)``,
-    ``(kind, dict)`` of a `mrctl.controllers` controller (its ``_spec``), or ``None``
-    (uncontrolled: no damper force). Returns histories ``t, q, qd, acc,
-    force_physical, force, v``, per-floor/per-damper peaks, ``J3..J6`` (and ``J1``,
-    ``J2`` when the uncontrolled peaks/RMS are given), ``steps`` and ``weight``.
-    ``actuator="rtht"`` drives each piston through the RTHT hydraulic actuator with
-    bumpless transfer (4.25-4.29) and, unless ``compensator=False`` (then
-    ``x_c = x_d``), the feed-forward compensator (4.30-4.35); the result then also
-    holds the histories ``x_d`` (= x_1r / S_L), ``x_c`` and ``x_p``, shape
-    ``(n_kept, n_d)``. An unknown ``actuator`` raises SettingError.
-    """
+class ExternalForce(_DamperCore):
+    """External device slot: its force (N) is the input v, given by the caller."""
+
+    def __init__(self) -> None: ...
+
+class _ControllerCore:
+    """What every compiled controller class has (see ``controller_pyclass!``)."""
+
+    @property
+    def period(self) -> float | None: ...
+
+class Passive(_ControllerCore):
+    def __init__(self, v: float | Sequence[float], *, period: float | None) -> None: ...
+    @property
+    def v(self) -> list[float]: ...
+
+class Scheduled(_ControllerCore):
+    def __init__(
+        self, t: Sequence[float], v: NDArray[np.float64], *, period: float | None
+    ) -> None: ...
+
+class LinearFeedback(_ControllerCore):
+    def __init__(
+        self, outputs: Sequence[tuple[str, int]], a: NDArray[np.float64],
+        b: NDArray[np.float64], c: NDArray[np.float64], d: NDArray[np.float64], *,
+        law: Literal["clipped", "modified-clipped", "bouc-wen-inverse", "direct"],
+        period: float | None, f_max: Sequence[float] | None, models: Sequence[Any] | None,
+        eps: float, x0: Sequence[float] | None,
+    ) -> None: ...
+    @property
+    def n_dampers(self) -> int: ...
+
+class Lyapunov(_ControllerCore):
+    def __init__(self, pb: NDArray[np.float64], *, period: float | None) -> None: ...
+
+class BangBang(_ControllerCore):
+    def __init__(
+        self, d_s: NDArray[np.float64], g: Sequence[float], *, period: float | None
+    ) -> None: ...
+
+class SlidingMode(_ControllerCore):
+    def __init__(
+        self, s: NDArray[np.float64], g: NDArray[np.float64], k: NDArray[np.float64],
+        phi: Sequence[float], *, law: str, models: Sequence[Any] | None, eps: float,
+        period: float | None,
+    ) -> None: ...
+
+class Backstepping(_ControllerCore):
+    def __init__(
+        self, m_1: float, k_row: Sequence[float], c_row: Sequence[float], *, h_1: float,
+        h_2: float, law: Literal["clipped", "model-based", "direct"], model: Any | None,
+        eps: float, period: float | None,
+    ) -> None: ...
+
+class AdaptiveBackstepping(_ControllerCore):
+    def __init__(
+        self, *, theorem: int, damper_velocity: Literal["relative", "absolute"], m0: float,
+        h1: float, h2: float, lam: float, r: Sequence[float], theta0: Sequence[float],
+        c0: float, k0: float,
+        friction: tuple[float, float, float, float, float, float, float] | None,
+        base: int, first: int, mr: int, isolator: int | None, model: Any, eps: float,
+        period: float | None,
+    ) -> None: ...
+
+class SuspensionBackstepping(_ControllerCore):
+    def __init__(
+        self, *, h_1: float, h_2: float, period: float, eps: float, alpha_eq: float | None
+    ) -> None: ...
+
+class Callback(_ControllerCore):
+    """A Python callable ``fn(t, y) -> v`` as the controller (GIL taken per call)."""
+
+    def __init__(
+        self, fn_: Any, *, period: float | None, outputs: Sequence[tuple[str, int | None]]
+    ) -> None: ...
+    @property
+    def outputs(self) -> list[tuple[str, int | None]]: ...
+
+def simulate(run: dict[str, Any]) -> dict[str, Any]:
+    """One closed-loop run, one crossing: ``run`` holds ``m, c, k, g_s, l_s, d_s``
+    (the structure, 4.15), ``devices`` (compiled damper / device models), ``t_record``,
+    ``ag`` (and ``vg``, ``xg`` or None), ``controller`` (a compiled controller, a
+    design whose ``_law`` is one, or None: uncontrolled), ``settings`` (the canonical
+    form of `mrctl.Settings`) and ``with_uncontrolled``. The uncontrolled reference
+    (J1, J2) and the controlled run both in the core. Returns histories ``t, q, qd, acc,
+    force_physical, force, v`` (``x_d, x_c, x_p`` with the RTHT actuator), per-floor /
+    per-damper peaks, ``J1..J6``, ``steps``, ``weight`` and ``uncontrolled`` (the
+    reference's ``peak_drift, peak_acc, acc_rms, J3, J4``)."""
     ...
 
 def simulate_batch(
-    cases: Sequence[dict[str, Any]], *, threads: int | None = None, histories: bool = False
+    runs: Sequence[dict[str, Any]], *, threads: int | None, histories: bool
 ) -> list[dict[str, Any]]:
-    """Independent closed-loop runs, each a dict of the keywords of
-    `simulate_closed_loop` (positional ones by name) plus ``with_uncontrolled``, on
-    ``threads`` threads with the GIL released; results in case order (same bits for
-    any thread count) with J1-J6, peaks, and histories only when ``histories``. An
-    error carries the failing case's index as its ``case`` attribute."""
+    """Independent runs (each as for `simulate`) on ``threads`` threads with the GIL
+    released; results in case order (same bits for any thread count), histories only
+    when ``histories``. An error carries the failing case's index as ``case``."""
     ...
 
+class ClosedLoop:
+    """The closed loop stepped by the caller (one controller period at a time)."""
+
+    def __init__(self, run: dict[str, Any], *, ag0: float) -> None: ...
+    def reset(self) -> None: ...
+    def step(self, ag: float | None, force: Sequence[float] | None) -> dict[str, Any]: ...
+    def advance(
+        self, n: int, ag: NDArray[np.float64] | None, force: NDArray[np.float64] | None
+    ) -> dict[str, Any]: ...
+    def advance_to_end(self) -> dict[str, Any]: ...
+    def outputs(self) -> dict[str, Any]: ...
+    def result(self) -> dict[str, Any]: ...
+    @property
+    def state(self) -> NDArray[np.float64]: ...
+    @property
+    def t(self) -> float: ...
+    @property
+    def steps(self) -> int: ...
+    @property
+    def steps_per_period(self) -> int: ...
+    @property
+    def external(self) -> list[bool]: ...
+
 def controller_samples(
-    spec: tuple[Any, ...],
+    controller: Any,
     *,
     n: int,
     n_d: int,
-    period: float,
+    dt: float,
     v_max: Sequence[float],
     s_l: Sequence[float],
     s_f: Sequence[float],
     d_s: NDArray[np.float64],
+    l_s: Sequence[float],
     t: NDArray[np.float64],
     q: NDArray[np.float64],
     qd: NDArray[np.float64],
@@ -223,9 +281,9 @@ def controller_samples(
     force: NDArray[np.float64],
     force_physical: NDArray[np.float64],
 ) -> NDArray[np.float64]:
-    """The controller described by ``spec`` for ``n`` floors and ``n_d`` dampers,
-    reset, then sampled on each row of the measurements in order; its raw commands
-    ``(k, n_d)`` before the loop's clipping to ``[0, v_max]``."""
+    """A testing aid: a copy of ``controller``'s law bound to a run of ``n`` floors and
+    ``n_d`` devices, reset, then sampled on each row of the measurements in order; its
+    raw commands ``(k, n_d)`` before the loop's clipping."""
     ...
 
 def state_space(
@@ -266,14 +324,15 @@ class SuspensionRig:
     ) -> dict[str, NDArray[np.float64]]: ...
     def simulate_controlled(
         self, t: NDArray[np.float64], e: NDArray[np.float64], edot: NDArray[np.float64],
-        spec: tuple[Any, ...], *, i_max: float = 1.0, substeps: int = 1,
-        state0: Sequence[float] | None = None,
+        controller: Any, *, i_max: float, substeps: int,
+        state0: Sequence[float] | None,
     ) -> dict[str, NDArray[np.float64]]:
-        """`simulate` with the current from the rig controller ``spec``
-        (``("suspension_backstepping", {...})``), sampled (ZOH), clipped to [0, i_max]."""
+        """`simulate` with the current from ``controller`` (a compiled
+        ``SuspensionBackstepping`` or a design holding one), sampled (ZOH), clipped to
+        [0, i_max]."""
         ...
     def controller_samples(
-        self, spec: tuple[Any, ...], states: NDArray[np.float64], *, i_max: float = 1.0
+        self, controller: Any, states: NDArray[np.float64], *, i_max: float
     ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """``(f_desired, i)`` of the rig controller on rows ``[a1, w1, a2, w2]``."""
         ...

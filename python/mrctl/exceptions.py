@@ -18,6 +18,7 @@ __all__ = [
     "SimulationError",
     "DivergenceError",
     "IntegrationError",
+    "ControllerError",
     "InfeasibleDesign",
     "DesignVerificationError",
     "ConvergenceError",
@@ -73,6 +74,12 @@ class DivergenceError(SimulationError):
 
 class IntegrationError(SimulationError):
     """An integrator failed (step size too small, singular matrix, step budget)."""
+
+
+class ControllerError(SimulationError):
+    """A controller stopped the run: a user's controller (`mrctl.controllers.Callback`)
+    raised (the exception is chained as ``__cause__``) or returned a command of the
+    wrong shape or not finite; ``t`` says when."""
 
 
 class InfeasibleDesign(MrctlError, RuntimeError):

@@ -1,130 +1,116 @@
-//! `mrctl._core.simulate_closed_loop`: the closed-loop engine of `mr_core` (a linear
-//! structure, 4.15, with MR dampers and a sampled controller, RK4) on plain matrices.
+//! `mrctl._core.simulate` and `mrctl._core.simulate_batch`: the closed-loop engine of
+//! `mr_core` (a linear structure, 4.15, with devices and a sampled controller) on
+//! plain matrices. One call is one crossing: the uncontrolled reference, the
+//! controlled run and J1-J6 all in the core (`mr_core::closed_loop::run_case`).
+//!
+//! A run comes as one dict (`mrctl.closed_loop.simulate` builds it): the structure's
+//! matrices, the devices, the record, the controller (a typed `mrctl._core`
+//! controller, extracted by type) and the settings (`mrctl.Settings` in its canonical
+//! form, every value given: the defaults live in `mrctl.Settings` only).
 
-use crate::controllers;
-use crate::dampers::core_damper;
 use std::sync::Arc;
 
-use crate::errors::{binding_error, to_py, IntoPyResult};
+use crate::controllers::{law_of, ErrorSlot, Extracted};
+use crate::convert::{array2, matrix, ArrayLike, PerDamper};
+use crate::dampers::core_damper;
+use crate::errors::{binding_error, run_error, to_py, IntoPyResult};
 use mr_core::closed_loop::{
-    j1, j2, simulate, simulate_batch as run_batch, Actuator, Case, Channel, ClosedLoopResult,
-    Controller, DamperSet, Delay, Failure, GroundMotion, Indices, Peaks, Plant, RthtActuator,
-    ScaledDamper, Sensors, Settings, G,
+    run_case, simulate_batch as run_batch, Actuator, Case, CaseResult, Channel, ClosedLoopResult,
+    DamperSet, Delay, Failure, GroundMotion, Indices, Peaks, Plant, RthtActuator, ScaledDamper,
+    Sensors, Settings, G,
 };
-use numpy::ndarray::Array2;
-use numpy::{AllowTypeChange, IntoPyArray, PyArrayLike1, PyArrayLikeDyn, PyReadonlyArrayDyn};
+use numpy::{AllowTypeChange, IntoPyArray, PyArrayLike1};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 
-/// An array-like converted to float64 (lists, integer arrays, ...).
-type ArrayLike<'py> = PyArrayLikeDyn<'py, f64, AllowTypeChange>;
-
 /// A 1-D array-like converted to float64.
-type VectorLike<'py> = PyArrayLike1<'py, f64, AllowTypeChange>;
+pub(crate) type VectorLike<'py> = PyArrayLike1<'py, f64, AllowTypeChange>;
 
-/// A float array of at most two dimensions as `(rows, cols, row-major values)`; a 1-D
-/// array is one column when `column`, else one row.
-fn matrix(
-    py: Python<'_>,
-    name: &str,
-    a: &PyReadonlyArrayDyn<'_, f64>,
-    column: bool,
-) -> PyResult<(usize, usize, Vec<f64>)> {
-    let v = a.as_array();
-    let values: Vec<f64> = v.iter().copied().collect();
-    match *v.shape() {
-        [r, c] => Ok((r, c, values)),
-        [n] if column => Ok((n, 1, values)),
-        [n] => Ok((1, n, values)),
-        _ => Err(binding_error(
-            py,
-            "ShapeError",
-            name,
-            format!(
-                "argument `{name}` must be a 1-D or 2-D float array, got {} dimensions",
-                v.ndim()
-            ),
-        )),
-    }
-}
-
-/// A float or one float per damper.
+/// The settings of a run in the canonical form of `mrctl.Settings` (every key given).
 #[derive(FromPyObject)]
-pub(crate) enum PerDamper {
-    One(f64),
-    Each(Vec<f64>),
-}
-
-impl PerDamper {
-    pub(crate) fn values(self, py: Python<'_>, name: &str, n_d: usize) -> PyResult<Vec<f64>> {
-        match self {
-            PerDamper::One(v) => Ok(vec![v; n_d]),
-            PerDamper::Each(v) if v.len() == n_d => Ok(v),
-            PerDamper::Each(v) => Err(binding_error(
-                py,
-                "ShapeError",
-                name,
-                format!(
-                    "argument `{name}` has {} values, expected {n_d} (one per damper)",
-                    v.len()
-                ),
-            )),
-        }
-    }
-}
-
-/// A row-major history as a 2-D numpy array.
-fn array2(py: Python<'_>, rows: usize, cols: usize, v: Vec<f64>) -> PyResult<Py<PyAny>> {
-    let a = Array2::from_shape_vec((rows, cols), v)
-        .map_err(|e| binding_error(py, "ShapeError", "result", format!("history: {e}")))?;
-    Ok(a.into_pyarray(py).into_any().unbind())
-}
-
-/// The arguments of one closed-loop run, as given from Python.
-pub(crate) struct Args<'py> {
-    m: ArrayLike<'py>,
-    c: ArrayLike<'py>,
-    k: ArrayLike<'py>,
-    g_s: ArrayLike<'py>,
-    l_s: ArrayLike<'py>,
-    d_s: ArrayLike<'py>,
-    dampers: Vec<Bound<'py, PyAny>>,
-    t_record: VectorLike<'py>,
-    ag: VectorLike<'py>,
-    vg: Option<VectorLike<'py>>,
-    xg: Option<VectorLike<'py>>,
+pub(crate) struct SettingsArgs<'py> {
+    #[pyo3(item)]
     dt: f64,
-    controller: Option<Bound<'py, PyTuple>>,
+    #[pyo3(item)]
     v_max: PerDamper,
-    decimate: usize,
+    #[pyo3(item)]
     s_l: PerDamper,
+    #[pyo3(item)]
     s_f: PerDamper,
-    period: Option<f64>,
+    /// Keep every k-th step (0: no histories).
+    #[pyo3(item)]
+    decimate: usize,
+    #[pyo3(item)]
     actuator: String,
+    #[pyo3(item)]
     compensator: bool,
+    #[pyo3(item)]
     noise: Option<Bound<'py, PyDict>>,
+    #[pyo3(item)]
     quantization: Option<Bound<'py, PyDict>>,
+    #[pyo3(item)]
     delay_samples: usize,
+    #[pyo3(item)]
     delay_steps: usize,
+    #[pyo3(item)]
     seed: u64,
+    #[pyo3(item)]
     failures: Option<Vec<Option<Bound<'py, PyTuple>>>>,
+    #[pyo3(item)]
     method: String,
+    #[pyo3(item)]
     substeps: usize,
+    #[pyo3(item)]
     rtol: f64,
+    #[pyo3(item)]
     atol: f64,
+    #[pyo3(item)]
     h_max: f64,
+}
+
+/// One run as given from Python.
+#[derive(FromPyObject)]
+pub(crate) struct RunArgs<'py> {
+    #[pyo3(item)]
+    m: ArrayLike<'py>,
+    #[pyo3(item)]
+    c: ArrayLike<'py>,
+    #[pyo3(item)]
+    k: ArrayLike<'py>,
+    #[pyo3(item)]
+    g_s: ArrayLike<'py>,
+    #[pyo3(item)]
+    l_s: ArrayLike<'py>,
+    #[pyo3(item)]
+    d_s: ArrayLike<'py>,
+    #[pyo3(item)]
+    devices: Vec<Bound<'py, PyAny>>,
+    /// The record (None: the caller gives the ground acceleration, `ClosedLoop` only).
+    #[pyo3(item)]
+    t_record: Option<VectorLike<'py>>,
+    #[pyo3(item)]
+    ag: Option<VectorLike<'py>>,
+    #[pyo3(item)]
+    vg: Option<VectorLike<'py>>,
+    #[pyo3(item)]
+    xg: Option<VectorLike<'py>>,
+    #[pyo3(item)]
+    controller: Bound<'py, PyAny>,
+    #[pyo3(item)]
+    settings: SettingsArgs<'py>,
+    #[pyo3(item)]
+    with_uncontrolled: bool,
 }
 
 /// A run ready for the core.
 pub(crate) struct Prepared {
-    plant: Plant,
-    set: DamperSet,
-    ground: GroundMotion,
-    ctl: Option<Box<dyn Controller + Send>>,
-    settings: Settings,
-    n: usize,
-    n_d: usize,
-    rtht: bool,
+    pub plant: Plant,
+    pub set: DamperSet,
+    pub ground: Option<GroundMotion>,
+    pub controller: Option<Extracted>,
+    pub settings: Settings,
+    pub with_uncontrolled: bool,
+    pub rtht: bool,
 }
 
 /// The sensor channel group called `key` of a noise/quantization dict.
@@ -143,7 +129,7 @@ fn group<'a>(s: &'a mut Sensors, key: &str) -> Option<&'a mut Channel> {
 }
 
 /// Fill `sensors` from the `noise` (standard deviations) or `quantization` (steps)
-/// dict: channel group name -> a float or one float per channel.
+/// dict: channel group -> a float or one float per channel.
 fn sensor_dict(
     py: Python<'_>,
     name: &str,
@@ -152,18 +138,17 @@ fn sensor_dict(
 ) -> PyResult<()> {
     for (key, value) in d.iter() {
         let key: String = key.extract()?;
-        let values: Vec<f64> = match value.extract::<PerDamper>() {
-            Ok(PerDamper::One(v)) => vec![v],
-            Ok(PerDamper::Each(v)) => v,
-            Err(_) => {
-                return Err(binding_error(
+        let values = value
+            .extract::<PerDamper>()
+            .map_err(|_| {
+                binding_error(
                     py,
                     "SettingError",
                     name,
                     format!("argument `{name}`[{key:?}] must be a float or a sequence of floats"),
-                ))
-            }
-        };
+                )
+            })?
+            .raw();
         let ch = group(sensors, &key).ok_or_else(|| {
             binding_error(
                 py,
@@ -217,8 +202,12 @@ fn failure(py: Python<'_>, i: usize, spec: &Option<Bound<'_, PyTuple>>) -> PyRes
     }
 }
 
-/// Validate and convert the arguments of one run.
-fn prepare(py: Python<'_>, a: Args<'_>) -> PyResult<Prepared> {
+/// The core settings of `a` for `n_d` devices, and the RTHT scales.
+fn settings(
+    py: Python<'_>,
+    a: SettingsArgs<'_>,
+    n_d: usize,
+) -> PyResult<(Settings, Vec<f64>, Vec<f64>)> {
     let actuator = match a.actuator.as_str() {
         "ideal" => Actuator::Ideal,
         "rtht" => Actuator::Rtht(Box::new(RthtActuator::seed(a.compensator))),
@@ -231,7 +220,65 @@ fn prepare(py: Python<'_>, a: Args<'_>) -> PyResult<Prepared> {
             ))
         }
     };
-    let rtht = matches!(actuator, Actuator::Rtht(_));
+    let mut s = Settings::new(a.v_max.values(py, "v_max", n_d)?);
+    s.dt = a.dt;
+    s.decimate = if a.decimate == 0 {
+        None
+    } else {
+        Some(a.decimate)
+    };
+    s.method = if a.method == "rk4" && a.substeps == 1 {
+        None
+    } else {
+        Some(crate::convert::method(
+            py, &a.method, a.substeps, a.rtol, a.atol, a.h_max,
+        )?)
+    };
+    s.actuator = actuator;
+    if let Some(d) = &a.noise {
+        sensor_dict(py, "noise", d, &mut s.sensors)?;
+    }
+    if let Some(d) = &a.quantization {
+        sensor_dict(py, "quantization", d, &mut s.sensors)?;
+    }
+    s.sensors.delay = match (a.delay_samples, a.delay_steps) {
+        (0, k) => Delay::Steps(k),
+        (k, 0) => Delay::Samples(k),
+        _ => {
+            return Err(binding_error(
+                py,
+                "SettingError",
+                "delay",
+                "give the sensor delay in samples or in steps, not both".into(),
+            ))
+        }
+    };
+    s.sensors.seed = a.seed;
+    if let Some(f) = &a.failures {
+        if f.len() != n_d {
+            return Err(binding_error(
+                py,
+                "ShapeError",
+                "failures",
+                format!(
+                    "argument `failures` has {} items, expected {n_d} (one per damper)",
+                    f.len()
+                ),
+            ));
+        }
+        s.failures = f
+            .iter()
+            .enumerate()
+            .map(|(i, x)| failure(py, i, x))
+            .collect::<PyResult<_>>()?;
+    }
+    let s_l = a.s_l.values(py, "s_l", n_d)?;
+    let s_f = a.s_f.values(py, "s_f", n_d)?;
+    Ok((s, s_l, s_f))
+}
+
+/// Validate and convert one run.
+pub(crate) fn prepare(py: Python<'_>, a: RunArgs<'_>) -> PyResult<Prepared> {
     let (n, n2, m) = matrix(py, "M", &a.m, true)?;
     let (_, _, c) = matrix(py, "C", &a.c, true)?;
     let (_, _, k) = matrix(py, "K", &a.k, true)?;
@@ -247,135 +294,75 @@ fn prepare(py: Python<'_>, a: Args<'_>) -> PyResult<Prepared> {
         ));
     }
     let plant = Plant::new(n, n_d, &m, &c, &k, &g, &l, &d).py_err(py)?;
-    if a.dampers.len() != n_d {
+    if a.devices.len() != n_d {
         return Err(binding_error(
             py,
             "ShapeError",
             "dampers",
             format!(
                 "argument `dampers` has {} items, expected {n_d} (the columns of G_s)",
-                a.dampers.len()
+                a.devices.len()
             ),
         ));
     }
-    let (s_l, s_f) = (a.s_l.values(py, "s_l", n_d)?, a.s_f.values(py, "s_f", n_d)?);
+    let (mut settings, s_l, s_f) = settings(py, a.settings, n_d)?;
     let mut set = Vec::with_capacity(n_d);
-    for (i, obj) in a.dampers.iter().enumerate() {
+    for (i, obj) in a.devices.iter().enumerate() {
         let model = core_damper(obj).ok_or_else(|| {
             binding_error(
                 py,
                 "ParameterError",
                 "dampers",
                 format!(
-                    "argument `dampers`[{i}] is not a closed-loop damper model (a mrctl.dampers model other than Narx, or its `_model`), got {}",
-                    obj.get_type().name().map(|s| s.to_string()).unwrap_or_default()
+                    "argument `dampers`[{i}] is not a closed-loop device (got {})",
+                    obj.get_type()
+                        .name()
+                        .map(|s| s.to_string())
+                        .unwrap_or_default()
                 ),
             )
         })?;
         set.push(ScaledDamper::new(model, s_l[i], s_f[i]).py_err(py)?);
     }
     let set = DamperSet::new(set);
-    let t_record: Vec<f64> = a.t_record.as_array().iter().copied().collect();
-    let ag: Vec<f64> = a.ag.as_array().iter().copied().collect();
-    let ground = match (&a.vg, &a.xg) {
-        (None, None) => GroundMotion::new(&t_record, &ag),
-        (Some(v), Some(x)) => {
-            let v: Vec<f64> = v.as_array().iter().copied().collect();
-            let x: Vec<f64> = x.as_array().iter().copied().collect();
-            GroundMotion::with_motion(&t_record, &ag, &v, &x)
-        }
-        _ => {
-            return Err(binding_error(
-                py,
-                "SettingError",
-                "vg",
-                "give the ground velocity `vg` and displacement `xg` both, or neither".into(),
-            ))
-        }
-    }
-    .py_err(py)?;
-    let mut settings = Settings::new(a.v_max.values(py, "v_max", n_d)?);
-    settings.dt = a.dt;
-    settings.decimate = if a.decimate == 0 {
-        None
-    } else {
-        Some(a.decimate)
+    let vec = |v: &VectorLike<'_>| -> Vec<f64> { v.as_array().iter().copied().collect() };
+    let ground = match (&a.t_record, &a.ag) {
+        (Some(t), Some(ag)) => Some(
+            match (&a.vg, &a.xg) {
+                (None, None) => GroundMotion::new(&vec(t), &vec(ag)),
+                (Some(v), Some(x)) => {
+                    GroundMotion::with_motion(&vec(t), &vec(ag), &vec(v), &vec(x))
+                }
+                _ => {
+                    return Err(binding_error(
+                        py,
+                        "SettingError",
+                        "vg",
+                        "give the ground velocity `vg` and displacement `xg` both, or neither"
+                            .into(),
+                    ))
+                }
+            }
+            .py_err(py)?,
+        ),
+        _ => None,
     };
-    settings.uncontrolled = a.controller.is_none();
-    settings.method = if a.method == "rk4" && a.substeps == 1 {
-        None
-    } else {
-        Some(crate::convert::method(
-            py, &a.method, a.substeps, a.rtol, a.atol, a.h_max,
-        )?)
-    };
-    settings.actuator = actuator;
-    if let Some(d) = &a.noise {
-        sensor_dict(py, "noise", d, &mut settings.sensors)?;
-    }
-    if let Some(d) = &a.quantization {
-        sensor_dict(py, "quantization", d, &mut settings.sensors)?;
-    }
-    settings.sensors.delay = match (a.delay_samples, a.delay_steps) {
-        (0, k) => Delay::Steps(k),
-        (k, 0) => Delay::Samples(k),
-        _ => {
-            return Err(binding_error(
-                py,
-                "SettingError",
-                "delay",
-                "give the sensor delay in samples or in steps, not both".into(),
-            ))
-        }
-    };
-    settings.sensors.seed = a.seed;
-    if let Some(f) = &a.failures {
-        if f.len() != n_d {
-            return Err(binding_error(
-                py,
-                "ShapeError",
-                "failures",
-                format!(
-                    "argument `failures` has {} items, expected {n_d} (one per damper)",
-                    f.len()
-                ),
-            ));
-        }
-        settings.failures = f
-            .iter()
-            .enumerate()
-            .map(|(i, x)| failure(py, i, x))
-            .collect::<PyResult<_>>()?;
-    }
-    let ctl = match &a.controller {
-        Some(spec) => {
-            let ctx = controllers::Context {
-                n,
-                n_d,
-                period: a.period.unwrap_or(a.dt),
-                v_max: settings.v_max.clone(),
-                s_l: s_l.clone(),
-                s_f: s_f.clone(),
-                d_s: d.clone(),
-            };
-            Some(controllers::build(py, spec, &ctx)?)
-        }
-        None => None,
-    };
+    let controller = law_of(py, &a.controller)?;
+    settings.uncontrolled = controller.is_none();
+    let rtht = matches!(settings.actuator, Actuator::Rtht(_));
     Ok(Prepared {
         plant,
         set,
         ground,
-        ctl,
+        controller,
         settings,
-        n,
-        n_d,
+        with_uncontrolled: a.with_uncontrolled,
         rtht,
     })
 }
 
 /// Peaks and indices J3-J6 of a run into `out`.
-fn put_summary(
+pub(crate) fn put_summary(
     py: Python<'_>,
     out: &Bound<'_, PyDict>,
     indices: &Indices,
@@ -401,7 +388,7 @@ fn put_summary(
 }
 
 /// The histories of a run into `out`.
-fn put_histories(
+pub(crate) fn put_histories(
     py: Python<'_>,
     out: &Bound<'_, PyDict>,
     r: ClosedLoopResult,
@@ -425,207 +412,92 @@ fn put_histories(
     Ok(())
 }
 
-/// simulate_closed_loop(M, C, K, G_s, L_s, D_s, dampers, t_record, ag, *, vg=None,
-/// xg=None, dt=5e-4, method="rk4", substeps=1, rtol=1e-6, atol=1e-9, h_max=inf,
-/// controller=None, v_max=5.0, decimate=1, s_l=1.0, s_f=1.0, period=None,
-/// uncontrolled_peak_acc=None, uncontrolled_acc_rms=None, actuator="ideal",
-/// compensator=True, noise=None, quantization=None, delay_samples=0, delay_steps=0,
-/// seed=0, failures=None)
-///
-/// Run `M q'' + C q' + K q = G_s f - M L_s a_g` (4.15) from rest with dampers at
-/// elongations `D_s q`, RK4 at `dt`; `controller=None` runs without damper force.
-/// `actuator="rtht"` puts the RTHT actuator (4.25-4.29) between `x_1r / S_L` and the
-/// piston, with the feed-forward compensator (4.30-4.35) unless `compensator=False`.
-/// The controller's measurements pass through the sensor models (`noise`,
-/// `quantization`: channel group -> value(s); a delay; `seed`); `failures` holds one
-/// `None`, `("stuck", t_f, v)` or `("lost", t_f)` per damper. `vg`, `xg`: the ground
-/// velocity and displacement at the record's samples (default: the exact integrals
-/// of the linear acceleration from rest), which controllers may measure.
-#[pyfunction]
-#[pyo3(signature = (m, c, k, g_s, l_s, d_s, dampers, t_record, ag, *, vg=None, xg=None, dt=5e-4,
-                    controller=None, v_max=PerDamperDefault::v_max(), decimate=1,
-                    s_l=PerDamperDefault::one(), s_f=PerDamperDefault::one(), period=None,
-                    uncontrolled_peak_acc=None, uncontrolled_acc_rms=None,
-                    actuator="ideal".to_string(), compensator=true, noise=None,
-                    quantization=None, delay_samples=0, delay_steps=0, seed=0,
-                    failures=None, method="rk4".to_string(), substeps=1, rtol=1e-6,
-                    atol=1e-9, h_max=f64::INFINITY))]
-#[allow(clippy::too_many_arguments)]
-pub fn simulate_closed_loop<'py>(
+/// What a case gives back, as a dict: J1-J6, peaks, steps, the weight, the histories
+/// (when kept) and the uncontrolled reference's peaks and J3, J4 (when run).
+fn case_dict<'py>(
     py: Python<'py>,
-    m: ArrayLike<'py>,
-    c: ArrayLike<'py>,
-    k: ArrayLike<'py>,
-    g_s: ArrayLike<'py>,
-    l_s: ArrayLike<'py>,
-    d_s: ArrayLike<'py>,
-    dampers: Vec<Bound<'py, PyAny>>,
-    t_record: VectorLike<'py>,
-    ag: VectorLike<'py>,
-    vg: Option<VectorLike<'py>>,
-    xg: Option<VectorLike<'py>>,
-    dt: f64,
-    controller: Option<Bound<'py, PyTuple>>,
-    v_max: PerDamper,
-    decimate: usize,
-    s_l: PerDamper,
-    s_f: PerDamper,
-    period: Option<f64>,
-    uncontrolled_peak_acc: Option<Vec<f64>>,
-    uncontrolled_acc_rms: Option<Vec<f64>>,
-    actuator: String,
-    compensator: bool,
-    noise: Option<Bound<'py, PyDict>>,
-    quantization: Option<Bound<'py, PyDict>>,
-    delay_samples: usize,
-    delay_steps: usize,
-    seed: u64,
-    failures: Option<Vec<Option<Bound<'py, PyTuple>>>>,
-    method: String,
-    substeps: usize,
-    rtol: f64,
-    atol: f64,
-    h_max: f64,
+    r: CaseResult,
+    n: usize,
+    n_d: usize,
+    rtht: bool,
+    weight: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let args = Args {
-        m,
-        c,
-        k,
-        g_s,
-        l_s,
-        d_s,
-        dampers,
-        t_record,
-        ag,
-        vg,
-        xg,
-        dt,
-        controller,
-        v_max,
-        decimate,
-        s_l,
-        s_f,
-        period,
-        actuator,
-        compensator,
-        noise,
-        quantization,
-        delay_samples,
-        delay_steps,
-        seed,
-        failures,
-        method,
-        substeps,
-        rtol,
-        atol,
-        h_max,
-    };
-    let Prepared {
-        plant,
-        set,
-        ground,
-        mut ctl,
-        settings,
-        n,
-        n_d,
-        rtht,
-    } = prepare(py, args)?;
-    let r = py
-        .detach(|| {
-            let c = ctl.as_mut().map(|b| b.as_mut() as &mut dyn Controller);
-            simulate(&plant, &set, &ground, c, &settings)
-        })
-        .py_err(py)?;
-
-    let out = PyDict::new(py);
-    let (indices, peaks, steps) = (r.indices, r.peaks.clone(), r.n_steps);
-    if let Some(u) = uncontrolled_peak_acc {
-        out.set_item("J1", j1(&peaks.acc, &u))?;
+    let d = PyDict::new(py);
+    if let (Some(a), Some(b)) = (r.j1, r.j2) {
+        d.set_item("J1", a)?;
+        d.set_item("J2", b)?;
     }
-    if let Some(u) = uncontrolled_acc_rms {
-        out.set_item("J2", j2(&peaks.acc_rms, &u))?;
+    if let (Some(u), Some(ui)) = (r.uncontrolled, r.uncontrolled_indices) {
+        let unc = PyDict::new(py);
+        unc.set_item("peak_drift", u.drift.into_pyarray(py))?;
+        unc.set_item("peak_acc", u.acc.into_pyarray(py))?;
+        unc.set_item("acc_rms", u.acc_rms.into_pyarray(py))?;
+        unc.set_item("J3", ui.j3)?;
+        unc.set_item("J4", ui.j4)?;
+        d.set_item("uncontrolled", unc)?;
     }
-    put_histories(py, &out, r, n, n_d, rtht)?;
-    put_summary(py, &out, &indices, peaks, steps, G * plant.total_mass())?;
-    Ok(out)
+    if let Some(h) = r.histories {
+        put_histories(py, &d, h, n, n_d, rtht)?;
+    }
+    put_summary(py, &d, &r.indices, r.peaks, r.n_steps, weight)?;
+    Ok(d)
 }
 
-/// `d[key]` extracted, or `default` when absent or None.
-fn get<'py, T: FromPyObjectOwned<'py>>(
-    d: &Bound<'py, PyDict>,
-    key: &str,
-    default: impl FnOnce() -> T,
-) -> PyResult<T> {
-    match d.get_item(key)? {
-        Some(v) if !v.is_none() => v.extract::<T>().map_err(Into::into),
-        _ => Ok(default()),
-    }
-}
+/// Floors, devices, whether the RTHT actuator is in, and the building's weight (N).
+type Shape = (usize, usize, bool, f64);
 
-/// `d[key]`, which must be present.
-fn req<'py, T: FromPyObjectOwned<'py>>(
-    py: Python<'py>,
-    d: &Bound<'py, PyDict>,
-    key: &str,
-) -> PyResult<T> {
-    match d.get_item(key)? {
-        Some(v) => v.extract::<T>().map_err(Into::into),
-        None => Err(binding_error(
+/// A prepared run as a core case, its shape and its controller's error slot.
+fn into_case(
+    py: Python<'_>,
+    p: Prepared,
+    histories: bool,
+) -> PyResult<(Case, Shape, Option<ErrorSlot>)> {
+    let ground = p.ground.ok_or_else(|| {
+        binding_error(
             py,
             "ParameterError",
-            key,
-            format!("case has no `{key}`"),
-        )),
-    }
-}
-
-/// One batch case from its dict (the keywords of `simulate_closed_loop`, plus
-/// `with_uncontrolled`).
-fn case_from_dict<'py>(py: Python<'py>, d: &Bound<'py, PyDict>, histories: bool) -> PyResult<Case> {
-    let args = Args {
-        m: req(py, d, "m")?,
-        c: req(py, d, "c")?,
-        k: req(py, d, "k")?,
-        g_s: req(py, d, "g_s")?,
-        l_s: req(py, d, "l_s")?,
-        d_s: req(py, d, "d_s")?,
-        dampers: req(py, d, "dampers")?,
-        t_record: req(py, d, "t_record")?,
-        ag: req(py, d, "ag")?,
-        vg: get(d, "vg", || None)?,
-        xg: get(d, "xg", || None)?,
-        dt: get(d, "dt", || 5e-4)?,
-        controller: get(d, "controller", || None)?,
-        v_max: get(d, "v_max", PerDamperDefault::v_max)?,
-        decimate: get(d, "decimate", || 1)?,
-        s_l: get(d, "s_l", PerDamperDefault::one)?,
-        s_f: get(d, "s_f", PerDamperDefault::one)?,
-        period: get(d, "period", || None)?,
-        actuator: get(d, "actuator", || "ideal".to_string())?,
-        compensator: get(d, "compensator", || true)?,
-        noise: get(d, "noise", || None)?,
-        quantization: get(d, "quantization", || None)?,
-        delay_samples: get(d, "delay_samples", || 0)?,
-        delay_steps: get(d, "delay_steps", || 0)?,
-        seed: get(d, "seed", || 0)?,
-        failures: get(d, "failures", || None)?,
-        method: get(d, "method", || "rk4".to_string())?,
-        substeps: get(d, "substeps", || 1)?,
-        rtol: get(d, "rtol", || 1e-6)?,
-        atol: get(d, "atol", || 1e-9)?,
-        h_max: get(d, "h_max", || f64::INFINITY)?,
+            "excitation",
+            "a run needs a record (`t_record`, `ag`)".into(),
+        )
+    })?;
+    let shape = (
+        p.plant.n(),
+        p.plant.n_dampers(),
+        p.rtht,
+        G * p.plant.total_mass(),
+    );
+    let (law, errors) = match p.controller {
+        Some(e) => (Some(e.law), e.errors),
+        None => (None, None),
     };
-    let with_uncontrolled = get(d, "with_uncontrolled", || false)?;
-    let p = prepare(py, args)?;
-    Ok(Case {
+    let case = Case {
         plant: Arc::new(p.plant),
         dampers: Arc::new(p.set),
-        ground: Arc::new(p.ground),
-        controller: p.ctl,
+        ground: Arc::new(ground),
+        controller: law,
         settings: p.settings,
-        with_uncontrolled,
+        with_uncontrolled: p.with_uncontrolled,
         histories,
-    })
+    };
+    Ok((case, shape, errors))
+}
+
+/// simulate(run)
+///
+/// One closed-loop run, one crossing: `M q'' + C q' + K q = G_s f - M L_s a_g` (4.15)
+/// from rest with the devices at elongations `D_s q`; the uncontrolled reference on
+/// the same record when `with_uncontrolled` (J1, J2), then the controlled run, with
+/// the GIL released (a Python controller takes it for its calls only). Returns
+/// histories, peaks, J1-J6, `steps`, `weight` and `uncontrolled` (the reference's
+/// peaks, J3, J4).
+#[pyfunction]
+pub fn simulate<'py>(py: Python<'py>, run: RunArgs<'py>) -> PyResult<Bound<'py, PyDict>> {
+    let p = prepare(py, run)?;
+    let (case, (n, n_d, rtht, weight), errors) = into_case(py, p, true)?;
+    let r = py
+        .detach(|| run_case(case))
+        .map_err(|e| run_error(py, e, errors.as_ref()))?;
+    case_dict(py, r, n, n_d, rtht, weight)
 }
 
 /// Mark an exception with the index of the batch case that raised it.
@@ -636,19 +508,17 @@ fn with_case(py: Python<'_>, e: PyErr, index: usize) -> PyErr {
     e
 }
 
-/// simulate_batch(cases, *, threads=None, histories=False)
+/// simulate_batch(runs, *, threads, histories)
 ///
-/// Run many independent closed-loop cases (each a dict of the keywords of
-/// `simulate_closed_loop`, the positional ones by their names, plus
-/// `with_uncontrolled`) on `threads` threads (default: all cores) with the GIL
-/// released; results in case order, the same bits for any thread count. Each result
-/// holds J1-J6 (J1, J2 with `with_uncontrolled`), the peaks, and the histories only
-/// when `histories`. An error carries the failing case's index as `case`.
+/// Many independent runs (each as for `simulate`) on `threads` threads (None: all
+/// cores) with the GIL released; results in case order, the same bits for any
+/// thread count. Histories are kept only when `histories`. An error carries the
+/// failing case's index as `case`.
 #[pyfunction]
-#[pyo3(signature = (cases, *, threads=None, histories=false))]
+#[pyo3(signature = (runs, *, threads, histories))]
 pub fn simulate_batch<'py>(
     py: Python<'py>,
-    cases: Vec<Bound<'py, PyDict>>,
+    runs: Vec<Bound<'py, PyAny>>,
     threads: Option<usize>,
     histories: bool,
 ) -> PyResult<Vec<Bound<'py, PyDict>>> {
@@ -664,53 +534,30 @@ pub fn simulate_batch<'py>(
         Some(t) => t,
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),
     };
-    let mut shapes = Vec::with_capacity(cases.len());
-    let mut core = Vec::with_capacity(cases.len());
-    for (i, d) in cases.iter().enumerate() {
-        let case = case_from_dict(py, d, histories).map_err(|e| with_case(py, e, i))?;
-        let rtht = matches!(case.settings.actuator, Actuator::Rtht(_));
-        shapes.push((
-            case.plant.n(),
-            case.plant.n_dampers(),
-            rtht,
-            case.plant.total_mass(),
-        ));
+    let mut shapes = Vec::with_capacity(runs.len());
+    let mut slots = Vec::with_capacity(runs.len());
+    let mut core = Vec::with_capacity(runs.len());
+    for (i, d) in runs.iter().enumerate() {
+        let prepared = d
+            .extract::<RunArgs>()
+            .and_then(|a| prepare(py, a))
+            .and_then(|p| into_case(py, p, histories))
+            .map_err(|e| with_case(py, e, i))?;
+        let (case, shape, errors) = prepared;
+        shapes.push(shape);
+        slots.push(errors);
         core.push(case);
     }
-    let results = py
-        .detach(|| run_batch(core, threads))
-        .map_err(|e| with_case(py, to_py(py, e.error), e.index))?;
-    let mut out = Vec::with_capacity(results.len());
-    for (r, (n, n_d, rtht, mass)) in results.into_iter().zip(shapes) {
-        let d = PyDict::new(py);
-        if let (Some(a), Some(b)) = (r.j1, r.j2) {
-            d.set_item("J1", a)?;
-            d.set_item("J2", b)?;
-        }
-        if let Some(u) = r.uncontrolled {
-            let unc = PyDict::new(py);
-            unc.set_item("peak_drift", u.drift.into_pyarray(py))?;
-            unc.set_item("peak_acc", u.acc.into_pyarray(py))?;
-            unc.set_item("acc_rms", u.acc_rms.into_pyarray(py))?;
-            d.set_item("uncontrolled", unc)?;
-        }
-        if let Some(h) = r.histories {
-            put_histories(py, &d, h, n, n_d, rtht)?;
-        }
-        put_summary(py, &d, &r.indices, r.peaks, r.n_steps, G * mass)?;
-        out.push(d);
-    }
-    Ok(out)
-}
-
-/// Defaults of the per-damper keywords.
-pub(crate) struct PerDamperDefault;
-
-impl PerDamperDefault {
-    fn v_max() -> PerDamper {
-        PerDamper::One(5.0)
-    }
-    fn one() -> PerDamper {
-        PerDamper::One(1.0)
-    }
+    let results = py.detach(|| run_batch(core, threads)).map_err(|e| {
+        let err = match slots.get(e.index).and_then(|s| s.as_ref()) {
+            Some(slot) => run_error(py, e.error, Some(slot)),
+            None => to_py(py, e.error),
+        };
+        with_case(py, err, e.index)
+    })?;
+    results
+        .into_iter()
+        .zip(shapes)
+        .map(|(r, (n, n_d, rtht, weight))| case_dict(py, r, n, n_d, rtht, weight))
+        .collect()
 }

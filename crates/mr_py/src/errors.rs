@@ -79,6 +79,12 @@ pub fn to_py(py: Python<'_>, e: MrError) -> PyErr {
             MrError::MaxStepsReached { t, n_steps } => {
                 vec![("t", o(*t)?), ("n_steps", u(*n_steps)?)]
             }
+            MrError::Mismatch { law, run, .. } => vec![
+                ("argument", s("controller")?),
+                ("got", u(*law)?),
+                ("expected", u(*run)?),
+            ],
+            MrError::ControllerFailed { t } | MrError::Stepping { t, .. } => vec![("t", o(*t)?)],
         })
     })();
     let attrs = match attrs {
@@ -96,6 +102,9 @@ pub fn to_py(py: Python<'_>, e: MrError) -> PyErr {
         MrError::StepSizeTooSmall { .. }
         | MrError::SingularMatrix { .. }
         | MrError::MaxStepsReached { .. } => "IntegrationError",
+        MrError::Mismatch { .. } => "ShapeError",
+        MrError::ControllerFailed { .. } => "ControllerError",
+        MrError::Stepping { .. } => "SimulationError",
     };
     raise(py, class, msg, &attrs)
 }
@@ -107,6 +116,33 @@ pub fn binding_error(py: Python<'_>, class: &str, argument: &str, message: Strin
         Err(e) => return PyErr::from(e),
     };
     raise(py, class, message, &[("argument", arg)])
+}
+
+/// A `mrctl.exceptions.ControllerError` at time `t` with `message`, chained from
+/// `cause` (the exception a user's controller raised).
+pub fn controller_error(py: Python<'_>, message: String, t: f64, cause: PyErr) -> PyErr {
+    let attrs = match t.into_pyobject(py) {
+        Ok(v) => vec![("t", v.into_any().unbind())],
+        Err(e) => return PyErr::from(e),
+    };
+    let err = raise(py, "ControllerError", message, &attrs);
+    err.set_cause(py, Some(cause));
+    err
+}
+
+/// The error of a run: a controller's own exception when it left one in `slot`,
+/// else the core error.
+pub fn run_error(
+    py: Python<'_>,
+    e: MrError,
+    slot: Option<&crate::controllers::ErrorSlot>,
+) -> PyErr {
+    if let (MrError::ControllerFailed { .. }, Some(slot)) = (&e, slot) {
+        if let Some(err) = slot.lock().ok().and_then(|mut s| s.take()) {
+            return err;
+        }
+    }
+    to_py(py, e)
 }
 
 /// Extension trait: `core_result.py_err(py)?`.

@@ -1,28 +1,17 @@
 //! `mrctl._core.SuspensionRig` and `mrctl._core.eccentric_input`: the semiactive
 //! suspension rig of the seed's 4.4 (4.36-4.51) with its RD-1097-01 damper.
 
-use crate::controllers::util::{opt, req};
+use crate::controllers::SuspensionBacksteppingPy;
+use crate::convert::slice;
 use crate::errors::{binding_error, IntoPyResult};
+use mr_core::closed_loop::{Controller, Measurements, RunContext};
 use mr_core::dampers::SuspensionTanh;
 use mr_core::suspension::{
-    self, RigController, RigHistories, RigMeasurements, RigParameters, SuspensionBackstepping,
-    SuspensionRig,
+    self, RigHistories, RigParameters, SuspensionBackstepping, SuspensionRig,
 };
 use numpy::{IntoPyArray, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
-
-/// A contiguous view of a 1-D float64 array, or a `ShapeError` naming it.
-fn slice<'a>(py: Python<'_>, name: &str, a: &'a PyReadonlyArray1<'_, f64>) -> PyResult<&'a [f64]> {
-    a.as_slice().map_err(|_| {
-        binding_error(
-            py,
-            "ShapeError",
-            name,
-            format!("argument `{name}` must be a contiguous 1-D float64 array"),
-        )
-    })
-}
 
 /// A 5-vector state from Python.
 fn state5(py: Python<'_>, state: &[f64]) -> PyResult<[f64; 5]> {
@@ -235,10 +224,10 @@ impl SuspensionRigPy {
         histories_dict(py, h)
     }
 
-    /// Simulate with the current from the controller described by `spec` (a
-    /// `controller._spec(1, i_max)` tuple, e.g. ``("suspension_backstepping", {...})``),
-    /// sampled at its period on the sample times (ZOH) and clipped to `[0, i_max]` (A).
-    #[pyo3(signature = (t, e, edot, spec, *, i_max=1.0, substeps=1, state0=None))]
+    /// Simulate with the current from `controller` (a `mrctl._core.SuspensionBackstepping`
+    /// or a design whose `_law` is one), sampled at its period on the sample times
+    /// (ZOH) and clipped to `[0, i_max]` (A).
+    #[pyo3(signature = (t, e, edot, controller, *, i_max, substeps, state0))]
     #[allow(clippy::too_many_arguments)]
     fn simulate_controlled<'py>(
         &self,
@@ -246,7 +235,7 @@ impl SuspensionRigPy {
         t: PyReadonlyArray1<'py, f64>,
         e: PyReadonlyArray1<'py, f64>,
         edot: PyReadonlyArray1<'py, f64>,
-        spec: Bound<'py, PyTuple>,
+        controller: Bound<'py, PyAny>,
         i_max: f64,
         substeps: usize,
         state0: Option<Vec<f64>>,
@@ -260,7 +249,7 @@ impl SuspensionRigPy {
             Some(s) => Some(state5(py, &s)?),
             None => None,
         };
-        let mut ctl = rig_controller(py, &self.inner, &spec, i_max)?;
+        let mut ctl = rig_controller(py, &self.inner, &controller, i_max)?;
         let rig = &self.inner;
         let h = py
             .detach(|| {
@@ -270,16 +259,16 @@ impl SuspensionRigPy {
         histories_dict(py, h)
     }
 
-    /// controller_samples(spec, states, *, i_max=1.0)
+    /// controller_samples(controller, states, *, i_max)
     ///
-    /// The controller of `spec`, reset, sampled on each row `[alpha_1, omega_1, alpha_2,
-    /// omega_2]` of `states` `(k, 4)` in order: `(f_desired, i)` arrays of length `k`
-    /// (the desired force, N, and the current command, A, before the loop's clipping).
-    #[pyo3(signature = (spec, states, *, i_max=1.0))]
+    /// `controller`, bound to the rig and reset, sampled on each row `[alpha_1,
+    /// omega_1, alpha_2, omega_2]` of `states` `(k, 4)` in order: `(f_desired, i)`
+    /// arrays of length `k` (the desired force, N, and the current command, A).
+    #[pyo3(signature = (controller, states, *, i_max))]
     fn controller_samples<'py>(
         &self,
         py: Python<'py>,
-        spec: Bound<'py, PyTuple>,
+        controller: Bound<'py, PyAny>,
         states: PyReadonlyArray2<'py, f64>,
         i_max: f64,
     ) -> PyResult<Bound<'py, PyTuple>> {
@@ -292,51 +281,70 @@ impl SuspensionRigPy {
                 format!("argument `states` has {} columns, expected 4", a.ncols()),
             ));
         }
-        let mut ctl = rig_controller(py, &self.inner, &spec, i_max)?;
+        let mut ctl = rig_controller(py, &self.inner, &controller, i_max)?;
+        ctl.bind(&RunContext {
+            n: 2,
+            n_d: 1,
+            dt: ctl.period(),
+            v_max: &[i_max],
+            s_l: &[1.0],
+            s_f: &[1.0],
+            d_s: &[0.0, 0.0],
+            l_s: &[0.0, 0.0],
+        })
+        .py_err(py)?;
         ctl.reset();
         let (mut f, mut i) = (Vec::with_capacity(a.nrows()), Vec::with_capacity(a.nrows()));
+        let mut v = [0.0];
         for (k, row) in a.rows().into_iter().enumerate() {
-            let m = RigMeasurements {
-                alpha_1: row[0],
-                omega_1: row[1],
-                alpha_2: row[2],
-                omega_2: row[3],
+            let m = Measurements {
+                q: &[row[0], row[2]],
+                qd: &[row[1], row[3]],
+                acc: &[0.0, 0.0],
+                ag: 0.0,
+                vg: 0.0,
+                xg: 0.0,
+                force: &[0.0],
+                force_physical: &[0.0],
             };
-            i.push(ctl.sample(k as f64 * ctl.period(), &m).py_err(py)?);
+            ctl.sample(k as f64 * ctl.period(), &m, &mut v).py_err(py)?;
+            i.push(v[0]);
             f.push(ctl.desired_force());
         }
         PyTuple::new(py, [f.into_pyarray(py), i.into_pyarray(py)])
     }
 }
 
-/// The rig controller described by `spec` for `rig`: ``("suspension_backstepping",
-/// {"h_1", "h_2", "period", "alpha_eq" (None: the rig's equilibrium), "eps"})``.
+/// The rig controller of `obj` (a `SuspensionBackstepping` law, or a design whose
+/// `_law` is one) set up for `rig` with the current limit `i_max`.
 fn rig_controller(
     py: Python<'_>,
     rig: &SuspensionRig,
-    spec: &Bound<'_, PyTuple>,
+    obj: &Bound<'_, PyAny>,
     i_max: f64,
 ) -> PyResult<SuspensionBackstepping> {
-    let bad = |msg: String| binding_error(py, "SettingError", "controller", msg);
-    let kind: String = spec
-        .get_item(0)
-        .and_then(|k| k.extract())
-        .map_err(|_| bad("argument `controller` must start with a name".into()))?;
-    if kind != "suspension_backstepping" || spec.len() != 2 {
-        return Err(bad(format!(
-            "rig controller {kind:?}: expected (\"suspension_backstepping\", dict)"
-        )));
-    }
-    let d = spec
-        .get_item(1)?
-        .cast_into::<PyDict>()
-        .map_err(|_| bad("rig controller: expected (\"suspension_backstepping\", dict)".into()))?;
-    let h_1: f64 = req(py, &d, "h_1")?;
-    let h_2: f64 = req(py, &d, "h_2")?;
-    let period: f64 = req(py, &d, "period")?;
-    let alpha_eq: f64 = opt(py, &d, "alpha_eq", rig.equilibrium()[1])?;
-    let eps: f64 = opt(py, &d, "eps", 1e-9)?;
-    SuspensionBackstepping::new(*rig, alpha_eq, h_1, h_2, i_max, period, eps).py_err(py)
+    let law = obj
+        .cast::<SuspensionBacksteppingPy>()
+        .ok()
+        .map(|c| c.get().inner.clone())
+        .or_else(|| {
+            obj.getattr("_law").ok().and_then(|l| {
+                l.cast::<SuspensionBacksteppingPy>()
+                    .ok()
+                    .map(|c| c.get().inner.clone())
+            })
+        });
+    let Some(mut law) = law else {
+        return Err(binding_error(
+            py,
+            "ParameterError",
+            "controller",
+            "argument `controller` must be a rig controller (mrctl.suspension.SuspensionBackstepping)"
+                .into(),
+        ));
+    };
+    law.for_rig(rig, i_max).py_err(py)?;
+    Ok(law)
 }
 
 /// The histories as a dict of arrays.

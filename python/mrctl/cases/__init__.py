@@ -12,14 +12,13 @@ that name the key and the file.
   comparison laws (clipped-optimal, modified-clipped-optimal, lyapunov, bang-bang,
   sliding-mode); the 6-story building uncontrolled / passive-off / passive-on and
   under qft-clipped and qft-model (Table 6.1, Rosenbrock integration); the RTHT
-  actuator case; a damper given as model + parameters; the Monte Carlo study. A
-  controller registered later that can be designed for the 3-story building gets a
-  generated ``three-story-<controller>-<record>`` (no file) until it has one. The
-  base-isolated building (Figs. 5.3-5.4) has no case file: it needs relative
-  coordinates with two different devices at the base (the friction isolator 4.3 with
-  its regularization and the MR damper) and the baseline-corrected record, which the
-  case schema does not express; `mrctl.analysis.base_isolation.base_isolated_cases`
-  and ``examples/base_isolated_figs53_54.py`` run it.
+  actuator case; a damper given as model + parameters; the Monte Carlo study; the
+  base-isolated building of Figs. 5.3-5.4 in its hybrid and passive configurations
+  (``base-isolated-hybrid-el-centro``: the friction isolator 4.3 and the MR damper side
+  by side at the base, relative coordinates, the baseline-corrected record, adaptive
+  backstepping; ``base-isolated-passive-el-centro``: the isolator alone). A controller
+  registered later that can be designed for the 3-story building gets a generated
+  ``three-story-<controller>-<record>`` (no file) until it has one.
 
 The key reference and the units rule are in `mrctl.cases.schema`.
 """
@@ -37,11 +36,12 @@ except ModuleNotFoundError:  # Python 3.10
 from .. import controllers
 from ..exceptions import CaseFileError
 from . import schema
-from .build import STRUCTURE_DEFAULTS, SimulationArgs, build, build_record, build_structure
+from .build import (DEVICE_PRESETS, STRUCTURE_DEFAULTS, SimulationArgs, build, build_record,
+                    build_structure)
 from .load import Case, load_case, parse_case
 
 __all__ = ["Case", "load_case", "parse_case", "build", "build_record", "build_structure",
-           "SimulationArgs", "STRUCTURE_DEFAULTS", "names", "shipped", "load_shipped",
+           "SimulationArgs", "STRUCTURE_DEFAULTS", "DEVICE_PRESETS", "names", "shipped", "load_shipped",
            "schema", "RECORDS", "BASELINES"]
 
 #: The seed's three records (5.3.2, 6.2.2, 7.3), each used at 0.4.

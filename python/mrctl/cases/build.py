@@ -7,7 +7,8 @@ from typing import Any
 
 import numpy as np
 
-from .. import controllers, records, structures
+from .. import controllers, devices, records, structures
+from ..closed_loop import Settings
 from ..dampers import Damper
 from ..dampers import presets as damper_presets
 from ..exceptions import CaseFileError, MrctlError
@@ -15,7 +16,8 @@ from ..records import Record
 from ..structures import Structure
 from .load import Case
 
-__all__ = ["SimulationArgs", "build", "build_structure", "build_record", "STRUCTURE_DEFAULTS"]
+__all__ = ["SimulationArgs", "build", "build_structure", "build_record", "STRUCTURE_DEFAULTS",
+           "DEVICE_PRESETS"]
 
 #: Default dampers (one preset per damper location) and RTHT scales of each preset.
 STRUCTURE_DEFAULTS: dict[str, dict[str, Any]] = {
@@ -23,12 +25,22 @@ STRUCTURE_DEFAULTS: dict[str, dict[str, Any]] = {
     "three-story": dict(dampers=("rd1005",), s_l=7.25, s_f=60.0),
     # 4.2: two shear-mode dampers (4.9-4.11) at floors 1 and 2, unscaled.
     "six-story": dict(dampers=("six-story", "six-story"), s_l=1.0, s_f=1.0),
+    # 4.1-4.11: the MR damper between the ground and the base, unscaled.
+    "base-isolated": dict(dampers=("base-isolated",), s_l=1.0, s_f=1.0),
+}
+
+#: Devices a case names beside the damper presets (`mrctl.dampers.presets`).
+DEVICE_PRESETS: dict[str, Any] = {
+    # 4.3 with the regularization v_s = 1e-3 m/s (mrctl.dampers.presets.base_isolator).
+    "base-isolator": damper_presets.base_isolator,
+    "ideal-actuator": devices.IdealActuator,
 }
 
 
 @dataclass
 class SimulationArgs:
-    """``mrctl.simulate(structure, dampers, controller, excitation, **kwargs)``."""
+    """``mrctl.simulate(structure, dampers, controller, excitation, settings)``;
+    ``kwargs`` holds the settings the case sets (`mrctl.Settings` names)."""
 
     structure: Structure
     dampers: list[Damper]
@@ -36,16 +48,21 @@ class SimulationArgs:
     excitation: Record
     kwargs: dict[str, Any] = field(default_factory=dict)
 
+    @property
+    def settings(self) -> Settings:
+        """The run's settings: the defaults of `mrctl.Settings` with the case's."""
+        return Settings(**self.kwargs)
+
     def as_batch_case(self) -> dict[str, Any]:
         """One case of `mrctl.simulate_batch`."""
         return dict(structure=self.structure, dampers=self.dampers, controller=self.controller,
-                    excitation=self.excitation, **self.kwargs)
+                    excitation=self.excitation, settings=self.settings)
 
     def run(self):
         """Run `mrctl.simulate` on these arguments."""
         from ..closed_loop import simulate
         return simulate(self.structure, self.dampers, self.controller, self.excitation,
-                        **self.kwargs)
+                        self.settings)
 
 
 def _err(case: Case, key: str, msg: str) -> CaseFileError:
@@ -59,7 +76,14 @@ def build_structure(case: Case, stiffness_factor: float = 1.0,
     s = case.data["structure"]
     try:
         if "preset" in s:
-            base = structures.presets.get(s["preset"])
+            if s["preset"] == "base-isolated":  # the engine's relative coordinates (4.12)
+                base = structures.presets.base_isolated(
+                    "relative", dampers=[tuple(p) for p in s.get("dampers", [(0, 1)])])
+            elif "dampers" in s:
+                base = structures.presets.PRESETS[s["preset"]](
+                    dampers=[tuple(p) for p in s["dampers"]])
+            else:
+                base = structures.presets.get(s["preset"])
             if stiffness_factor == 1.0 and damping_factor == 1.0:
                 return base
             return structures.from_matrices(
@@ -97,6 +121,11 @@ def build_record(case: Case, record: str | None = None) -> Record:
         if n < rec.npts:
             rec = Record(rec.acc[:n], dt=rec.dt, units="m/s2", name=rec.name,
                          provenance=f"{rec.provenance}\nfirst {e['duration']:g} s")
+    if e.get("ground_motion") == "baseline":
+        g = rec.ground_motion()
+        rec = Record(g.acceleration, dt=rec.dt, units="m/s2",
+                     name=f"{rec.name} (baseline-corrected)",
+                     provenance=f"{rec.provenance}\nbaseline-corrected")
     return rec
 
 
@@ -170,10 +199,12 @@ def build(case: Case, *, controller: str | None = None, record: str | None = Non
                    for _ in range(st.n_dampers)]
     else:
         try:
-            dampers = [damper_presets.get(n) for n in names]
+            dampers = [DEVICE_PRESETS[n]() if n in DEVICE_PRESETS else damper_presets.get(n)
+                       for n in names]
         except MrctlError as e:
-            raise _err(case, "dampers.preset", str(e)) from None
-    v_max = dm.get("v_max", 5.0)
+            raise _err(case, "dampers.preset", f"{e} (or a device: "
+                       f"{', '.join(DEVICE_PRESETS)})") from None
+    v_max = dm.get("v_max", Settings().v_max)
     c = d["controller"]
     name = controller or c["name"]
     # The run's RTHT scales and step, as mrctl.simulate passes them (factories that
@@ -194,6 +225,8 @@ def build(case: Case, *, controller: str | None = None, record: str | None = Non
               "substeps", "rtol", "atol", "h_max"):
         if k in integ:
             kwargs[k] = integ[k]
+    if d["excitation"].get("ground_motion") == "baseline":
+        kwargs["ground_motion"] = "baseline"
     sens = d.get("sensors", {})
     for k in ("noise", "quantization", "seed"):
         if k in sens:

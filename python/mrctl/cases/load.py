@@ -210,10 +210,14 @@ def _check(path: str, data: dict[str, Any]) -> None:
     """Rules between keys."""
     s = data["structure"]
     if "preset" in s:
-        for k in ("M", "C", "K", "dampers", "floor_names"):
+        for k in ("M", "C", "K", "floor_names"):
             if k in s:
                 raise _err(path, f"structure.{k}", "give either structure.preset or the "
                                                    "matrices M, C, K, not both")
+        if "dampers" in s and s["preset"] == "three-story":
+            raise _err(path, "structure.dampers", "the three-story preset has its damper at "
+                                                  "the first floor (4.19); give the matrices "
+                                                  "to move it")
     else:
         for k in ("M", "C", "K", "dampers"):
             if k not in s:

@@ -12,12 +12,19 @@ converted to SI on loading.
     ``name`` (str), ``description`` (str), ``seed_ref`` (str: the seed's table or
     figure this case reproduces).
 ``[structure]``
-    ``preset`` (str: ``three-story`` 4.15-4.19 or ``six-story`` 4.12-4.14), or the
-    matrices ``M`` (mass), ``C`` (damping), ``K`` (stiffness) with ``dampers`` (list
-    of ``[a, b]`` floor pairs, 0 the ground), ``floor_names`` (list of str), ``name``.
+    ``preset`` (str: ``three-story`` 4.15-4.19, ``six-story`` 4.12-4.14 or
+    ``base-isolated`` 4.1-4.8, the last in the engine's relative coordinates) with,
+    for a preset that takes them (``six-story``, ``base-isolated``), ``dampers`` (its
+    device locations: ``[[0, 1], [0, 1]]`` puts two devices at the base, the friction
+    isolator and the MR damper of the hybrid building); or the matrices ``M`` (mass),
+    ``C`` (damping), ``K`` (stiffness) with ``dampers`` (list of ``[a, b]`` floor
+    pairs, 0 the ground), ``floor_names`` (list of str), ``name``.
 ``[dampers]``
     ``preset`` (str, one for every damper location, or a list of str, one per
-    location; default: the structure's own, ``rd1005`` / ``six-story``), or
+    location: a damper preset of `mrctl.dampers.presets` or a device of
+    `mrctl.cases.DEVICE_PRESETS` (``base-isolator``: the friction isolator 4.3 with
+    its regularization; ``ideal-actuator``: a force actuator without limit or lag);
+    default: the structure's own, ``rd1005`` / ``six-story`` / ``base-isolated``), or
     ``model`` (str: a damper class of `mrctl.dampers` by name, e.g. ``"BoucWen"``,
     one for every location) with ``parameters`` (table of the class's keyword
     arguments: a value with units as a quantity string in any unit below, e.g.
@@ -36,7 +43,11 @@ converted to SI on loading.
     a record file, relative to the case file) with ``units`` (``g``, ``m/s2``,
     ``cm/s2``, when the file does not state them) and ``dt`` (time, the file's
     step, when it has no time column); ``scale`` (amplitude factor, the seed's
-    0.4), ``duration`` (time: keep only the first part of the record).
+    0.4), ``duration`` (time: keep only the first part of the record),
+    ``ground_motion`` (``exact``, the default, or ``baseline``: the run is driven by the
+    record's baseline-corrected acceleration and the controller measures its
+    baseline-corrected ground velocity and displacement, `mrctl.records.Record.
+    ground_motion`, as the base-isolated building's adaptive backstepping needs).
 ``[integration]``
     ``dt`` (time, the loop's step: controller and history sampling, and the RK4
     step, default ``"5e-4 s"``), ``method`` (``rk4``, ``dopri5``, ``rosenbrock``,
@@ -152,11 +163,13 @@ SCHEMA: dict[str, dict[str, Field]] = {
         "seed_ref": F("str", "the seed's table or figure it reproduces"),
     },
     "structure": {
-        "preset": F("str", "a preset building", choices=("three-story", "six-story")),
+        "preset": F("str", "a preset building",
+                    choices=("three-story", "six-story", "base-isolated")),
         "M": F("array", "mass matrix", "mass"),
         "C": F("array", "damping matrix", "damping"),
         "K": F("array", "stiffness matrix", "stiffness"),
-        "dampers": F("pairs", "floor pairs [a, b] of the dampers (0: ground)"),
+        "dampers": F("pairs", "floor pairs [a, b] of the dampers (0: ground); with a preset "
+                              "that takes them, its device locations"),
         "floor_names": F("str-list", "floor labels"),
         "name": F("str", "structure name"),
     },
@@ -182,6 +195,8 @@ SCHEMA: dict[str, dict[str, Field]] = {
         "dt": F("quantity", "sampling step of the record file", "time"),
         "scale": F("float", "amplitude scale factor"),
         "duration": F("quantity", "keep only the first part of the record", "time"),
+        "ground_motion": F("str", "the ground motion the run and the controller see",
+                           choices=("exact", "baseline")),
     },
     "integration": {
         "dt": F("quantity", "loop step (controller, histories, RK4)", "time"),

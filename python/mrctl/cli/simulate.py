@@ -8,6 +8,8 @@ from typing import Any
 import click
 
 from .. import closed_loop, controllers, structures
+from ..cases.build import STRUCTURE_DEFAULTS
+from ..closed_loop import Settings
 from ..dampers import presets as damper_presets
 from ..exceptions import DivergenceError
 from ._common import (UNITS_CHOICE, FiniteFloat, RuntimeFailure, load_record, one_line,
@@ -15,16 +17,11 @@ from ._common import (UNITS_CHOICE, FiniteFloat, RuntimeFailure, load_record, on
 
 __all__ = ["simulate", "STRUCTURE_DEFAULTS", "ACTUATORS"]
 
-#: Default dampers (one preset per damper location) and RTHT scales of each structure.
-STRUCTURE_DEFAULTS: dict[str, dict[str, Any]] = {
-    # 4.3.4: RD-1005 at the first floor, S_L = 7.25 (length), S_F = 60 (force).
-    "three-story": dict(dampers=("rd1005",), s_l=7.25, s_f=60.0),
-    # 4.2: two shear-mode dampers (4.9-4.11) at floors 1 and 2, unscaled.
-    "six-story": dict(dampers=("six-story", "six-story"), s_l=1.0, s_f=1.0),
-}
+#: The settings' defaults (`mrctl.Settings`), the options' defaults below.
+DEFAULTS = Settings()
 
 #: Actuators: ``ideal`` is x_p = x_r1 / S_L; ``rtht`` the RTHT actuator of 4.23-4.35.
-ACTUATORS = ("ideal", "rtht")
+ACTUATORS = closed_loop.settings.ACTUATORS
 
 _OPTIONS = {"units": "--units", "dt": "--dt-record", "factor": "--scale"}
 _SIM_OPTIONS = {"dt": "--dt", "v_max": "--v-max", "s_l": "--s-l", "s_f": "--s-f",
@@ -128,8 +125,9 @@ def _from_case(spec: str, controller: str | None, record: str | None, given: lis
         "controller": controller or d["controller"]["name"], "dampers": names,
         "actuator": kw.get("actuator", "ideal"),
         "compensator": kw.get("actuator") == "rtht" and kw.get("compensator", True),
-        "dt": kw.get("dt", 5e-4), "method": kw.get("method", "rk4"),
-        "substeps": kw.get("substeps", 1), "v_max": kw["v_max"], "s_l": kw["s_l"],
+        "dt": kw.get("dt", DEFAULTS.dt), "method": kw.get("method", DEFAULTS.method),
+        "substeps": kw.get("substeps", DEFAULTS.substeps), "v_max": kw["v_max"],
+        "s_l": kw["s_l"],
         "s_f": kw["s_f"],
         "record": {"name": rec.name, "source": "bundled" if record or "record" in
                    d["excitation"] else d["excitation"]["file"],
@@ -168,13 +166,14 @@ def _from_case(spec: str, controller: str | None, record: str | None, given: lis
                    "column and is not AT2.")
 @click.option("--scale", type=FiniteFloat(nonzero=True), default=1.0, show_default=True,
               help="Amplitude scale of the record (the seed's 3-story studies use 0.4).")
-@click.option("--dt", type=FiniteFloat(positive=True), default=5e-4, show_default=True,
+@click.option("--dt", type=FiniteFloat(positive=True), default=DEFAULTS.dt, show_default=True,
               metavar="S", help="RK4 step of the closed loop (s).")
 @click.option("--damper", "damper_names", multiple=True, metavar="PRESET",
               type=click.Choice(sorted(damper_presets.PRESETS)),
               help="Damper preset, once for every damper location or once per location "
                    "(default: rd1005 for three-story, six-story twice for six-story).")
-@click.option("--v-max", type=FiniteFloat(positive=True), default=5.0, show_default=True,
+@click.option("--v-max", type=FiniteFloat(positive=True), default=DEFAULTS.v_max,
+              show_default=True,
               help="Command saturation (V; A for current-driven dampers such as rd1097); "
                    "the passive-on command.")
 @click.option("--s-l", type=FiniteFloat(positive=True), default=None,
@@ -183,20 +182,23 @@ def _from_case(spec: str, controller: str | None, record: str | None, given: lis
 @click.option("--s-f", type=FiniteFloat(positive=True), default=None,
               help="RTHT force scale S_F: the structure receives S_F times the damper "
                    "force (default 60 for three-story, 4.3.4; 1 otherwise).")
-@click.option("--actuator", type=click.Choice(ACTUATORS), default="ideal", show_default=True,
+@click.option("--actuator", type=click.Choice(ACTUATORS), default=DEFAULTS.actuator,
+              show_default=True,
               help="Actuator between the building and the damper: ideal (x_p = x_r1 / "
                    "S_L) or rtht (three-story only: the RTHT hydraulic actuator with "
                    "bumpless transfer, 4.23-4.29).")
-@click.option("--compensator/--no-compensator", default=True, show_default=True,
+@click.option("--compensator/--no-compensator", default=DEFAULTS.compensator,
+              show_default=True,
               help="With --actuator rtht, pre-compensate the actuator command by the "
                    "feed-forward compensator (4.30-4.35).")
-@click.option("--method", type=click.Choice(["rk4", "dopri5", "rosenbrock", "rosenbrock-fixed"]),
-              default="rk4", show_default=True,
+@click.option("--method", type=click.Choice(closed_loop.settings.METHODS),
+              default=DEFAULTS.method, show_default=True,
               help="Integrator over each step --dt: rk4 (the seed's; with --substeps > 1 "
                    "each step is split), dopri5 (adaptive Dormand-Prince 5(4)), rosenbrock "
                    "(adaptive, L-stable: for stiff dampers such as six-story's) or "
                    "rosenbrock-fixed (--substeps steps).")
-@click.option("--substeps", type=click.IntRange(1, 10**6), default=1, show_default=True,
+@click.option("--substeps", type=click.IntRange(1, 10**6), default=DEFAULTS.substeps,
+              show_default=True,
               help="Fixed steps per --dt of rk4 and rosenbrock-fixed.")
 @click.option("--json", "as_json", is_flag=True,
               help="Print one JSON object (SI units) on stdout: the inputs, J1..J6 (J3 in "

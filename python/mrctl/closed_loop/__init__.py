@@ -1,10 +1,17 @@
-"""Closed-loop simulation: a structure with MR dampers, a sampled controller and a
-ground motion, stepped in Rust (``simulate``), with the indices of Table 5.1."""
+"""Closed-loop simulation: a structure with MR dampers (or other devices), a sampled
+controller and a ground motion, stepped in Rust (`simulate`, `simulate_batch`, or
+one controller period at a time with `ClosedLoop`), with the indices of Table 5.1 and
+one settings object (`Settings`).
+
+The closed loop takes controller objects; a controller given by name is resolved by
+the registry the package hands it (`use_registry`, `mrctl.controllers.make`).
+"""
 
 from .batch import simulate_batch
-from .controllers import NAMES, Passive, Scheduled, Uncontrolled, controller_from_name
 from .result import SimulationResult
-from .simulate import simulate
+from .settings import Settings
+from .simulate import simulate, use_registry
+from .stepping import ClosedLoop, LoopOutputs
 
-__all__ = ["simulate", "simulate_batch", "SimulationResult", "Uncontrolled", "Passive",
-           "Scheduled", "controller_from_name", "NAMES"]
+__all__ = ["simulate", "simulate_batch", "SimulationResult", "Settings", "ClosedLoop",
+           "LoopOutputs", "use_registry"]

@@ -6,12 +6,10 @@ from __future__ import annotations
 import os
 from typing import Any, Sequence
 
-import numpy as np
-
 from .. import _core
 from ..exceptions import MrctlError, ParameterError, SettingError
-from .controllers import Uncontrolled
-from .simulate import _prepare, _summary
+from .settings import Settings
+from .simulate import resolve, run_args, settings_of, summary
 
 __all__ = ["simulate_batch"]
 
@@ -34,11 +32,10 @@ def simulate_batch(cases: Sequence[dict[str, Any]], threads: int | None = None,
     ----------
     cases : sequence of dict
         Each case is a dict of the arguments of `mrctl.simulate`: ``structure``,
-        ``dampers``, ``controller``, ``excitation`` and any of its keywords (``dt``,
-        ``v_max``, ``s_l``, ``s_f``, ``actuator``, ``compensator``,
-        ``with_uncontrolled``, ``noise``, ``quantization``, ``delay``, ``seed``,
-        ``measured``, ``ground_motion``,
-        ``failures``; ``decimate`` applies with ``histories``).
+        ``dampers``, ``controller``, ``excitation``, optionally ``settings`` (a
+        `mrctl.Settings`), and any setting by name (``dt``, ``v_max``, ``s_l``,
+        ``s_f``, ``actuator``, ``with_uncontrolled``, ``noise``, ``failures``, ...;
+        ``decimate`` applies with ``histories``).
     threads : int, optional
         Worker threads (default: the machine's cores). Case ``i`` runs on thread
         ``i mod threads``; the results are the same bits for any thread count.
@@ -78,8 +75,7 @@ def simulate_batch(cases: Sequence[dict[str, Any]], threads: int | None = None,
         raise SettingError(f"argument `threads` = {threads!r}: must be an integer >= 1",
                            argument="threads")
     threads = int(threads) if threads is not None else (os.cpu_count() or 1)
-    core_cases = []
-    uncontrolled = []
+    runs = []
     for i, case in enumerate(cases):
         try:
             if not isinstance(case, dict):
@@ -88,33 +84,27 @@ def simulate_batch(cases: Sequence[dict[str, Any]], threads: int | None = None,
             missing = [k for k in _POSITIONAL if k not in case]
             if missing:
                 raise ParameterError(f"case lacks {', '.join(missing)}", argument=missing[0])
-            kw = {k: v for k, v in case.items() if k not in _POSITIONAL}
+            kw = {k: v for k, v in case.items() if k not in _POSITIONAL + ("settings",)}
+            s: Settings = settings_of(case.get("settings"), kw)
             if not histories:
-                kw.pop("decimate", None)
-            core, controller, with_unc = _prepare(*(case[k] for k in _POSITIONAL), **kw)
+                s = s.replace(decimate=0)
+            s.validate()
+            structure, dampers, controller, excitation = (case[k] for k in _POSITIONAL)
+            controller = resolve(controller, structure, dampers, s)
+            runs.append(run_args(structure, dampers, controller, excitation, s))
         except MrctlError as e:
             raise _with_case(e, i) from e
         except TypeError as e:
             raise _with_case(ParameterError(str(e), argument="cases"), i) from e
-        v_max = float(np.max(case.get("v_max", 5.0)))
-        core["controller"] = controller._spec(len(core["dampers"]), v_max)
-        period = getattr(controller, "period", None)
-        if period is not None:
-            core["period"] = float(period)
-        core["with_uncontrolled"] = bool(with_unc)
-        core_cases.append(core)
-        uncontrolled.append(isinstance(controller, Uncontrolled))
     try:
-        raw = _core.simulate_batch(core_cases, threads=threads, histories=histories)
+        raw = _core.simulate_batch(runs, threads=threads, histories=histories)
     except MrctlError as e:
         if getattr(e, "case", None) is None:
             raise
         raise _with_case(e, e.case) from e
     out = []
-    for r, unc in zip(raw, uncontrolled):
-        if unc:
-            r["J1"] = r["J2"] = 1.0
-        indices, peaks = _summary(r)
+    for r in raw:
+        indices, peaks = summary(r)
         res: dict[str, Any] = {"indices": indices, "peaks": peaks, "steps": int(r["steps"])}
         if histories:
             res.update({k: r[k] for k in ("t", "q", "qd", "acc", "force", "force_physical",

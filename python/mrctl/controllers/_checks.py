@@ -6,9 +6,9 @@ from typing import Any
 
 import numpy as np
 
-from ..exceptions import ParameterError
+from ..exceptions import ParameterError, SettingError
 
-__all__ = ["positive"]
+__all__ = ["positive", "period_or_none"]
 
 
 def positive(name: str, value: Any, allow_zero: bool = False) -> float:
@@ -23,3 +23,19 @@ def positive(name: str, value: Any, allow_zero: bool = False) -> float:
         raise ParameterError(f"argument `{name}` = {value!r}: must be finite and "
                              f"{'>= 0' if allow_zero else '> 0'}", argument=name)
     return v
+
+
+def period_or_none(period: Any) -> float | None:
+    """A controller period: None (every integration step) or a finite float > 0, else
+    a `SettingError` naming ``period``."""
+    if period is None:
+        return None
+    try:
+        p = float(period)
+    except (TypeError, ValueError):
+        raise SettingError(f"argument `period` = {period!r}: must be a number",
+                           argument="period") from None
+    if not (np.isfinite(p) and p > 0):
+        raise SettingError(f"argument `period` = {period!r}: must be finite and > 0",
+                           argument="period")
+    return p

@@ -2,7 +2,7 @@
 files, each mapped to a factory that designs the controller for a structure.
 
 A factory is called as ``factory(structure, dampers, v_max=..., period=..., **options)``
-and returns a controller object (anything with ``_spec(n_dampers, v_max)``, see
+and returns a controller object (one holding its compiled law, see
 `mrctl.controllers.base.Controller`).
 """
 
@@ -11,6 +11,7 @@ from __future__ import annotations
 import inspect
 from typing import Any, Callable
 
+from ..closed_loop.settings import Settings
 from ..exceptions import ParameterError
 
 __all__ = ["register", "make", "names"]
@@ -40,7 +41,7 @@ def _accepts(factory: Callable[..., Any], key: str) -> bool:
     return key in params or any(p.kind is p.VAR_KEYWORD for p in params.values())
 
 
-def make(name: str, structure: Any, dampers: Any, *, v_max: float = 5.0,
+def make(name: str, structure: Any, dampers: Any, *, v_max: float | None = None,
          period: float | None = None, context: dict[str, Any] | None = None,
          **options: Any) -> Any:
     """The controller called ``name``, designed for ``structure`` and ``dampers``.
@@ -53,8 +54,8 @@ def make(name: str, structure: Any, dampers: Any, *, v_max: float = 5.0,
         The structure the controller is designed for.
     dampers : sequence of mrctl.dampers.Damper
         The damper models (one per damper location).
-    v_max : float
-        Command bound (V, or A for current-driven dampers).
+    v_max : float, optional
+        Command bound (V, or A for current-driven dampers); default `mrctl.Settings`'s.
     period : float, optional
         Controller sampling period (s); the factory's default when omitted.
     context : dict, optional
@@ -78,6 +79,8 @@ def make(name: str, structure: Any, dampers: Any, *, v_max: float = 5.0,
     for key, value in (context or {}).items():
         if key not in options and _accepts(factory, key):
             options[key] = value
+    if v_max is None:
+        v_max = float(Settings().v_max)  # type: ignore[arg-type]
     try:
         return factory(structure, dampers, v_max=v_max, period=period, **options)
     except TypeError as e:

@@ -7,8 +7,10 @@ from typing import Any, Sequence
 
 import numpy as np
 
+from .. import _core
 from ..dampers import BoucWen, FrictionIsolator
 from ..exceptions import ParameterError, SettingError, ShapeError
+from ._checks import period_or_none
 from ._checks import positive as _positive
 from ._registry import register
 from .base import Controller
@@ -155,7 +157,7 @@ class AdaptiveBackstepping(Controller):
         self.h2 = _positive("h2", h2)
         self.lam = _positive("lam", lam, allow_zero=True)
         self.r = _four("r", r, positive=True)
-        self.period = None if period is None else _positive("period", period)
+        self.period = period_or_none(period)
         self.eps = _positive("eps", eps)
         self.damper_velocity = damper_velocity
         for nm, i in (("mr_index", mr_index), ("base", base), ("first", first)):
@@ -189,6 +191,16 @@ class AdaptiveBackstepping(Controller):
             groups |= {"force_physical"} | ({"force"} if self.isolator_index is not None
                                             else set())
         self.requires = tuple(sorted(groups))
+        f = self.friction
+        self._law = _core.AdaptiveBackstepping(
+            theorem=self.theorem, damper_velocity=self.damper_velocity, m0=self.m0,
+            h1=self.h1, h2=self.h2, lam=self.lam, r=list(self.r), theta0=list(self.theta0),
+            c0=self.c0, k0=self.k0,
+            friction=None if f is None else (f["mu_max"], f["delta_mu"], f["nu"], f["Q"],
+                                             f["s0"], f["D_d"], f["D_v"]),
+            base=self.base, first=self.first, mr=self.mr_index,
+            isolator=self.isolator_index, model=self.model._model, eps=self.eps,
+            period=self.period)
 
     def bounds(self) -> tuple[float, float]:
         """Theorem 2's ``(Delta1, Delta0 + Delta1 D_v + F)`` of 5.22-5.27 (N s/m, N).
@@ -210,20 +222,6 @@ class AdaptiveBackstepping(Controller):
         d0 = (f["mu_max"] - f["delta_mu"]) / den * f["Q"]
         d1 = f["mu_max"] * (nu + nu**2 * s / 2 + nu**3 * s**2 / 6) / den * f["Q"]
         return (d1, d0 + d1 * f["D_v"] + self.c0 * f["D_v"] + self.k0 * f["D_d"])
-
-    def _spec(self, n_dampers: int, v_max: float) -> tuple[Any, ...]:
-        for nm, i in (("mr_index", self.mr_index), ("isolator_index", self.isolator_index)):
-            if i is not None and i >= n_dampers:
-                raise ShapeError(f"controller {self.name!r}: `{nm}` = {i}, the structure has "
-                                 f"{n_dampers} dampers", argument=nm)
-        _positive("v_max", v_max)
-        d: dict[str, Any] = {
-            "theorem": self.theorem, "damper_velocity": self.damper_velocity, "m0": self.m0,
-            "h1": self.h1, "h2": self.h2, "lambda": self.lam, "r": list(self.r),
-            "theta0": list(self.theta0), "c0": self.c0, "k0": self.k0, "base": self.base,
-            "first": self.first, "mr": self.mr_index, "isolator": self.isolator_index,
-            "model": self.model._model, "eps": self.eps, "friction": self.friction}
-        return ("adaptive_backstepping", d)
 
 
 @register("adaptive-backstepping")

@@ -45,8 +45,10 @@ from typing import Any
 
 import numpy as np
 
+from .. import _core
 from ..dampers import BoucWen
 from ..exceptions import ParameterError, SettingError, ShapeError
+from ._checks import period_or_none
 from ._checks import positive as _positive
 from ._registry import register
 from .base import Controller
@@ -116,23 +118,13 @@ class Backstepping(Controller):
             raise ParameterError("the model-based law (5.49) needs `model`, a "
                                  "mrctl.dampers.BoucWen", argument="model")
         self.law, self.model = law, model
-        if period is not None:
-            period = _positive("period", period)
-        self.period = period
+        self.period = period_or_none(period)
         self.name = name
         self.requires = tuple(sorted({"q", "qd", "xg", "vg"}
                                      | ({"force"} if law == "clipped" else set())))
-
-    def _spec(self, n_dampers: int, v_max: float) -> tuple[Any, ...]:
-        if n_dampers != 1:
-            raise ShapeError(f"controller {self.name!r} commands one damper, the structure has "
-                             f"{n_dampers}", argument="controller")
-        d: dict[str, Any] = {"m_1": self.m_1, "k_row": self.k_row.tolist(),
-                             "c_row": self.c_row.tolist(), "h_1": self.h1, "h_2": self.h2,
-                             "law": self.law, "eps": self.eps}
-        if self.model is not None:
-            d["model"] = self.model._model
-        return ("backstepping", d)
+        self._law = _core.Backstepping(
+            self.m_1, k.tolist(), c.tolist(), h_1=self.h1, h_2=self.h2, law=law,
+            model=None if model is None else model._model, eps=self.eps, period=self.period)
 
 
 def _design(structure, dampers, law: str, name: str, *, period, h1, h2, eps) -> Backstepping:

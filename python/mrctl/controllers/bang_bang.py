@@ -20,8 +20,10 @@ from typing import Any
 
 import numpy as np
 
-from ..exceptions import SettingError, ShapeError
+from .. import _core
+from ..exceptions import SettingError
 from ..structures import Structure
+from ._checks import period_or_none
 from ._registry import register
 from .base import Controller
 
@@ -64,17 +66,8 @@ class BangBang(Controller):
         self.g = (D_s @ np.asarray(structure.L_s, float) if energy == "absolute"
                   else np.zeros(D_s.shape[0]))
         self.requires = ("force", "qd", "vg") if energy == "absolute" else ("force", "qd")
-        self._n_dampers = D_s.shape[0]
-        if period is not None and not (np.isfinite(period) and period > 0):
-            raise SettingError(f"argument `period` = {period!r}: must be finite and > 0",
-                               argument="period")
-        self.period = None if period is None else float(period)
-
-    def _spec(self, n_dampers: int, v_max: float) -> tuple[Any, ...]:
-        if n_dampers != self._n_dampers:
-            raise ShapeError(f"controller {self.name!r} commands {self._n_dampers} dampers, "
-                             f"the structure has {n_dampers}", argument="controller")
-        return ("bang_bang", {"g": self.g.tolist()})
+        self.period = period_or_none(period)
+        self._law = _core.BangBang(D_s, self.g.tolist(), period=self.period)
 
 
 @register("bang-bang")

@@ -13,6 +13,7 @@ from typing import Any, Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
+from .. import _core
 from ..dampers import BoucWen, Damper
 from ..exceptions import NonFiniteError, ParameterError, SettingError, ShapeError
 from .base import Controller
@@ -59,7 +60,12 @@ class LinearFeedback(Controller):
     - ``"bouc-wen-inverse"``: the command that makes each damper's Bouc-Wen model
       (4.20) give ``f_c / S_F``, with ``z`` from an online observer (5.28) and the
       elongation ``D_s q / S_L``; 0 when the denominator is below ``eps`` (5.49, 7.29);
-    - ``"direct"``: ``v = f_c`` (the linear system outputs commands).
+    - ``"direct"``: ``v = f_c`` (the linear system outputs commands: a voltage, or the
+      force of a force-commanded device such as `mrctl.devices.IdealActuator`, so that
+      an active controller, e.g. an LQR gain ``D = -K`` on ``[q; q']``, runs too).
+
+    The law is compiled at construction (``_law``); the run binds it to the
+    structure (sizes checked, ``V_max`` and the RTHT scales taken from the run).
 
     Parameters
     ----------
@@ -162,21 +168,13 @@ class LinearFeedback(Controller):
                                      | ({"force"} if law in ("clipped", "modified-clipped")
                                         else set())
                                      | ({"q", "qd"} if law == "bouc-wen-inverse" else set())))
+        self._law = _core.LinearFeedback(
+            outs, self.A, self.B, self.C, self.D, law=law, period=self.period,
+            f_max=None if self.f_max is None else self.f_max.tolist(),
+            models=None if self.models is None else [m._model for m in self.models],
+            eps=self.eps, x0=self.x0.tolist())
 
     @property
     def n_dampers(self) -> int:
         """Dampers commanded (rows of ``D``)."""
         return self.D.shape[0]
-
-    def _spec(self, n_dampers: int, v_max: float) -> tuple[Any, ...]:
-        if n_dampers != self.n_dampers:
-            raise ShapeError(f"controller {self.name!r} commands {self.n_dampers} dampers, the "
-                             f"structure has {n_dampers}", argument="controller")
-        d: dict[str, Any] = {"outputs": self.outputs, "A": self.A, "B": self.B, "C": self.C,
-                             "D": self.D, "x0": self.x0.tolist(), "law": self.law,
-                             "eps": self.eps}
-        if self.f_max is not None:
-            d["f_max"] = self.f_max.tolist()
-        if self.models is not None:
-            d["models"] = [m._model for m in self.models]
-        return ("linear_feedback", d)

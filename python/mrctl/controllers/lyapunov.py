@@ -21,8 +21,10 @@ import numpy as np
 import scipy.linalg as sla
 from numpy.typing import ArrayLike
 
-from ..exceptions import NonFiniteError, ParameterError, SettingError, ShapeError
+from .. import _core
+from ..exceptions import NonFiniteError, ParameterError, ShapeError
 from ..structures import Structure
+from ._checks import period_or_none
 from ._registry import register
 from .base import Controller
 from .lqg import structure_model
@@ -101,21 +103,13 @@ class Lyapunov(Controller):
         n = structure.n_dof
         self.P = lyapunov_matrix(structure, Q) if P is None else _spd("P", P, 2 * n)
         self.PB = (self.P @ structure_model(structure).B).T.copy()
-        if period is not None and not (np.isfinite(period) and period > 0):
-            raise SettingError(f"argument `period` = {period!r}: must be finite and > 0",
-                               argument="period")
-        self.period = None if period is None else float(period)
+        self.period = period_or_none(period)
+        self._law = _core.Lyapunov(self.PB, period=self.period)
 
     @property
     def n_dampers(self) -> int:
         """Dampers commanded."""
         return self.PB.shape[0]
-
-    def _spec(self, n_dampers: int, v_max: float) -> tuple[Any, ...]:
-        if n_dampers != self.n_dampers:
-            raise ShapeError(f"controller {self.name!r} commands {self.n_dampers} dampers, "
-                             f"the structure has {n_dampers}", argument="controller")
-        return ("lyapunov", {"PB": self.PB})
 
 
 @register("lyapunov")

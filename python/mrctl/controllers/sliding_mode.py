@@ -28,9 +28,11 @@ from typing import Any, Sequence
 
 import numpy as np
 
+from .. import _core
 from ..dampers import BoucWen, Damper
-from ..exceptions import NonFiniteError, ParameterError, SettingError, ShapeError
+from ..exceptions import NonFiniteError, ParameterError, SettingError
 from ..structures import Structure
+from ._checks import period_or_none
 from ._registry import register
 from .base import Controller
 from .lqg import lqr_gain, structure_model
@@ -126,25 +128,16 @@ class SlidingMode(Controller):
                     raise ParameterError(f"argument `models`[{j}] must be a "
                                          "mrctl.dampers.BoucWen", argument="models")
             self.models = list(models)
-        if period is not None and not (np.isfinite(period) and period > 0):
-            raise SettingError(f"argument `period` = {period!r}: must be finite and > 0",
-                               argument="period")
-        self.period = None if period is None else float(period)
+        self.period = period_or_none(period)
+        self._law = _core.SlidingMode(
+            self.S, self.G, np.diag(self.f_sw), self.phi.tolist(), law=law,
+            models=None if self.models is None else [m._model for m in self.models],
+            eps=self.eps, period=self.period)
 
     @property
     def n_dampers(self) -> int:
         """Dampers commanded."""
         return self.S.shape[0]
-
-    def _spec(self, n_dampers: int, v_max: float) -> tuple[Any, ...]:
-        if n_dampers != self.n_dampers:
-            raise ShapeError(f"controller {self.name!r} commands {self.n_dampers} dampers, "
-                             f"the structure has {n_dampers}", argument="controller")
-        d: dict[str, Any] = {"S": self.S, "G": self.G, "K": np.diag(self.f_sw),
-                             "phi": self.phi.tolist(), "law": self.law, "eps": self.eps}
-        if self.models is not None:
-            d["models"] = [m._model for m in self.models]
-        return ("sliding_mode", d)
 
 
 @register("sliding-mode")

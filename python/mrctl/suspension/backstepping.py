@@ -22,10 +22,9 @@ The seed gives no gains for the rig. The defaults `H1`, `H2` put the target at
 
 from __future__ import annotations
 
-from typing import Any
-
 import numpy as np
 
+from .. import _core
 from ..controllers._checks import positive as _positive
 from ..controllers.base import Controller
 from ..exceptions import ParameterError
@@ -83,8 +82,5 @@ class SuspensionBackstepping(Controller):
                 raise ParameterError(f"argument `alpha_eq` = {alpha_eq!r}: must be finite",
                                      argument="alpha_eq")
         self.alpha_eq = alpha_eq
-
-    def _spec(self, n_dampers: int = 1, v_max: float = I_MAX) -> tuple[Any, ...]:
-        return ("suspension_backstepping", {"h_1": self.h1, "h_2": self.h2,
-                                            "period": self.period, "alpha_eq": self.alpha_eq,
-                                            "eps": self.eps})
+        self._law = _core.SuspensionBackstepping(h_1=self.h1, h_2=self.h2, period=self.period,
+                                                 eps=self.eps, alpha_eq=alpha_eq)

@@ -255,14 +255,9 @@ class SuspensionRig:
         n = tt.size
         s0 = None if state0 is None else [float(s) for s in np.ravel(state0)]
         if controller is not None:
-            if not callable(getattr(controller, "_spec", None)):
-                raise ParameterError("argument `controller` must be a rig controller "
-                                     "(mrctl.suspension.SuspensionBackstepping)",
-                                     argument="controller")
             out = self._core.simulate_controlled(tt, _f64("e", e, n), _f64("edot", edot, n),
-                                                 controller._spec(1, float(i_max)),
-                                                 i_max=float(i_max), substeps=int(substeps),
-                                                 state0=s0)
+                                                 controller, i_max=float(i_max),
+                                                 substeps=int(substeps), state0=s0)
         else:
             out = self._core.simulate(tt, _f64("e", e, n), _f64("edot", edot, n),
                                       _f64("i", i, n), substeps=int(substeps), state0=s0)
@@ -274,8 +269,7 @@ class SuspensionRig:
         ``[alpha_1, omega_1, alpha_2, omega_2]`` of ``states``, sampled in order after
         a reset (the current before the loop's clipping to ``[0, i_max]``)."""
         a = np.ascontiguousarray(np.atleast_2d(np.asarray(states, dtype=float)))
-        return self._core.controller_samples(controller._spec(1, float(i_max)), a,
-                                             i_max=float(i_max))
+        return self._core.controller_samples(controller, a, i_max=float(i_max))
 
     def simulate_wheel(self, t: ArrayLike, omega: ArrayLike, i: ArrayLike = 0.0, *,
                        eps: float = EPS, substeps: int = 1, controller: Any = None,

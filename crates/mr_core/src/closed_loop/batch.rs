@@ -70,7 +70,7 @@ impl std::error::Error for BatchError {}
 /// Run one case: the controller bound to the run first (its errors come before any
 /// run), then the uncontrolled structure on the same record when asked (J1 and J2 are
 /// computed here, the one place), then the controlled run. A case without controller
-/// is its own reference (J1 = J2 = 1).
+/// is its own reference (J1 = J2 = 1, with or without `with_uncontrolled`).
 pub fn run_case(mut case: Case) -> Result<CaseResult, MrError> {
     if !case.histories {
         case.settings.decimate = None;
@@ -109,7 +109,8 @@ pub fn run_case(mut case: Case) -> Result<CaseResult, MrError> {
             Some(j1(&r.peaks.acc, &u.peaks.acc)),
             Some(j2(&r.peaks.acc_rms, &u.peaks.acc_rms)),
         ),
-        None if case.with_uncontrolled => (Some(1.0), Some(1.0)),
+        // A run without controller is its own reference.
+        None if !controlled => (Some(1.0), Some(1.0)),
         None => (None, None),
     };
     Ok(CaseResult {

@@ -493,7 +493,7 @@ impl LoopState {
         &mut self,
         sys: &mut Rhs<'_, E, N, ND>,
         p: &Problem,
-        mut controller: Option<&mut (dyn Controller + '_)>,
+        controller: Option<&mut (dyn Controller + '_)>,
     ) -> MrResult<()> {
         let (n, dt, k) = (self.n, self.dt, self.k);
         let ground = p.ground;
@@ -557,7 +557,7 @@ impl LoopState {
             if record {
                 self.sensors.record(k, &truth);
             }
-            if let (true, Some(c)) = (at_sample, controller.as_deref_mut()) {
+            if let (true, Some(c)) = (at_sample, controller) {
                 if self.sensors.is_ideal() {
                     c.sample(t, &truth, &mut self.v_new)?;
                 } else {

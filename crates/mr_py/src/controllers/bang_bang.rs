@@ -1,24 +1,20 @@
-//! `("bang_bang", {...})`: decentralized bang-bang (McClamroch & Gavin 1995).
-//!
-//! Keys: `g` (one ground-velocity coefficient per damper: `D_s,i L_s` for the
-//! absolute-energy form, zeros for Jansen & Dyke's relative one). The damper rows are
-//! the run's `D_s`.
+//! `mrctl._core.BangBang`: decentralized bang-bang (McClamroch & Gavin 1995).
 
-use super::util::req;
-use super::Context;
+use super::controller_pyclass;
+use crate::convert::{matrix, ArrayLike};
 use crate::errors::IntoPyResult;
-use mr_core::closed_loop::Controller;
 use mr_core::control::BangBang;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
 
-pub(super) fn build(
-    py: Python<'_>,
-    d: &Bound<'_, PyDict>,
-    ctx: &Context,
-) -> PyResult<Box<dyn Controller + Send>> {
-    let g: Vec<f64> = req(py, d, "g")?;
-    Ok(Box::new(
-        BangBang::new(ctx.d_s.clone(), g, ctx.v_max.clone(), ctx.period, ctx.n).py_err(py)?,
-    ))
-}
+controller_pyclass!(
+    /// `v_i = V_max H(xdot_i f_i)`, `xdot_i = D_s,i q' + g_i xdot_g`: the damper rows
+    /// `d_s` `(n_d, n)` and one ground coefficient `g` per damper.
+    BangBangPy, "BangBang", BangBang, {
+    #[new]
+    #[pyo3(signature = (d_s, g, *, period))]
+    fn new(py: Python<'_>, d_s: ArrayLike<'_>, g: Vec<f64>, period: Option<f64>) -> PyResult<Self> {
+        let (_, n, d) = matrix(py, "D_s", &d_s, false)?;
+        let inner = BangBang::new(d, g, n, period).py_err(py)?;
+        Ok(Self { inner, period })
+    }
+});

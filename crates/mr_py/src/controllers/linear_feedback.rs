@@ -1,26 +1,30 @@
-//! `("linear_feedback", {...})`: measured outputs -> discrete (A, B, C, D) -> desired
-//! forces -> voltage law (clipped-optimal, QFT compensators, H2/Hinf gains).
-//!
-//! Keys: `outputs` (list of `(name, index)`, names `q, qd, drift, drift_velocity,
-//! acc, abs_q, abs_qd, force, force_physical` with a floor or damper index, or `ag,
-//! vg, xg` with index 0), `A (nx, nx)`, `B (nx, ny)`, `C (n_d, nx)`, `D (n_d, ny)`
-//! (`nx = 0`: give `A, B, C` empty), optional `x0`, `law` (`"clipped"`,
-//! `"modified-clipped"` with `f_max` per damper, `"bouc-wen-inverse"` with `models`
-//! (Bouc-Wen dampers) and `eps`, or `"direct"`).
+//! `mrctl._core.LinearFeedback`: measured outputs -> discrete (A, B, C, D) -> desired
+//! forces -> voltage law (clipped-optimal, QFT compensators, H2/Hinf gains, LQR).
 
-use super::util::{matrix, opt, req};
-use super::Context;
-use crate::dampers::core_damper;
+use super::controller_pyclass;
+use super::voltage_law::voltage_law;
+use crate::convert::{matrix, ArrayLike};
 use crate::errors::{binding_error, IntoPyResult};
-use mr_core::closed_loop::{Controller, Damper};
-use mr_core::control::voltage_law::BoucWenInverse;
-use mr_core::control::{DiscreteLti, LinearFeedback, Output, Outputs, VoltageLaw};
+use mr_core::control::{DiscreteLti, LinearFeedback, Output, Outputs};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
 
-/// One output from its name and index.
+/// One output from its name and index (floors and dampers 0-based; 0 for the ground).
 pub(crate) fn output(py: Python<'_>, name: &str, i: usize) -> PyResult<Output> {
-    Ok(match name {
+    parse_output(name, i).ok_or_else(|| {
+        binding_error(
+            py,
+            "SettingError",
+            "outputs",
+            format!(
+                "output {name:?}: expected q, qd, drift, drift_velocity, acc, abs_q, abs_qd, ag, vg, xg, force, force_physical"
+            ),
+        )
+    })
+}
+
+/// [`output`] without the error.
+pub(crate) fn parse_output(name: &str, i: usize) -> Option<Output> {
+    Some(match name {
         "q" => Output::Q(i),
         "qd" => Output::Qd(i),
         "drift" => Output::Drift(i),
@@ -33,102 +37,55 @@ pub(crate) fn output(py: Python<'_>, name: &str, i: usize) -> PyResult<Output> {
         "xg" => Output::Xg,
         "force" => Output::Force(i),
         "force_physical" => Output::ForcePhysical(i),
-        _ => {
-            return Err(binding_error(
-                py,
-                "SettingError",
-                "outputs",
-                format!(
-                    "output {name:?}: expected q, qd, drift, drift_velocity, acc, abs_q, abs_qd, ag, vg, xg, force, force_physical"
-                ),
-            ))
-        }
+        _ => return None,
     })
 }
 
-/// The `outputs` list of `d`.
-pub(crate) fn outputs(py: Python<'_>, d: &Bound<'_, PyDict>) -> PyResult<Outputs> {
-    let items: Vec<(String, usize)> = req(py, d, "outputs")?;
-    Ok(Outputs(
-        items
-            .iter()
-            .map(|(name, i)| output(py, name, *i))
-            .collect::<PyResult<_>>()?,
-    ))
-}
+controller_pyclass!(
+    /// `f_c = C x + D y`, `x <- A x + B y` on the measured `outputs` `y`, then a
+    /// voltage law (`clipped`, `modified-clipped` with `f_max`, `bouc-wen-inverse`
+    /// with `models` and `eps`, or `direct`).
+    LinearFeedbackPy, "LinearFeedback", LinearFeedback, {
+    #[new]
+    #[pyo3(signature = (outputs, a, b, c, d, *, law, period, f_max, models, eps, x0))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        py: Python<'_>,
+        outputs: Vec<(String, usize)>,
+        a: ArrayLike<'_>,
+        b: ArrayLike<'_>,
+        c: ArrayLike<'_>,
+        d: ArrayLike<'_>,
+        law: &str,
+        period: Option<f64>,
+        f_max: Option<Vec<f64>>,
+        models: Option<Vec<Bound<'_, PyAny>>>,
+        eps: f64,
+        x0: Option<Vec<f64>>,
+    ) -> PyResult<Self> {
+        let outs = Outputs(
+            outputs
+                .iter()
+                .map(|(name, i)| output(py, name, *i))
+                .collect::<PyResult<_>>()?,
+        );
+        let (ra, _, a) = matrix(py, "A", &a, false)?;
+        let (_, cb, b) = matrix(py, "B", &b, false)?;
+        let (rc, _, c) = matrix(py, "C", &c, false)?;
+        let (rd, cd, dm) = matrix(py, "D", &d, false)?;
+        let nx = ra;
+        let ny = if nx > 0 { cb } else { cd };
+        let nu = if nx > 0 { rc } else { rd };
+        let x0 = x0.unwrap_or_else(|| vec![0.0; nx]);
+        let lti = DiscreteLti::new(nx, ny, nu, a, b, c, dm, x0).py_err(py)?;
+        let law = voltage_law(py, law, f_max, models, eps)?;
+        let inner = LinearFeedback::new(outs, lti, law, period).py_err(py)?;
+        Ok(Self { inner, period })
+    }
 
-/// The voltage law of `d` for the run of `ctx`.
-pub(crate) fn law(py: Python<'_>, d: &Bound<'_, PyDict>, ctx: &Context) -> PyResult<VoltageLaw> {
-    let name: String = req(py, d, "law")?;
-    Ok(match name.as_str() {
-        "direct" => VoltageLaw::Direct,
-        "clipped" => VoltageLaw::Clipped,
-        "modified-clipped" => VoltageLaw::ModifiedClipped {
-            f_max: req(py, d, "f_max")?,
-        },
-        "bouc-wen-inverse" => {
-            let models: Vec<Bound<'_, PyAny>> = req(py, d, "models")?;
-            let eps: f64 = opt(py, d, "eps", 1e-6)?;
-            if models.len() != ctx.n_d {
-                return Err(binding_error(
-                    py,
-                    "ShapeError",
-                    "models",
-                    format!(
-                        "controller item `models` has {} dampers, expected {}",
-                        models.len(),
-                        ctx.n_d
-                    ),
-                ));
-            }
-            let mut inv = Vec::with_capacity(ctx.n_d);
-            for (j, obj) in models.iter().enumerate() {
-                let Some(Damper::BoucWen(m)) = core_damper(obj) else {
-                    return Err(binding_error(
-                        py,
-                        "ParameterError",
-                        "models",
-                        format!("controller item `models`[{j}] must be a Bouc-Wen damper (mrctl.dampers.BoucWen)"),
-                    ));
-                };
-                let row = ctx.d_s[j * ctx.n..(j + 1) * ctx.n].to_vec();
-                inv.push(
-                    BoucWenInverse::new(m, row, ctx.s_l[j], ctx.s_f[j], eps, ctx.period)
-                        .py_err(py)?,
-                );
-            }
-            VoltageLaw::BoucWenInverse(inv)
-        }
-        other => {
-            return Err(binding_error(
-                py,
-                "SettingError",
-                "law",
-                format!(
-                    "voltage law {other:?}: expected clipped, modified-clipped, bouc-wen-inverse or direct"
-                ),
-            ))
-        }
-    })
-}
-
-pub(super) fn build(
-    py: Python<'_>,
-    d: &Bound<'_, PyDict>,
-    ctx: &Context,
-) -> PyResult<Box<dyn Controller + Send>> {
-    let outs = outputs(py, d)?;
-    let (ra, _, a) = matrix(py, d, "A")?;
-    let (_, cb, b) = matrix(py, d, "B")?;
-    let (rc, _, c) = matrix(py, d, "C")?;
-    let (rd, cd, dm) = matrix(py, d, "D")?;
-    let nx = ra;
-    let ny = if nx > 0 { cb } else { cd };
-    let nu = if nx > 0 { rc } else { rd };
-    let x0: Vec<f64> = opt(py, d, "x0", vec![0.0; nx])?;
-    let lti = DiscreteLti::new(nx, ny, nu, a, b, c, dm, x0).py_err(py)?;
-    let law = law(py, d, ctx)?;
-    Ok(Box::new(
-        LinearFeedback::new(outs, lti, law, ctx.v_max.clone(), ctx.period, ctx.n).py_err(py)?,
-    ))
-}
+    /// Dampers commanded (outputs of the linear system).
+    #[getter]
+    fn n_dampers(&self) -> usize {
+        self.inner.n_dampers()
+    }
+});

@@ -1,34 +1,27 @@
-//! `("lyapunov", {...})`: Lyapunov control (Jansen & Dyke 2000).
-//!
-//! Keys: `PB` (`(P B)^T`, shape `(n_d, 2 n)`: one row per damper over `z = [q; q']`).
+//! `mrctl._core.Lyapunov`: Lyapunov control (Jansen & Dyke 2000).
 
-use super::util::matrix;
-use super::Context;
+use super::controller_pyclass;
+use crate::convert::{matrix, ArrayLike};
 use crate::errors::{binding_error, IntoPyResult};
-use mr_core::closed_loop::Controller;
 use mr_core::control::Lyapunov;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
 
-pub(super) fn build(
-    py: Python<'_>,
-    d: &Bound<'_, PyDict>,
-    ctx: &Context,
-) -> PyResult<Box<dyn Controller + Send>> {
-    let (r, c, w) = matrix(py, d, "PB")?;
-    if (r, c) != (ctx.n_d, 2 * ctx.n) {
-        return Err(binding_error(
-            py,
-            "ShapeError",
-            "PB",
-            format!(
-                "controller item `PB` has shape ({r}, {c}), expected ({}, {})",
-                ctx.n_d,
-                2 * ctx.n
-            ),
-        ));
+controller_pyclass!(
+    /// `v_i = V_max H(-z^T P B_i f_i)` from `PB = (P B)^T`, shape `(n_d, 2 n)`.
+    LyapunovPy, "Lyapunov", Lyapunov, {
+    #[new]
+    #[pyo3(signature = (pb, *, period))]
+    fn new(py: Python<'_>, pb: ArrayLike<'_>, period: Option<f64>) -> PyResult<Self> {
+        let (r, c, w) = matrix(py, "PB", &pb, false)?;
+        if c % 2 != 0 || c == 0 {
+            return Err(binding_error(
+                py,
+                "ShapeError",
+                "PB",
+                format!("argument `PB` has {c} columns, expected 2 n (z = [q; q'])"),
+            ));
+        }
+        let inner = Lyapunov::new(w, r, c / 2, period).py_err(py)?;
+        Ok(Self { inner, period })
     }
-    Ok(Box::new(
-        Lyapunov::new(w, ctx.v_max.clone(), ctx.period, ctx.n).py_err(py)?,
-    ))
-}
+});

@@ -1,51 +1,38 @@
-//! `("sliding_mode", {...})`: sliding mode control with a voltage law.
-//!
-//! Keys: `S`, `G` (shape `(n_d, 2 n)` over `z = [q; q']`), `K` (`(n_d, n_d)`), `phi`
-//! (boundary layer per surface), and the voltage law keys of `linear_feedback`
-//! (`law`: `"clipped"`, `"modified-clipped"` with `f_max`, `"bouc-wen-inverse"` with
-//! `models` and `eps`).
+//! `mrctl._core.SlidingMode`: sliding mode control with a voltage law.
 
-use super::linear_feedback::law;
-use super::util::{matrix, req};
-use super::Context;
-use crate::errors::{binding_error, IntoPyResult};
-use mr_core::closed_loop::Controller;
+use super::controller_pyclass;
+use super::voltage_law::voltage_law;
+use crate::convert::{matrix, sized, ArrayLike};
+use crate::errors::IntoPyResult;
 use mr_core::control::SlidingMode;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
 
-fn sized(
-    py: Python<'_>,
-    d: &Bound<'_, PyDict>,
-    key: &str,
-    shape: (usize, usize),
-) -> PyResult<Vec<f64>> {
-    let (r, c, m) = matrix(py, d, key)?;
-    if (r, c) != shape {
-        return Err(binding_error(
-            py,
-            "ShapeError",
-            key,
-            format!(
-                "controller item `{key}` has shape ({r}, {c}), expected ({}, {})",
-                shape.0, shape.1
-            ),
-        ));
+controller_pyclass!(
+    /// `f_c = -G z - K sat(S z / Phi)` over `z = [q; q']` (`S`, `G` of shape
+    /// `(n_d, 2 n)`, `K` `(n_d, n_d)`, `phi` one per surface), then a voltage law.
+    SlidingModePy, "SlidingMode", SlidingMode, {
+    #[new]
+    #[pyo3(signature = (s, g, k, phi, *, law, models, eps, period))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        py: Python<'_>,
+        s: ArrayLike<'_>,
+        g: ArrayLike<'_>,
+        k: ArrayLike<'_>,
+        phi: Vec<f64>,
+        law: &str,
+        models: Option<Vec<Bound<'_, PyAny>>>,
+        eps: f64,
+        period: Option<f64>,
+    ) -> PyResult<Self> {
+        let n_d = phi.len();
+        let (_, c, _) = matrix(py, "S", &s, false)?;
+        let n = c / 2;
+        let s = sized(py, "S", &s, (n_d, 2 * n))?;
+        let g = sized(py, "G", &g, (n_d, 2 * n))?;
+        let k = sized(py, "K", &k, (n_d, n_d))?;
+        let law = voltage_law(py, law, None, models, eps)?;
+        let inner = SlidingMode::new(s, g, k, phi, law, n, period).py_err(py)?;
+        Ok(Self { inner, period })
     }
-    Ok(m)
-}
-
-pub(super) fn build(
-    py: Python<'_>,
-    d: &Bound<'_, PyDict>,
-    ctx: &Context,
-) -> PyResult<Box<dyn Controller + Send>> {
-    let s = sized(py, d, "S", (ctx.n_d, 2 * ctx.n))?;
-    let g = sized(py, d, "G", (ctx.n_d, 2 * ctx.n))?;
-    let k = sized(py, d, "K", (ctx.n_d, ctx.n_d))?;
-    let phi: Vec<f64> = req(py, d, "phi")?;
-    let law = law(py, d, ctx)?;
-    Ok(Box::new(
-        SlidingMode::new(s, g, k, phi, law, ctx.v_max.clone(), ctx.period, ctx.n).py_err(py)?,
-    ))
-}
+});

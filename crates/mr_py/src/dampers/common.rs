@@ -10,21 +10,7 @@ use numpy::{IntoPyArray, PyReadonlyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-/// A contiguous view of a 1-D float64 array, or a `ShapeError` naming it.
-pub fn slice<'a>(
-    py: Python<'_>,
-    name: &str,
-    a: &'a PyReadonlyArray1<'_, f64>,
-) -> PyResult<&'a [f64]> {
-    a.as_slice().map_err(|_| {
-        binding_error(
-            py,
-            "ShapeError",
-            name,
-            format!("argument `{name}` must be a contiguous 1-D float64 array"),
-        )
-    })
-}
+pub use crate::convert::slice;
 
 /// The state passed from Python, checked against the model's state length.
 pub fn state_from<M: DamperModel>(py: Python<'_>, model: &M, state: &[f64]) -> PyResult<M::State> {

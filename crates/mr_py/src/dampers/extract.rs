@@ -3,9 +3,10 @@
 use mr_core::closed_loop::Damper;
 use pyo3::prelude::*;
 
-/// The core model of `obj`: a `mrctl._core` damper class instance, or an object (a
-/// `mrctl.dampers` wrapper) whose `_model` attribute is one; `None` otherwise (the NARX
-/// model, whose state is not fixed-size, is not a closed-loop damper).
+/// The core model of `obj`: a `mrctl._core` damper or device class instance, or an
+/// object (a `mrctl.dampers` / `mrctl.devices` wrapper) whose `_model` attribute is
+/// one; `None` otherwise (the NARX model, whose state is not fixed-size, is not a
+/// closed-loop damper).
 pub(crate) fn core_damper(obj: &Bound<'_, PyAny>) -> Option<Damper> {
     if let Some(d) = direct(obj) {
         return Some(d);
@@ -36,6 +37,8 @@ fn direct(obj: &Bound<'_, PyAny>) -> Option<Damper> {
         super::lugre::LuGrePy => LuGre,
         super::suspension_tanh::SuspensionTanhPy => SuspensionTanh,
         super::friction_isolator::FrictionIsolatorPy => FrictionIsolator,
+        super::devices::IdealActuatorPy => IdealActuator,
+        super::devices::ExternalForcePy => External,
     );
     None
 }

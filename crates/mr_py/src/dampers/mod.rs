@@ -9,6 +9,7 @@ mod common;
 mod bingham;
 mod bouc_wen;
 mod dahl;
+mod devices;
 mod extended_bingham;
 mod extract;
 mod friction_isolator;
@@ -34,5 +35,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<guo::GuoPy>()?;
     m.add_class::<spencer_bouc_wen::SpencerBoucWenPy>()?;
     m.add_class::<friction_isolator::FrictionIsolatorPy>()?;
+    m.add_class::<devices::IdealActuatorPy>()?;
+    m.add_class::<devices::ExternalForcePy>()?;
     Ok(())
 }
