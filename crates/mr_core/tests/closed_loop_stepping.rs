@@ -272,3 +272,30 @@ fn actuator_commands_are_clipped_to_its_force_limit() {
         assert!(r.force_physical.iter().all(|&f| f == applied));
     }
 }
+
+#[test]
+fn external_forces_go_to_the_external_devices_in_order() {
+    // An MR damper first, the external device second.
+    let ground = sine_record(2.0, 2.0 * PI * 1.3, 0.5, 0.01);
+    let set = DamperSet::new(vec![
+        ScaledDamper::unscaled(Damper::BoucWen(rd1005())),
+        ScaledDamper::new(Damper::External(ExternalForce), 1.0, 2.0).unwrap(),
+    ]);
+    let mut s = Settings::new(vec![5.0, 5.0]);
+    s.dt = DT;
+    let mut cl = ClosedLoop::new(
+        two_story(),
+        set,
+        Excitation::Record(ground),
+        Some(Box::new(Passive::new(vec![2.0, 3.0], Some(DT)).unwrap())),
+        s,
+    )
+    .unwrap();
+    assert_eq!(cl.external(), &[false, true]);
+    cl.set_external(&[-40.0]).unwrap();
+    let snap = cl.step().unwrap();
+    assert_eq!(snap.force_physical[1], -40.0);
+    assert_eq!(snap.force[1], -80.0); // S_F = 2
+    assert_eq!(snap.v, vec![2.0, 3.0]);
+    assert!(snap.force_physical[0] != -40.0);
+}

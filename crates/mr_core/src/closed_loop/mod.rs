@@ -39,6 +39,6 @@ pub use outputs::{ClosedLoopResult, Peaks};
 pub use plant::Plant;
 pub use sensor::{Channel, Delay, Prng, SensorPath, Sensors};
 pub use settings::{steps_per_sample, Settings, RK4_STABILITY};
-pub use stepper::{simulate, Snapshot};
-pub use stepping::{ClosedLoop, Excitation};
+pub use stepper::simulate;
+pub use stepping::{ClosedLoop, Excitation, Snapshot};
 pub use transfer_function::{poly_mul, StateSpace};

@@ -20,8 +20,9 @@
 //!
 //! The loop is caller-driven: a [`LoopState`] holds everything a run carries from one
 //! step to the next, and [`LoopState::advance`] takes a number of steps. [`simulate`]
-//! is that advance over the whole record; [`super::ClosedLoop`] takes it one
-//! controller period at a time.
+//! is that advance over the whole record; [`super::ClosedLoop`] (`stepping.rs`, with
+//! what a caller reads and gives between steps) takes it one controller period at a
+//! time.
 
 use super::actuator::Actuator;
 use super::controller::{clip_command, Controller, Measurements, RunContext};
@@ -45,68 +46,47 @@ pub(crate) struct Problem<'a> {
     pub settings: &'a Settings,
 }
 
-/// The values of the current step that a caller reads.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct Snapshot {
-    /// Time (s).
-    pub t: f64,
-    /// Relative displacements and velocities (m, m/s) and absolute accelerations
-    /// (m/s^2) per floor.
-    pub q: Vec<f64>,
-    pub qd: Vec<f64>,
-    pub acc: Vec<f64>,
-    /// Per device: applied (`S_F f*`) and physical (`f*`) forces (N).
-    pub force: Vec<f64>,
-    pub force_physical: Vec<f64>,
-    /// Per device: the command held from this step on (clipped to its range).
-    pub v: Vec<f64>,
-    /// Per device: the displacement and velocity the device itself sees (m, m/s):
-    /// `D_s q / S_L` with the ideal actuator, the piston's with the RTHT actuator.
-    pub x_p: Vec<f64>,
-    pub xdot_p: Vec<f64>,
-}
-
 /// Everything a run carries from one step to the next.
 pub(crate) struct LoopState {
-    n: usize,
-    nd: usize,
-    dt: f64,
-    t0: f64,
+    pub(super) n: usize,
+    pub(super) nd: usize,
+    pub(super) dt: f64,
+    pub(super) t0: f64,
     /// The current step (time `t0 + k dt`), and the last one allowed (the record's).
-    k: usize,
-    k_max: Option<usize>,
-    y: Vec<f64>,
-    stages: Stages,
-    general: Option<General>,
-    held: Held,
+    pub(super) k: usize,
+    pub(super) k_max: Option<usize>,
+    pub(super) y: Vec<f64>,
+    pub(super) stages: Stages,
+    pub(super) general: Option<General>,
+    pub(super) held: Held,
     /// Steps per controller sample, between samples (`usize::MAX`: a constant
     /// command, sampled once), to the next sample.
-    per_sample: usize,
-    sample_every: usize,
-    to_sample: usize,
-    sampled: bool,
-    sensors: SensorPath,
-    v_new: Vec<f64>,
+    pub(super) per_sample: usize,
+    pub(super) sample_every: usize,
+    pub(super) to_sample: usize,
+    pub(super) sampled: bool,
+    pub(super) sensors: SensorPath,
+    pub(super) v_new: Vec<f64>,
     /// Per device: the command range.
-    lo: Vec<f64>,
-    hi: Vec<f64>,
+    pub(super) lo: Vec<f64>,
+    pub(super) hi: Vec<f64>,
     /// Per device: the stuck command once stuck.
-    stuck: Vec<Option<f64>>,
+    pub(super) stuck: Vec<Option<f64>>,
     /// Outputs of the current step.
-    acc: Vec<f64>,
-    drift: Vec<f64>,
-    f_phys: Vec<f64>,
-    f: Vec<f64>,
-    recorder: Recorder,
-    started: bool,
+    pub(super) acc: Vec<f64>,
+    pub(super) drift: Vec<f64>,
+    pub(super) f_phys: Vec<f64>,
+    pub(super) f: Vec<f64>,
+    pub(super) recorder: Recorder,
+    pub(super) started: bool,
     /// The first RK4 stage of the current step no longer matches the held inputs
     /// (an external force or the ground changed after the step was observed).
-    k1_stale: bool,
+    pub(super) k1_stale: bool,
     /// Per device: whether its force comes from the caller; the commands the
     /// controller gave (which an external device's held input is not).
-    external: Vec<bool>,
-    any_external: bool,
-    cmd: Vec<f64>,
+    pub(super) external: Vec<bool>,
+    pub(super) any_external: bool,
+    pub(super) cmd: Vec<f64>,
 }
 
 /// Whole steps `dt` within the record (tolerating rounding of span / dt).
@@ -264,72 +244,6 @@ impl LoopState {
     /// Whether the device of each index is external.
     pub fn external(&self) -> &[bool] {
         &self.external
-    }
-
-    /// Hold `f` as the force of each external device (in device order) from now on.
-    pub fn set_external(&mut self, f: &[f64]) -> MrResult<()> {
-        let slots = self.external.iter().filter(|&&e| e).count();
-        if f.len() != slots {
-            return Err(MrError::Shape {
-                name: "force",
-                got: f.len(),
-                expected: slots,
-            });
-        }
-        crate::error::all_finite("force", f)?;
-        let mut given = f.iter();
-        for (i, &e) in self.external.iter().enumerate() {
-            if let (true, Some(&fi)) = (e, given.next()) {
-                if fi.to_bits() != self.held.v[i].to_bits() {
-                    self.held.v[i] = fi;
-                    self.k1_stale = true;
-                }
-            }
-        }
-        Ok(())
-    }
-
-    /// The ground changed under the current step (a new window of a caller-given
-    /// acceleration): its first stage is recomputed before the next step.
-    pub fn ground_changed(&mut self) {
-        self.k1_stale = true;
-    }
-
-    /// The current step's values.
-    pub fn snapshot(&self, p: &Problem) -> Snapshot {
-        let (n, nd) = (self.n, self.nd);
-        let (q, qd) = (&self.y[..n], &self.y[n..2 * n]);
-        let (mut x_p, mut xdot_p) = (vec![0.0; nd], vec![0.0; nd]);
-        if matches!(p.settings.actuator, Actuator::Rtht(_)) {
-            x_p.copy_from_slice(&self.held.scratch.x_p);
-            xdot_p.copy_from_slice(&self.held.scratch.xdot_p);
-        } else {
-            p.plant.elongations(q, qd, &mut x_p, &mut xdot_p);
-            for (i, d) in p.dampers.dampers().iter().enumerate() {
-                x_p[i] /= d.s_l();
-                xdot_p[i] /= d.s_l();
-            }
-        }
-        Snapshot {
-            t: self.t(),
-            q: q.to_vec(),
-            qd: qd.to_vec(),
-            acc: self.acc.clone(),
-            force: self.f.clone(),
-            force_physical: self.f_phys.clone(),
-            v: self.commands().to_vec(),
-            x_p,
-            xdot_p,
-        }
-    }
-
-    /// The commands held from the current step on, as the controller gave them.
-    fn commands(&self) -> &[f64] {
-        if self.any_external {
-            &self.cmd
-        } else {
-            &self.held.v
-        }
     }
 
     /// The result so far (the run goes on).
@@ -620,7 +534,7 @@ impl LoopState {
 
 /// Run the closed loop from rest over the record, from its first sample time to the
 /// last whole step `dt` within it. `controller = None` holds every command at 0 V.
-/// This is [`LoopState::advance`] over the record: a caller stepping a
+/// This is `LoopState::advance` over the record: a caller stepping a
 /// [`super::ClosedLoop`] through the same record gets the same bits.
 pub fn simulate(
     plant: &Plant,

@@ -7,16 +7,105 @@
 //! ([`Snapshot::x_p`], [`Snapshot::xdot_p`], its command [`Snapshot::v`]).
 //!
 //! [`super::simulate`] is [`ClosedLoop::advance_to_end`] on a record: both run the same
-//! [`LoopState::advance`], so the two give the same bits.
+//! `LoopState::advance`, so the two give the same bits.
 
+use super::actuator::Actuator;
 use super::controller::Controller;
 use super::damper_set::DamperSet;
 use super::ground::GroundMotion;
 use super::outputs::ClosedLoopResult;
 use super::plant::Plant;
 use super::settings::Settings;
-use super::stepper::{LoopState, Problem, Snapshot};
+use super::stepper::{LoopState, Problem};
 use crate::error::{MrError, MrResult};
+
+/// The values of the current step that a caller reads.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Snapshot {
+    /// Time (s).
+    pub t: f64,
+    /// Relative displacements and velocities (m, m/s) and absolute accelerations
+    /// (m/s^2) per floor.
+    pub q: Vec<f64>,
+    pub qd: Vec<f64>,
+    pub acc: Vec<f64>,
+    /// Per device: applied (`S_F f*`) and physical (`f*`) forces (N).
+    pub force: Vec<f64>,
+    pub force_physical: Vec<f64>,
+    /// Per device: the command held from this step on (clipped to its range).
+    pub v: Vec<f64>,
+    /// Per device: the displacement and velocity the device itself sees (m, m/s):
+    /// `D_s q / S_L` with the ideal actuator, the piston's with the RTHT actuator.
+    pub x_p: Vec<f64>,
+    pub xdot_p: Vec<f64>,
+}
+
+/// What a caller reads and gives between the steps of a [`LoopState`].
+impl LoopState {
+    /// Hold `f` as the force of each external device (in device order) from now on.
+    pub fn set_external(&mut self, f: &[f64]) -> MrResult<()> {
+        let slots = self.external.iter().filter(|&&e| e).count();
+        if f.len() != slots {
+            return Err(MrError::Shape {
+                name: "force",
+                got: f.len(),
+                expected: slots,
+            });
+        }
+        crate::error::all_finite("force", f)?;
+        let slots = self.external.iter().enumerate().filter(|(_, &e)| e);
+        for ((i, _), &fi) in slots.zip(f) {
+            if fi.to_bits() != self.held.v[i].to_bits() {
+                self.held.v[i] = fi;
+                self.k1_stale = true;
+            }
+        }
+        Ok(())
+    }
+
+    /// The ground changed under the current step (a new window of a caller-given
+    /// acceleration): its first stage is recomputed before the next step.
+    pub fn ground_changed(&mut self) {
+        self.k1_stale = true;
+    }
+
+    /// The current step's values.
+    pub fn snapshot(&self, p: &Problem) -> Snapshot {
+        let (n, nd) = (self.n, self.nd);
+        let (q, qd) = (&self.y[..n], &self.y[n..2 * n]);
+        let (mut x_p, mut xdot_p) = (vec![0.0; nd], vec![0.0; nd]);
+        if matches!(p.settings.actuator, Actuator::Rtht(_)) {
+            x_p.copy_from_slice(&self.held.scratch.x_p);
+            xdot_p.copy_from_slice(&self.held.scratch.xdot_p);
+        } else {
+            p.plant.elongations(q, qd, &mut x_p, &mut xdot_p);
+            for (i, d) in p.dampers.dampers().iter().enumerate() {
+                x_p[i] /= d.s_l();
+                xdot_p[i] /= d.s_l();
+            }
+        }
+        Snapshot {
+            t: self.t(),
+            q: q.to_vec(),
+            qd: qd.to_vec(),
+            acc: self.acc.clone(),
+            force: self.f.clone(),
+            force_physical: self.f_phys.clone(),
+            v: self.commands().to_vec(),
+            x_p,
+            xdot_p,
+        }
+    }
+
+    /// The commands held from the current step on, as the controller gave them.
+    fn commands(&self) -> &[f64] {
+        if self.any_external {
+            &self.cmd
+        } else {
+            &self.held.v
+        }
+    }
+}
 
 /// Where the ground acceleration of a [`ClosedLoop`] comes from.
 #[derive(Debug, Clone, PartialEq)]
