@@ -6,8 +6,8 @@ actuator, an external device slot); structures (``mrctl.structures``); ground mo
 and synthetic inputs (``mrctl.records``); controllers (``mrctl.controllers``); the
 closed loop (``mrctl.simulate``, ``mrctl.simulate_batch``, ``mrctl.ClosedLoop``, one
 ``mrctl.Settings``); indices, reductions and PSDs (``mrctl.analysis``); error norms
-(``mrctl.metrics``); the ``mrctl`` command line. The numerical work runs in the
-compiled core ``mrctl._core`` (Rust).
+(``mrctl.metrics``); saved results (``mrctl.io``, ``mrctl.load``); the ``mrctl``
+command line. The numerical work runs in the compiled core ``mrctl._core`` (Rust).
 """
 
 from __future__ import annotations
@@ -24,8 +24,10 @@ from .closed_loop import ClosedLoop, Settings, simulate, simulate_batch
 closed_loop.use_registry(controllers.make)
 
 from . import batch, cases, report  # noqa: E402  (after simulate_batch, which batch uses)
+from . import io, risk  # noqa: E402
+from .io import load  # noqa: E402
 
 __all__ = ["analysis", "closed_loop", "controllers", "dampers", "devices", "exceptions",
            "metrics", "records", "simulate", "simulate_batch", "ClosedLoop", "Settings",
            "structures", "suspension", "__version__", "lmi", "qft", "batch", "cases",
-           "report", "identify"]
+           "report", "identify", "io", "load", "risk"]

@@ -3,7 +3,7 @@
 use crate::dampers::core_damper;
 use crate::errors::{binding_error, IntoPyResult};
 use mr_core::closed_loop::Damper;
-use mr_core::control::voltage_law::BoucWenInverse;
+use mr_core::control::voltage_law::{BoucWenInverse, Magnitude};
 use mr_core::control::VoltageLaw;
 use pyo3::prelude::*;
 
@@ -25,13 +25,16 @@ pub(crate) fn bouc_wen(
 }
 
 /// `law`: `"clipped"` (5.48), `"modified-clipped"` with `f_max` per damper,
-/// `"bouc-wen-inverse"` with `models` (Bouc-Wen dampers) and `eps`, or `"direct"`.
+/// `"bouc-wen-inverse"` with `models` (Bouc-Wen dampers) and `eps`, `"magnitude"`
+/// (6.9-6.11, 6.30-6.31: with `alpha = (alpha_a, alpha_b)` per damper
+/// `v = (|f_c| - alpha_a) / alpha_b`, without `v = v_max H(|f_c| - |f|)`), or `"direct"`.
 pub(crate) fn voltage_law(
     py: Python<'_>,
     law: &str,
     f_max: Option<Vec<f64>>,
     models: Option<Vec<Bound<'_, PyAny>>>,
     eps: f64,
+    alpha: (Option<Vec<f64>>, Option<Vec<f64>>),
 ) -> PyResult<VoltageLaw> {
     let need = |what: &str| {
         binding_error(
@@ -55,13 +58,27 @@ pub(crate) fn voltage_law(
                 .collect::<PyResult<Vec<_>>>()?;
             VoltageLaw::BoucWenInverse(inv)
         }
+        "magnitude" => match alpha {
+            (None, None) => VoltageLaw::Magnitude(Magnitude::Clipped),
+            (Some(alpha_a), Some(alpha_b)) => {
+                VoltageLaw::Magnitude(Magnitude::Inverse { alpha_a, alpha_b })
+            }
+            _ => {
+                return Err(binding_error(
+                    py,
+                    "ParameterError",
+                    "alpha_b",
+                    "the magnitude law takes both `alpha_a` and `alpha_b` or neither".to_string(),
+                ))
+            }
+        },
         other => {
             return Err(binding_error(
                 py,
                 "SettingError",
                 "law",
                 format!(
-                    "argument `law` = {other:?}: expected clipped, modified-clipped, bouc-wen-inverse or direct"
+                    "argument `law` = {other:?}: expected clipped, modified-clipped, bouc-wen-inverse, magnitude or direct"
                 ),
             ))
         }
