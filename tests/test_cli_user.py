@@ -132,7 +132,8 @@ def test_reproduce_writes_the_whole_report(tmp_path):
     assert set(doc["status"]) == {s.id for s in report.sections()}
     assert doc["wall_s"] > 0  # reported, never a timing threshold
     # The seed's values sit beside ours (Table 5.2, El Centro, Clipped BS.).
-    assert "| El Centro | Clipped BS. | seed (RTHT experiment) | 0.55 | 0.28 | 3.11 |" in md
+    assert ("| Clipped BS. | seed (printed) | RTHT experiment with the real damper | 0.55 | "
+            "0.28 | 3.11 |") in md
     n_tables = sum(line.startswith("|---") for line in md.splitlines())
     assert (out / "report.html").read_text().count("<table>") == n_tables >= 10
 

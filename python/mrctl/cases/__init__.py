@@ -34,6 +34,7 @@ except ModuleNotFoundError:  # Python 3.10
     import tomli as tomllib  # type: ignore[no-redef]
 
 from .. import controllers
+from ..closed_loop import Settings
 from ..exceptions import CaseFileError
 from . import schema
 from .build import (DEVICE_PRESETS, STRUCTURE_DEFAULTS, SimulationArgs, build, build_record,
@@ -99,7 +100,7 @@ def _fits_three_story(name: str) -> bool:
     if key not in _FITS:
         try:
             controllers.make(name, structure_presets.three_story(), [presets.rd1005()],
-                             v_max=5.0)
+                             v_max=float(Settings.v_max))
             _FITS[key] = True
         except (MrctlError, TypeError, ValueError):
             _FITS[key] = False

@@ -15,6 +15,7 @@ except ModuleNotFoundError:  # Python 3.10
 
 import numpy as np
 
+from ..closed_loop import Settings
 from ..exceptions import CaseFileError
 from .schema import (ARRAY_TABLES, CHANNEL_DIMENSIONS, DIMENSIONS, REQUIRED_TABLES, SCHEMA,
                      Field, any_unit_factor, split_quantity, unit_factor)
@@ -235,7 +236,7 @@ def _check(path: str, data: dict[str, Any]) -> None:
     if "parameters" in dm and "model" not in dm:
         raise _err(path, "dampers.model", "required with dampers.parameters")
     integ = data.get("integration", {})
-    method = integ.get("method", "rk4")
+    method = integ.get("method", Settings.method)
     if "substeps" in integ:
         if integ["substeps"] < 1:
             raise _err(path, "integration.substeps", "must be >= 1")

@@ -80,6 +80,8 @@ import re
 from dataclasses import dataclass
 from typing import Any
 
+from ..closed_loop import settings as _settings
+
 __all__ = ["Field", "SCHEMA", "UNITS", "DIMENSIONS", "CHANNEL_DIMENSIONS", "METHODS",
            "parse_unit", "unit_factor", "any_unit_factor"]
 
@@ -102,7 +104,7 @@ UNITS: dict[str, dict[str, float]] = {
 }
 
 #: Integrators of `mrctl.simulate` (``method``).
-METHODS = ("rk4", "dopri5", "rosenbrock", "rosenbrock-fixed")
+METHODS = _settings.METHODS
 
 #: Dimension names as written in error messages.
 DIMENSIONS = {d: ", ".join(u) for d, u in UNITS.items()}
