@@ -33,9 +33,8 @@ def random_measurements(seed: int, k: int = K) -> dict:
 
 
 def run_core(c: LinearFeedback, m: dict, v_max=(5.0, 5.0), s_l=(7.25, 7.25), s_f=(60.0, 60.0)):
-    return _core.controller_samples(c._spec(ND, max(v_max)), n=N, n_d=ND, period=c.period,
-                                    v_max=list(v_max), s_l=list(s_l), s_f=list(s_f), d_s=D_S,
-                                    **m)
+    return _core.controller_samples(c, n=N, n_d=ND, dt=c.period, v_max=list(v_max),
+                                    s_l=list(s_l), s_f=list(s_f), d_s=D_S, l_s=[1.0] * N, **m)
 
 
 OUTPUTS = [("drift", 1), ("drift_velocity", 0), ("acc", 2), ("abs_q", 0), ("abs_qd", 1),
@@ -64,7 +63,7 @@ def test_laws_match_the_reference(law, nx):
     scale = max(1.0, np.max(np.abs(want)))
     assert np.max(np.abs(got - want)) <= 1e-9 * scale
     if law != "direct":  # the clipped laws are active part of the time, idle the rest
-        assert 0.0 < np.mean(got > 0) < 1.0  # both branches of the law are exercised
+        assert 0.05 < np.mean(got > 0) < 0.95
 
 
 def test_bouc_wen_inversion_matches_the_reference():
@@ -89,6 +88,8 @@ def test_magnitude_law_matches_the_reference(alphas, nx):
     A, B, C, D = system(nx + 20, nx)
     if nx == 0:
         A, B, C = np.zeros((0, 0)), np.zeros((0, len(OUTPUTS))), np.zeros((ND, 0))
+    if alphas is None:  # a demand of the order of the measured force: the law switches
+        C, D = C / 100, D / 100
     kw = {} if alphas is None else dict(alpha_a=alphas[0], alpha_b=alphas[1])
     c = LinearFeedback(OUTPUTS, A, B, C, D, law="magnitude", period=1e-3, **kw)
     m = random_measurements(nx + 3)
@@ -98,7 +99,7 @@ def test_magnitude_law_matches_the_reference(alphas, nx):
     assert np.max(np.abs(got - want)) <= 1e-9 * max(1.0, np.max(np.abs(want)))
     if alphas is None:
         assert c.requires[-1] == "force" or "force" in c.requires
-        assert 0.0 < np.mean(got > 0) < 1.0  # both branches of the law are exercised
+        assert 0.05 < np.mean(got > 0) < 0.95
     else:  # the sign of the demand does not matter: -f_c gives the same command
         neg = LinearFeedback(OUTPUTS, A, B, -C, -D, law="magnitude", period=1e-3, **kw)
         assert np.array_equal(run_core(neg, m), got)

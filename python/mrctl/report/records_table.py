@@ -112,7 +112,7 @@ def _records(ctx: Context) -> list[Block]:
                         lambda: _reference_runs(path, units, dt, what))
         ctx.record_run({"case": "three-story (records table)", "controller":
                         "uncontrolled, passive-off, passive-on", "record": path.name,
-                        "options": "", "scale": 0.4, "dt": 5e-4,
+                        "options": "", "scale": 0.4, "dt": runs[0].settings["dt"],
                         "steps": sum(r.steps for r in runs),
                         "wall_s": sum(r.wall_s for r in runs)})
         rows.append(_row(label, f"{what}: `{'/'.join(parts)}` (data folder)", *runs))

@@ -195,7 +195,7 @@ class Context:
             self.record_run({"case": case, "controller": controller, "record": record,
                              "options": _describe(dict(opts)),
                              "scale": c.get("excitation", "scale", 1.0),
-                             "dt": args.kwargs.get("dt", 5e-4), "steps": res.steps,
+                             "dt": res.settings["dt"], "steps": res.steps,
                              "wall_s": time.perf_counter() - t0, **overrides})
             return (res, args.excitation)
 
