@@ -101,6 +101,25 @@ def test_values_per_line(wrapped):
     assert r.exit_code == 2 and "option --dt-record is required" in r.stderr
 
 
+def test_load_values_per_line(wrapped, tmp_path):
+    """`records.load(values_per_line=)`: the API of --values-per-line."""
+    p, acc = wrapped
+    rec = records.load(p, units="m/s2", dt=0.02, values_per_line=5)
+    np.testing.assert_array_equal(rec.acc, acc)
+    assert rec.dt == 0.02 and "5 values per line" in rec.provenance
+    with pytest.raises(ParameterError, match="`column` does not apply"):
+        records.load(p, units="m/s2", dt=0.02, values_per_line=5, column=0)
+    with pytest.raises(ParameterError, match="values_per_line"):
+        records.load(p, units="m/s2", dt=0.02, values_per_line=0)
+    at2 = tmp_path / "r.AT2"
+    at2.write_text("PEER NGA STRONG MOTION DATABASE RECORD\ntest\n"
+                   "ACCELERATION TIME SERIES IN UNITS OF G\n"
+                   "NPTS=    4, DT=   .0100 SEC\n  .1 .2 -.1 .0\n")
+    assert records.load(at2).npts == 4
+    with pytest.raises(ParameterError, match="`values_per_line` does not apply to an AT2"):
+        records.load(at2, values_per_line=4)
+
+
 def test_parse_flat_errors():
     with pytest.raises(RecordFormatError, match="line 1: 3 values before the last line"):
         parse_flat(["1 2 3", "4 5 6 7", "8"], "f.txt", 4, units="g", dt=0.01)

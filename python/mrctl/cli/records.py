@@ -10,7 +10,6 @@ import click
 
 from .. import records as _records
 from ..records import Record
-from ..records.text import load_text
 from ._common import UNITS_CHOICE, FiniteFloat, RuntimeFailure, load_record, user_errors
 
 __all__ = ["records", "record_info"]
@@ -76,11 +75,8 @@ def _load(spec: str, units: str | None, dt: float | None, dt_deprecated: float |
             raise click.UsageError(f"{given} applies to record files, not to {spec!r}")
         return load_record(spec, units, dt, options)
     with user_errors(options):
-        if values_per_line is not None:
-            rec = load_text(path, units=units, dt=dt, values_per_line=values_per_line,
-                            column=_column(column))
-        else:
-            rec = _records.load(path, units=units, dt=dt, column=_column(column))
+        rec = _records.load(path, units=units, dt=dt, column=_column(column),
+                            values_per_line=values_per_line)
     return rec, f"file {path}"
 
 

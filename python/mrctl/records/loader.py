@@ -51,6 +51,7 @@ def load(
     time_column: bool | None = None,
     name: str | None = None,
     format: str = "auto",
+    values_per_line: int | None = None,
 ) -> Record:
     """Read a ground-acceleration record: PEER AT2 (NGA or older), column text, or CSV.
 
@@ -77,6 +78,11 @@ def load(
         Record name; default from the AT2 header, else the file name.
     format : {"auto", "at2", "text"}
         Force a reader.
+    values_per_line : int, optional
+        Read one series wrapped over lines of this many values, row by row (older PEER
+        files without an NPTS/DT header, OpenSees ``Path`` files; `mrctl.records.text`);
+        needs ``units`` and ``dt``. Not with ``column``/``time_column``, nor for AT2 files
+        (their header gives the layout). The CLI's ``--values-per-line``.
 
     Returns
     -------
@@ -97,7 +103,8 @@ def load(
     RecordFormatError
         Unreadable layout: wrong AT2 count, non-numbers, ragged rows, empty or binary file.
     ParameterError
-        ``dt`` missing without a time column; ``column`` missing or out of range.
+        ``dt`` missing without a time column; ``column`` missing or out of range;
+        ``values_per_line`` not an integer >= 1, or given for an AT2 file.
 
     Examples
     --------
@@ -111,16 +118,23 @@ def load(
     Traceback (most recent call last):
     ...
     mrctl.exceptions.UnitsError: acc.txt: the file does not state its units; argument `units` ...
+
+    An OpenSees ``Path`` file, five values per line:
+
+    >>> _ = p.write_text("0.0 1.0 2.0 1.0 0.0\\n-1.0 -2.0 -1.0\\n")
+    >>> load(p, units="m/s2", dt=0.02, values_per_line=5).npts
+    8
     """
     if format not in FORMATS:
         raise SettingError(f"argument `format` = {format!r}: must be one of {FORMATS}",
                            argument="format", value=format)
     lines, where = read_lines(path)
     if format == "at2" or (format == "auto" and is_at2(lines)):
-        for arg, val in (("column", column), ("time_column", time_column)):
+        for arg, val in (("column", column), ("time_column", time_column),
+                         ("values_per_line", values_per_line)):
             if val is not None:
                 raise ParameterError(f"{where}: argument `{arg}` does not apply to an AT2 file",
                                      argument=arg, value=val)
         return parse_at2(lines, where, units=units, dt=dt, name=name)
     return parse_text(lines, where, units=units, dt=dt, column=column, time_column=time_column,
-                      name=name)
+                      name=name, values_per_line=values_per_line)
