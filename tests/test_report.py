@@ -19,11 +19,12 @@ from mrctl.closed_loop.controllers import Passive
 from mrctl.controllers import _registry
 from mrctl.exceptions import DivergenceError, SimulationError
 from mrctl.report import base_isolated, figures, registry, seed_values, table_3_1
+from conftest import data_root
 
 PNG = b"\x89PNG\r\n\x1a\n"
 
 #: The data folder of the real records and damper tests (not bundled), if present.
-DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data"
+DATA = data_root()  # ../shared/data, or $MRCTL_DATA (tests/conftest.py)
 HAVE_DATA = (DATA / "mr_damper" / "utfsm2022_sinusoidal").is_dir()
 
 #: The record cells of the tables.
@@ -70,6 +71,19 @@ def test_time_history_figure(runs, tmp_path):
     line = fig.axes[0].lines[2]  # passive-on drift in cm
     np.testing.assert_allclose(line.get_ydata(), 100 * runs["passive-on"].drift[:, 0])
     check_png(fig, tmp_path / "th.png")
+
+
+def test_report_figures_do_not_repeat_colours(runs):
+    """Twelve runs in one figure: twelve colours (the default cycle repeats after 10)."""
+    from matplotlib.colors import to_rgba
+
+    many = {f"{k} #{i}": r for i in range(4) for k, r in runs.items()}
+    fig = figures.time_history(many)
+    assert len(fig.axes[0].lines) == 12
+    assert len({to_rgba(ln.get_color()) for ln in fig.axes[0].lines}) == 12
+    fig = figures.peak_per_floor(many)
+    assert len({p.get_facecolor() for p in fig.axes[0].patches}) == 12
+    figures._plt().close("all")
 
 
 def test_hysteresis_figure(runs, tmp_path):

@@ -6,7 +6,8 @@ charts with QFT bounds (6.4-6.6, 6.15-6.17) and the suspension rig's upper-lever
 responses (5.12-5.14).
 
 Each function takes runs labelled by case (``{"passive-on": result, ...}``) and
-returns the matplotlib Figure; `save` writes it as PNG and closes it.
+returns the matplotlib Figure; `save` writes it as PNG and closes it. One colour per run
+within a figure, none repeated (`mrctl.closed_loop.plot.colors`, up to 20 distinct).
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ import numpy as np
 
 from ..analysis import output_psd
 from ..closed_loop import SimulationResult
+from ..closed_loop.plot import colors
 
 __all__ = ["time_history", "hysteresis", "peak_per_floor", "isolated_peaks", "psd_figure",
            "nichols", "suspension_response", "save"]
@@ -47,11 +49,11 @@ def time_history(runs: Runs, title: str = ""):
     damper force (N) against time, one line per run."""
     plt = _plt()
     fig, ax = plt.subplots(3, 1, sharex=True, figsize=(9, 7))
-    for label, r in runs.items():
-        ax[0].plot(r.t, 100 * r.drift[:, 0], lw=0.8, label=label)
-        ax[1].plot(r.t, r.acc[:, 0], lw=0.8, label=label)
+    for (label, r), c in zip(runs.items(), colors(len(runs))):
+        ax[0].plot(r.t, 100 * r.drift[:, 0], lw=0.8, label=label, color=c)
+        ax[1].plot(r.t, r.acc[:, 0], lw=0.8, label=label, color=c)
         if r.force_physical.shape[1]:
-            ax[2].plot(r.t, r.force_physical[:, 0], lw=0.8, label=label)
+            ax[2].plot(r.t, r.force_physical[:, 0], lw=0.8, label=label, color=c)
     ax[0].set_ylabel("1st-floor drift (cm)")
     ax[1].set_ylabel("1st-floor abs. acc. (m/s2)")
     ax[2].set_ylabel("damper force (N)")
@@ -70,13 +72,13 @@ def hysteresis(runs: Runs, s_l: float = 1.0, title: str = ""):
     mm/s: the first damper's elongation over ``s_l``), one loop per run."""
     plt = _plt()
     fig, ax = plt.subplots(1, 2, figsize=(10, 4))
-    for label, r in runs.items():
+    for (label, r), c in zip(runs.items(), colors(len(runs))):
         if not r.force_physical.shape[1]:
             continue
         x = r.drift[:, 0] / s_l
         xd = np.gradient(x, r.t)
-        ax[0].plot(1e3 * x, r.force_physical[:, 0], lw=0.6, label=label)
-        ax[1].plot(1e3 * xd, r.force_physical[:, 0], lw=0.6, label=label)
+        ax[0].plot(1e3 * x, r.force_physical[:, 0], lw=0.6, label=label, color=c)
+        ax[1].plot(1e3 * xd, r.force_physical[:, 0], lw=0.6, label=label, color=c)
     ax[0].set_xlabel("damper displacement (mm)")
     ax[1].set_xlabel("damper velocity (mm/s)")
     for a in ax:
@@ -106,9 +108,9 @@ def peak_per_floor(runs: Runs, title: str = ""):
     h = 0.8 / len(labels)
     for a, (q, (xlabel, k)) in zip(ax, _PEAK_LABELS.items()):
         ref = np.abs(np.asarray(runs[labels[0]].peaks[q], float))
-        for j, label in enumerate(labels):
+        for j, (label, c) in enumerate(zip(labels, colors(len(labels)))):
             p = k * np.abs(np.asarray(runs[label].peaks[q], float))
-            a.barh(y + (j - (len(labels) - 1) / 2) * h, p, height=h, label=label)
+            a.barh(y + (j - (len(labels) - 1) / 2) * h, p, height=h, label=label, color=c)
             if j == len(labels) - 1 and len(labels) > 1:
                 for yi, pi, ri in zip(y, p, k * ref):
                     a.text(pi, yi + (j - (len(labels) - 1) / 2) * h,
@@ -136,11 +138,11 @@ def psd_figure(runs: Runs, output: str = "acc", title: str = "", f_max: float = 
     n = first.q.shape[1]
     fig, ax = plt.subplots(n, 1, sharex=True, figsize=(8, 2.2 * n + 1))
     ax = np.atleast_1d(ax)
-    for label, r in runs.items():
+    for (label, r), c in zip(runs.items(), colors(len(runs))):
         f, P = output_psd(r, output)
         keep = f <= f_max
         for i in range(n):
-            ax[i].semilogy(f[keep], k * P[keep, i], lw=0.8, label=label)
+            ax[i].semilogy(f[keep], k * P[keep, i], lw=0.8, label=label, color=c)
     for i, a in enumerate(ax):
         a.set_ylabel(f"floor {i + 1}\n{ylabel}", fontsize=8)
         a.grid(True, which="both", alpha=0.3)
@@ -211,9 +213,10 @@ def suspension_response(runs: Mapping[str, Mapping[str, Mapping[str, np.ndarray]
     fig, ax = plt.subplots(2, len(tests), figsize=(4.5 * len(tests), 6), sharex="col",
                            squeeze=False, gridspec_kw={"height_ratios": [2, 1]})
     for j, test in enumerate(tests):
-        for label, r in runs[test].items():
-            ax[0, j].plot(r["t"], np.degrees(r["alpha_2"] - alpha_eq), lw=0.7, label=label)
-            ax[1, j].plot(r["t"], r["i"], lw=0.7, label=label)
+        for (label, r), c in zip(runs[test].items(), colors(len(runs[test]))):
+            ax[0, j].plot(r["t"], np.degrees(r["alpha_2"] - alpha_eq), lw=0.7, label=label,
+                          color=c)
+            ax[1, j].plot(r["t"], r["i"], lw=0.7, label=label, color=c)
         ax[0, j].set_title(test, fontsize=10)
         ax[0, j].set_ylabel("upper lever alpha_2 - alpha_2eq (deg)")
         ax[1, j].set_ylabel("damper current (A)")
