@@ -18,12 +18,14 @@ from pathlib import Path
 
 import pytest
 
+from conftest import data_root
+
 ROOT = Path(__file__).resolve().parents[1]
-DATA = (ROOT.parent / "shared" / "data").resolve()
+DATA = data_root().resolve()  # ../shared/data, or $MRCTL_DATA
 CLASSIC = DATA / "ground_motions" / "reference" / "elcentro1940_NS_classic_dt0.02_mps2.txt"
 
 needs_data = pytest.mark.skipif(not CLASSIC.is_file(),
-                                reason="../shared/data/ground_motions/reference is absent")
+                                reason=f"{CLASSIC} is not present (set MRCTL_DATA)")
 
 
 @pytest.fixture(scope="module")
