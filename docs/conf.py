@@ -89,6 +89,8 @@ sphinx_gallery_conf = {
     "within_subsection_order": "FileNameSortKey",
     "image_scrapers": ("matplotlib",),
     "matplotlib_animations": False,
+    # examples run in this many processes (tests/run_all.sh: the machine's 2 cores)
+    "parallel": max(1, int(os.environ.get("MRCTL_DOCS_JOBS", "1"))),
 }
 gallery_quick_args = QUICK_ARGS
 

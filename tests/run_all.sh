@@ -3,7 +3,8 @@
 # chromium-driver for the browser test of the docs site, the package with its test and
 # docs extras, built from source by maturin) and run every check: rustfmt, clippy, the
 # Rust tests of mr_core, the docs site (warnings are errors, local links and anchors
-# checked, no network) and the pytest suite (which fails on "no tests ran", exit 5).
+# checked, no network) and the pytest suite in two processes (pytest-xdist; it fails on
+# "no tests ran", exit 5).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -19,11 +20,28 @@ if [ "${#APT[@]}" -gt 0 ]; then
     DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${APT[@]}"
 fi
 
-python3 -m pip install --quiet --disable-pip-version-check ".[test,docs]"
+# Each stage prints its wall time ("== stage: N s"), so CI shows where the time goes.
+# MRCTL_TEST_WORKERS: pytest-xdist workers (default 2, the CI machine's cores; 0 = serial).
+WORKERS="${MRCTL_TEST_WORKERS:-2}"
+stage() {
+    local name="$1" t0
+    shift
+    t0=$(date +%s)
+    "$@"
+    echo "== $name: $(( $(date +%s) - t0 )) s"
+}
 
-cargo fmt --all --check
-cargo clippy --workspace --all-targets --quiet -- -D warnings
-cargo test -p mr_core --quiet
-python3 -m sphinx -W --keep-going -q -b html docs docs/_build/html
-python3 docs/_ext/check_links.py docs/_build/html
-python3 -m pytest -q
+stage "pip install .[test,docs]" \
+    python3 -m pip install --quiet --disable-pip-version-check ".[test,docs]"
+stage "cargo fmt" cargo fmt --all --check
+stage "cargo clippy" cargo clippy --workspace --all-targets --quiet -- -D warnings
+stage "cargo test" cargo test -p mr_core --quiet
+# The gallery's examples run in $WORKERS processes (sphinx-gallery's `parallel`).
+stage "docs (sphinx, executed gallery)" env MRCTL_DOCS_JOBS="$WORKERS" \
+    python3 -m sphinx -W --keep-going -q -b html docs docs/_build/html
+stage "docs links" python3 docs/_ext/check_links.py docs/_build/html
+# --dist loadfile: a file's tests stay in one worker, so its module-scoped fixtures (LMI
+# designs, fitted models, simulated runs) are computed once, not once per worker.
+XDIST=(-p no:xdist)
+if [ "$WORKERS" -gt 0 ]; then XDIST=(-n "$WORKERS" --dist loadfile); fi
+stage "pytest" python3 -m pytest -q "${XDIST[@]}" --durations=30
