@@ -13,9 +13,12 @@ saturation), the inverse NARX driving the fitted Bouc-Wen damper, and the Dyke (
 (Spencer vs Bouc-Wen with the voltage filter). The 1 kHz tests are decimated by 5 to
 the 200 Hz of the others.
 
-Run: ``python examples/identify_utfsm.py [--data DIR] [--out DIR] [--quick]`` (several
-minutes; ``--quick`` uses fewer starts and skips Gavin's stiff model). ``--data`` is the
-data folder (default ``$MRCTL_DATA``, else ``../shared/data`` beside the repository).
+Run: ``python examples/identify_utfsm.py [--data DIR] [--out DIR] [--quick]
+[--models M,M,...] [--narx-nfev N]`` (several minutes; ``--quick`` uses fewer starts and
+skips Gavin's stiff model; ``--models`` fits only the models listed (the three of the loop
+plots are always fitted); ``--narx-nfev`` caps the training of both NARX networks, 60
+evaluations by default). ``--data`` is the data folder (default ``$MRCTL_DATA``, else
+``../shared/data`` beside the repository).
 """
 
 from __future__ import annotations
@@ -40,6 +43,7 @@ DATA = Path(os.environ.get("MRCTL_DATA")
             or Path(__file__).resolve().parents[1].parent / "shared" / "data")
 TRAIN_CASES = ("25mm0x5Hz", "5mm3Hz")
 VALIDATION_CASES = ("25mm0x25Hz", "10mm1Hz", "2mm5Hz", "25mm0x1Hz")
+PLOTTED = ("bingham", "bouc-wen", "suspension-tanh")  # the models of the loop plots
 
 
 def _at_200hz(d):
@@ -53,7 +57,17 @@ def main(argv=None) -> None:
                          "../shared/data)")
     ap.add_argument("--out", type=Path, default=None, help="folder for loop plots")
     ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--models", default=None, metavar="M,M,...",
+                    help=f"models to fit (default: all of {', '.join(FORMS)}; bingham, "
+                         f"bouc-wen and suspension-tanh are always fitted, for the plots)")
+    ap.add_argument("--narx-nfev", type=int, default=60, metavar="N",
+                    help="evaluations of each NARX training (default 60)")
     a = ap.parse_args(argv)
+    chosen = list(FORMS) if a.models is None else [m.strip() for m in a.models.split(",")]
+    unknown = sorted(set(chosen) - set(FORMS))
+    if unknown:
+        ap.error(f"--models: unknown {', '.join(unknown)} (known: {', '.join(FORMS)})")
+    chosen += [m for m in PLOTTED if m not in chosen]
     warnings.simplefilter("always", FitWarning)
     starts = 1 if a.quick else 2
     damper = a.data / "mr_damper"
@@ -63,7 +77,7 @@ def main(argv=None) -> None:
     print(f"training: {', '.join(TRAIN_CASES)} x 5 currents ({len(train)} tests); "
           f"validation: {', '.join(VALIDATION_CASES)} ({len(val)} tests)\n")
 
-    models = [m for m in FORMS if not (a.quick and m == "gavin")]
+    models = [m for m in FORMS if m in chosen and not (a.quick and m == "gavin")]
     predictors, fits = {}, {}
     for m in models:
         t0 = time.perf_counter()
@@ -73,7 +87,8 @@ def main(argv=None) -> None:
         print(f"  {m:<16} fitted in {time.perf_counter() - t0:6.1f} s, training E_t "
               f"{r.E_t:.4f}, status {r.status}")
     t0 = time.perf_counter()
-    nx = narx_train.train_narx(train, max_nfev=60, feedback_noise=0.05, refine_nfev=5)
+    nx = narx_train.train_narx(train, max_nfev=a.narx_nfev, feedback_noise=0.05,
+                               refine_nfev=5)
     predictors["narx (parallel)"] = lambda d: narx_train.simulate_parallel(nx.net, d, nx.memory)
     print(f"  {'narx':<16} trained in {time.perf_counter() - t0:6.1f} s, series-parallel "
           f"E_t {nx.series_parallel_E_t:.4f}, parallel {nx.parallel_E_t:.4f}\n")
@@ -103,7 +118,7 @@ def main(argv=None) -> None:
 
     print("\nInverse NARX (x, xdot, f -> current) driving the fitted Bouc-Wen damper "
           "(desired force: the measured one of a validation test):")
-    inv = narx_train.train_inverse(train, max_nfev=60)
+    inv = narx_train.train_inverse(train, max_nfev=a.narx_nfev)
     bw = fits["bouc-wen"].model
     form = get_form("bouc-wen")
     for d in [d for d in val if d.command_level in (0.5, 1.0)][::2]:
@@ -128,7 +143,7 @@ def main(argv=None) -> None:
     if a.out is not None:
         a.out.mkdir(parents=True, exist_ok=True)
         for d in (single, val[0]):
-            preds = {m: fits[m].predict(d) for m in ("bingham", "bouc-wen", "suspension-tanh")}
+            preds = {m: fits[m].predict(d) for m in PLOTTED}
             table.plot_loops(d, preds, a.out / f"loops_{Path(d.name).stem}.png")
         print(f"\nloop plots in {a.out}")
 

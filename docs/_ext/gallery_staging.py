@@ -37,7 +37,9 @@ OUT = Path(tempfile.gettempdir()) / "mrctl-docs-gallery-out"
 #: Command-line arguments of the examples in the gallery: output folders out of the
 #: repository, and the quick settings of the slow ones (unless MRCTL_DOCS_FULL=1).
 QUICK_ARGS: dict[str, list[str]] = {
-    "identify_utfsm": ["--quick", "--out", "{out}"],
+    "identify_utfsm": ["--quick", "--models", "bingham,bouc-wen,spencer,suspension-tanh",
+                       "--narx-nfev", "20", "--out", "{out}"],
+    "lmi_three_story": ["--level-rtol", "1e-2"],
     "monte_carlo": ["--samples", "3", "--out", "{out}"],
     "robustness": ["--duration", "10"],
     "qft_tables": ["--duration", "8"],
