@@ -4,15 +4,10 @@ Designs the gain of 7.28 from the LMIs 7.22 and 7.27 (``mode="mixed"``) and from
 alone (``mode="hinf"``), prints each design's verification figures, and sets the
 seed's 7.31 (``gamma = 131``, ``K = [493.90, -4.20, -95.95]``) beside them: its
 closed loop, and the static-gain bound ``||Lambda_2 L_s|| = 1128`` that no static gain
-can beat (docs/seed-readings.md #12). Run: ``python examples/lmi_three_story.py
-[--level-rtol R]`` (about a minute; ``--level-rtol`` is the relative tolerance of the
-bisection on ``gamma^2`` and ``J0``, 1e-3 by default; the gallery's quick setting 1e-2
-gives a bound that is still verified, only less tight).
+can beat (docs/seed-readings.md #12). Run: ``python examples/lmi_three_story.py``.
 """
 
 from __future__ import annotations
-
-import argparse
 
 import numpy as np
 
@@ -21,20 +16,13 @@ from mrctl.lmi.verify import closed_loop
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--level-rtol", type=float, default=1e-3, metavar="R",
-                    help="relative tolerance of the bisection on gamma and J0 (1e-3)")
-    a = ap.parse_args()
-    if not 0 < a.level_rtol < 1:
-        ap.error("--level-rtol must be in (0, 1)")
     prob = presets.three_story_problem()
     p = prob.plant
     sig = gain_signals()
     print("u = K y_o: y_o =", ", ".join(sig["inputs"]), "->", sig["output"])
     print(f"open loop: ||T_yc,ag||_inf = {hinf_norm(p.A, p.B2, p.C1, p.D12)[0]:.4g}")
     for mode in ("mixed", "hinf"):
-        d = mixed_h2_hinf_sof(*prob.matrices(), mode=mode, x0=prob.x0,
-                              level_rtol=a.level_rtol)
+        d = mixed_h2_hinf_sof(*prob.matrices(), mode=mode, x0=prob.x0)
         v = d.verification
         print(f"\n[{mode}] K = {np.array2string(d.K.ravel(), precision=1)} (N per m/s^2)")
         print(f"  gamma (verified LMI bound) = {d.gamma:.4g}, {100 * d.backoff:.2f} % above "

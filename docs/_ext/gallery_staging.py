@@ -39,7 +39,6 @@ OUT = Path(tempfile.gettempdir()) / "mrctl-docs-gallery-out"
 QUICK_ARGS: dict[str, list[str]] = {
     "identify_utfsm": ["--quick", "--models", "bingham,bouc-wen,spencer,suspension-tanh",
                        "--narx-nfev", "20", "--out", "{out}"],
-    "lmi_three_story": ["--level-rtol", "1e-2"],
     "monte_carlo": ["--samples", "3", "--out", "{out}"],
     "robustness": ["--duration", "10"],
     "qft_tables": ["--duration", "8"],
