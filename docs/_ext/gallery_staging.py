@@ -40,6 +40,8 @@ QUICK_ARGS: dict[str, list[str]] = {
     "identify_utfsm": ["--quick", "--models", "bingham,bouc-wen,spencer,suspension-tanh",
                        "--narx-nfev", "20", "--out", "{out}"],
     "monte_carlo": ["--samples", "3", "--out", "{out}"],
+    "ida_fragility": ["--records", "4", "--levels", "4", "--bootstrap", "100", "--out",
+                      "{out}"],
     "robustness": ["--duration", "10"],
     "qft_tables": ["--duration", "8"],
     "lmi_tables": ["--duration", "8"],
