@@ -133,4 +133,11 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    import sys as _sys
+    from pathlib import Path as _Path
+
+    _sys.path.insert(0, str(_Path(__file__).resolve().parent))
+    from docs_fragment import documented  # --docs: the page of docs/benchmarks
+
+    documented(main, "bench_dampers",
+               "Time mrctl's damper simulations against a plain numpy RK4 loop and numba")

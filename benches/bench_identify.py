@@ -98,4 +98,11 @@ def main(argv=None) -> None:
 
 
 if __name__ == "__main__":
-    main()
+    import sys as _sys
+    from pathlib import Path as _Path
+
+    _sys.path.insert(0, str(_Path(__file__).resolve().parent))
+    from docs_fragment import documented  # --docs: the page of docs/benchmarks
+
+    documented(main, "bench_identify",
+               "Time one Bouc-Wen fit on one utfsm test: Rust-backed objective against pure scipy")

@@ -71,4 +71,11 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    import sys as _sys
+    from pathlib import Path as _Path
+
+    _sys.path.insert(0, str(_Path(__file__).resolve().parent))
+    from docs_fragment import documented  # --docs: the page of docs/benchmarks
+
+    documented(main, "bench_lmi",
+               "Time the LMI design of mrctl.lmi: clarabel called directly against cvxpy")

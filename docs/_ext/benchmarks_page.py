@@ -2,9 +2,10 @@
 
 A benchmark script writes its results with `write_fragment` into
 ``docs/benchmarks/<name>.json`` (the numbers of one run: mrctl's time, its peer's, the
-ratio and the goal, with the machine and the date); the ``.. benchmarks::`` directive
-renders every fragment as a table at build time, in name order. With no fragment the
-page says so.
+ratio and the goal, with the machine and the date: as table rows, or as the text the
+script printed, which ``python benches/bench_x.py --docs`` keeps, `benches/docs_fragment.py`);
+the ``.. benchmarks::`` directive renders every fragment at build time, in name order.
+With no fragment the page says so.
 """
 
 from __future__ import annotations
@@ -21,18 +22,19 @@ FRAGMENTS = Path(__file__).resolve().parents[1] / "benchmarks"
 
 
 def write_fragment(name: str, title: str, rows: list[dict], *, columns: list[str],
-                   note: str = "", machine: str = "", date: str = "",
+                   note: str = "", machine: str = "", date: str = "", text: str = "",
                    folder: Path = FRAGMENTS) -> Path:
     """Write one benchmark's results for the docs (called by the benchmark scripts).
 
     ``rows``: dicts with the keys of ``columns`` (e.g. ``case``, ``mrctl``, ``peer``,
-    ``ratio``, ``goal``), values as printed.
+    ``ratio``, ``goal``), values as printed; ``text``: the script's printed report,
+    shown verbatim (below the table, if there is one).
     """
     folder.mkdir(parents=True, exist_ok=True)
     path = folder / f"{name}.json"
     path.write_text(json.dumps({"title": title, "columns": columns, "rows": rows,
-                                "note": note, "machine": machine, "date": date},
-                               indent=1) + "\n")
+                                "note": note, "machine": machine, "date": date,
+                                "text": text}, indent=1) + "\n")
     return path
 
 
@@ -41,10 +43,14 @@ def _rst(frag: dict, source: str) -> list[str]:
     lines = [frag["title"], "-" * len(frag["title"]), ""]
     if frag.get("note"):
         lines += [frag["note"], ""]
-    lines += [".. list-table::", "   :header-rows: 1", ""]
-    lines.append("   * - " + "\n     - ".join(cols))
-    for row in frag["rows"]:
-        lines.append("   * - " + "\n     - ".join(str(row.get(c, "")) for c in cols))
+    if cols:
+        lines += [".. list-table::", "   :header-rows: 1", ""]
+        lines.append("   * - " + "\n     - ".join(cols))
+        for row in frag["rows"]:
+            lines.append("   * - " + "\n     - ".join(str(row.get(c, "")) for c in cols))
+    if frag.get("text", "").strip():
+        lines += ["", ".. code-block:: none", ""]
+        lines += [("   " + ln).rstrip() for ln in frag["text"].rstrip().splitlines()]
     meta = ", ".join(x for x in (frag.get("machine", ""), frag.get("date", "")) if x)
     lines += ["", f"Written by the benchmark script to ``docs/benchmarks/{source}``"
               + (f" ({meta})." if meta else "."), ""]
