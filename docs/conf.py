@@ -95,22 +95,13 @@ sphinx_gallery_conf = {
 gallery_quick_args = QUICK_ARGS
 
 
-# ``|x|`` in a docstring is an absolute value, not an rst substitution: escape the bars
-# of such spans outside literals (line blocks and tables, which start a line with a
-# bar, are left alone).
-import re  # noqa: E402
-
-_ABS = re.compile(r"(?<![\\|`\w])\|([^\s|`](?:[^|`]*?[^\s|`])?)\|(?![|`\w])")
-_LITERAL = re.compile(r"(``.*?``|`[^`]*`)")
+# ``|x|`` in a docstring is an absolute value, not an rst substitution (rst_bars.py).
+from rst_bars import escape as _escape_line  # noqa: E402
 
 
 def _escape_bars(app, what, name, obj, options, lines):
     for i, line in enumerate(lines):
-        if line.lstrip().startswith(("|", "+")) or "|" not in line:
-            continue
-        parts = _LITERAL.split(line)
-        lines[i] = "".join(p if k % 2 else _ABS.sub(r"\\|\1\\|", p)
-                           for k, p in enumerate(parts))
+        lines[i] = _escape_line(line)
 
 
 def setup(app):

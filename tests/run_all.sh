@@ -23,6 +23,9 @@ fi
 # Each stage prints its wall time ("== stage: N s"), so CI shows where the time goes.
 # MRCTL_TEST_WORKERS: pytest-xdist workers (default 2, the CI machine's cores; 0 = serial).
 WORKERS="${MRCTL_TEST_WORKERS:-2}"
+# One BLAS thread per process: with two processes on two cores, OpenBLAS's own threads
+# only oversubscribe the cores (its idle threads spin).
+export OPENBLAS_NUM_THREADS="${OPENBLAS_NUM_THREADS:-1}" OMP_NUM_THREADS="${OMP_NUM_THREADS:-1}"
 stage() {
     local name="$1" t0
     shift

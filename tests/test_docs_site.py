@@ -95,3 +95,21 @@ def test_link_checker_finds_broken_links(tmp_path):
     broken = check(tmp_path)
     assert broken == ["a.html: a b.html#y: no anchor #y",
                       "a.html: img missing.png: no such file"]
+
+
+def test_absolute_value_bars_are_not_substitutions():
+    """``|x|`` (an absolute value) in a docstring or an example's docstring is escaped
+    for rst; line blocks, tables and literals are left alone (docs/_ext/rst_bars.py)."""
+    import ast
+
+    from gallery_staging import _staged
+    from rst_bars import escape
+
+    assert escape("|xddot| without normalization") == r"\|xddot\| without normalization"
+    assert escape("by |xdot| and |z_0 U_d|") == r"by \|xdot\| and \|z_0 U_d\|"
+    for kept in ("| a line block", "+----+----+", "| a | b | c |", "``|x|`` only", "a || b"):
+        assert escape(kept) == kept
+    src = '"""Title.\n\nE_x weights by |xdot| and\n|xddot|.\n"""\nprint(__doc__)\n'
+    doc = ast.get_docstring(ast.parse(_staged(src, "toy")), clean=False)
+    assert r"by \|xdot\| and" in doc and r"\|xddot\|." in doc
+    assert "__doc__ = 'Title.\\n\\nE_x weights by |xdot| and\\n|xddot|.\\n'" in _staged(src, "toy")

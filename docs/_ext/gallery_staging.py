@@ -27,6 +27,8 @@ import shutil
 import tempfile
 from pathlib import Path
 
+from rst_bars import escape
+
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "examples"
 STAGING = ROOT / ".gallery_src"
@@ -96,11 +98,17 @@ def _staged(source: str, name: str) -> str:
     """The example with a title, and ``__file__`` and ``__doc__`` set (hidden from the
     page) as the script sees them when run: sphinx-gallery defines no ``__file__``
     and an empty ``__doc__``."""
-    title = _title(source, name)
+    title = escape(_title(source, name), "\\\\")  # in the staged non-raw docstring
     head = f'"""{title}\n{"=" * len(title)}\n\n``examples/{name}.py``\n\n'
     m = re.match(r'(\s*)([rRuU]?)"""', source)
     body = source[m.end():] if m else '"""\n' + source
     end = body.index('"""') + 3
+    # |x| in the docstring (the page's text) is an absolute value, not a substitution
+    raw = bool(m and m.group(2) in "rR" and m.group(2))
+    text = "\n".join(escape(ln, "\\" if raw else "\\\\")
+                     for ln in body[:end - 3].split("\n"))
+    body = text + body[end - 3:]
+    end = len(text) + 3
     future = list(re.finditer(r"^from __future__ import .*$", body[end:], re.M))
     at = end + (future[-1].end() if future else 0)
     doc = ast.get_docstring(ast.parse(source), clean=False) or ""
