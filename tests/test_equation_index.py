@@ -34,10 +34,12 @@ def test_index_of_the_code():
     # 4.33 is never cited alone: it is found through ranges such as 4.30-4.35
     assert idx["4.33"]
     # every citation names a function, class or module of a real file and line
+    n_lines: dict[str, int] = {}
     for cites in idx.values():
         for c in cites:
-            lines = (ROOT / c.path).read_text().splitlines()
-            assert 1 <= c.line <= len(lines) and c.where
+            if c.path not in n_lines:
+                n_lines[c.path] = len((ROOT / c.path).read_text().splitlines())
+            assert 1 <= c.line <= n_lines[c.path] and c.where
     py = [c for cs in idx.values() for c in cs if c.path.endswith(".py")]
     assert any(c.where.startswith("mrctl.") and "." in c.where[6:] for c in py)
     rst = ei.rst()
