@@ -39,7 +39,10 @@ stage "pip install .[test,docs]" \
 stage "cargo fmt" cargo fmt --all --check
 stage "cargo clippy" cargo clippy --workspace --all-targets --quiet -- -D warnings
 stage "cargo test" cargo test -p mr_core --quiet
-# The gallery's examples run in $WORKERS processes (sphinx-gallery's `parallel`).
+# The gallery's examples run in $WORKERS processes (sphinx-gallery's `parallel`). The
+# site is built afresh (pages left by an older build would fail the link check); the
+# executed gallery (docs/auto_examples, its cache) is kept.
+rm -rf docs/_build/html docs/_build/doctrees
 stage "docs (sphinx, executed gallery)" env MRCTL_DOCS_JOBS="$WORKERS" \
     python3 -m sphinx -W --keep-going -q -b html docs docs/_build/html
 stage "docs links" python3 docs/_ext/check_links.py docs/_build/html
