@@ -22,6 +22,12 @@ __all__ = [
     "DesignVerificationError",
     "ConvergenceError",
     "CaseFileError",
+    "FileAccessError",
+    "FileMissingError",
+    "NotARegularFileError",
+    "PathNotAllowedError",
+    "SizeLimitError",
+    "RecordWarning",
 ]
 
 
@@ -92,3 +98,38 @@ class ConvergenceError(MrctlError, RuntimeError):
 
 class CaseFileError(MrctlError, ValueError):
     """A case file is invalid: ``key`` names the offending key, ``path`` the file."""
+
+
+class SizeLimitError(SettingError):
+    """A request would exceed a documented size limit of `mrctl.limits` (samples of a
+    record or generator, runs of a sweep, bytes of a file); ``limit`` names the limit,
+    ``requested`` and ``maximum`` give the sizes."""
+
+
+class FileAccessError(MrctlError, OSError):
+    """A file argument cannot be read: ``path`` is the file, ``reason`` says why (missing,
+    not a regular file, too large, permission denied, outside the allowed folders).
+
+    The message never quotes the file's content."""
+
+    def __str__(self) -> str:  # the message, not OSError's "[Errno ...] ...: filename"
+        return str(self.args[0]) if self.args else ""
+
+
+class FileMissingError(FileAccessError, FileNotFoundError):
+    """There is no file at ``path``."""
+
+
+class NotARegularFileError(FileAccessError):
+    """``path`` is a directory, a named pipe, a device or a socket (``kind`` says which),
+    not a regular file."""
+
+
+class PathNotAllowedError(FileAccessError, PermissionError):
+    """A path written in a file (a case file's ``excitation.file``) leaves the folders it
+    may read (``roots``); the caller can allow more (``allow_paths``, ``--allow-path``)."""
+
+
+class RecordWarning(UserWarning):
+    """A record file was read with a repair the caller should know of (values beyond an
+    AT2 file's NPTS dropped)."""

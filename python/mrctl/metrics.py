@@ -14,8 +14,9 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ._validate import finite_array
 from .dampers._base import as_history
-from .exceptions import ShapeError, TimeVectorError
+from .exceptions import ParameterError, ShapeError, TimeVectorError
 
 __all__ = ["ErrorNorms", "error_norms"]
 
@@ -86,18 +87,26 @@ def error_norms(
     for k, a in arrays.items():
         if a.size != n:
             raise ShapeError(f"argument `{k}` has length {a.size}, expected {n}", argument=k)
+        finite_array(k, a)
     if n < 3:
         raise ShapeError(f"argument `t` needs at least 3 samples, got {n}", argument="t")
     if not np.all(np.isfinite(tt)) or np.any(np.diff(tt) <= 0):
         raise TimeVectorError("argument `t` must be finite and strictly increasing", argument="t")
     fe, fp, xd = arrays["f_exp"], arrays["f_pre"], arrays["xdot"]
-    e2 = (fe - fp) ** 2
-    sigma_f = np.sqrt(_mean_integral(tt, (fe - _mean_integral(tt, fe)) ** 2))
-    if not sigma_f > 0:
-        raise ShapeError("argument `f_exp` is constant: the norms are undefined", argument="f_exp")
-    acc = np.gradient(xd, tt)
-    return ErrorNorms(
-        E_t=float(np.sqrt(_mean_integral(tt, e2)) / sigma_f),
-        E_x=float(np.sqrt(_mean_integral(tt, e2 * np.abs(xd))) / sigma_f),
-        E_xdot=float(np.sqrt(_mean_integral(tt, e2 * np.abs(acc))) / sigma_f),
-    )
+    with np.errstate(all="ignore"):  # overflow is refused below
+        e2 = (fe - fp) ** 2
+        sigma_f = np.sqrt(_mean_integral(tt, (fe - _mean_integral(tt, fe)) ** 2))
+        if not sigma_f > 0:
+            raise ShapeError("argument `f_exp` is constant: the norms are undefined",
+                             argument="f_exp")
+        acc = np.gradient(xd, tt)
+        norms = ErrorNorms(
+            E_t=float(np.sqrt(_mean_integral(tt, e2)) / sigma_f),
+            E_x=float(np.sqrt(_mean_integral(tt, e2 * np.abs(xd))) / sigma_f),
+            E_xdot=float(np.sqrt(_mean_integral(tt, e2 * np.abs(acc))) / sigma_f),
+        )
+    if not all(np.isfinite(v) for v in norms.as_dict().values()):
+        raise ParameterError("arguments `f_exp`, `f_pre`, `xdot`: the norms overflow (values or "
+                             "rates beyond double precision); check the units",
+                             argument="f_exp")
+    return norms

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .._validate import float_array
 from ..exceptions import NonFiniteError, ShapeError, TimeVectorError
 
 
@@ -13,11 +14,7 @@ def history(name: str, a: ArrayLike, n: int | None = None) -> NDArray[np.float64
 
     ``n``, when given, is the required number of samples N.
     """
-    try:
-        arr = np.asarray(a, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise ShapeError(f"argument `{name}` is not a numeric array: {exc}",
-                         argument=name) from None
+    arr = float_array(name, a)
     if arr.ndim == 1:
         arr = arr[:, None]
     if arr.ndim != 2 or arr.shape[0] < 2:
@@ -33,11 +30,7 @@ def history(name: str, a: ArrayLike, n: int | None = None) -> NDArray[np.float64
 
 def time_vector(name: str, t: ArrayLike) -> NDArray[np.float64]:
     """``t`` as a finite, strictly increasing 1-D float array of at least two samples."""
-    try:
-        arr = np.asarray(t, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise ShapeError(f"argument `{name}` is not a numeric array: {exc}",
-                         argument=name) from None
+    arr = float_array(name, t)
     if arr.ndim != 1 or arr.size < 2:
         raise ShapeError(f"argument `{name}` must be 1-D with at least 2 samples, got shape "
                          f"{arr.shape}", argument=name)

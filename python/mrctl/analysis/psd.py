@@ -16,8 +16,9 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy import signal as _signal
 
+from .._validate import is_integer, real
 from ..closed_loop import SimulationResult
-from ..exceptions import ParameterError
+from ..exceptions import ParameterError, SettingError
 from ._arrays import history
 
 __all__ = ["psd", "output_psd", "default_nperseg", "OUTPUTS"]
@@ -36,7 +37,9 @@ def default_nperseg(n: int) -> int:
     >>> default_nperseg(107421)
     16384
     """
-    return int(min(n, max(8, 2 ** int(np.floor(np.log2(max(n / 4, 1.0)))))))
+    if not is_integer(n) or n < 0:
+        raise ParameterError(f"argument `n` = {n!r}: must be an integer >= 0", argument="n")
+    return int(min(n, max(8, 2 ** max(int(n // 4).bit_length() - 1, 0))))
 
 
 def psd(x: ArrayLike, dt: float, *, nperseg: int | None = None, window: str = "hann",
@@ -82,25 +85,34 @@ def psd(x: ArrayLike, dt: float, *, nperseg: int | None = None, window: str = "h
     """
     arr = history("x", x)
     one_d = np.ndim(x) == 1
-    try:
-        step = float(dt)
-    except (TypeError, ValueError):
-        step = float("nan")
-    if not (np.isfinite(step) and step > 0):
-        raise ParameterError(f"argument `dt` = {dt!r}: must be a finite number > 0",
-                             argument="dt")
+    step = real("dt", dt, positive=True)
     n = arr.shape[0]
+    if nperseg is not None and not is_integer(nperseg):
+        raise ParameterError(f"argument `nperseg` = {nperseg!r}: must be an integer >= 2",
+                             argument="nperseg")
     seg = default_nperseg(n) if nperseg is None else int(nperseg)
     if seg < 2:
         raise ParameterError(f"argument `nperseg` = {nperseg!r}: must be >= 2",
                              argument="nperseg")
     seg = min(seg, n)
-    if noverlap is not None and not 0 <= int(noverlap) < seg:
-        raise ParameterError(f"argument `noverlap` = {noverlap!r}: must be in [0, {seg})",
-                             argument="noverlap")
-    f, P = _signal.welch(arr, fs=1.0 / step, window=window, nperseg=seg,
-                         noverlap=noverlap, detrend=detrend, return_onesided=True,
-                         scaling="density", axis=0)
+    if noverlap is not None and not (is_integer(noverlap) and 0 <= int(noverlap) < seg):
+        raise ParameterError(f"argument `noverlap` = {noverlap!r}: must be an integer in "
+                             f"[0, {seg})", argument="noverlap")
+    try:
+        win = _signal.get_window(window, seg)
+    except (TypeError, ValueError) as exc:
+        raise SettingError(f"argument `window` = {window!r}: not a window scipy.signal "
+                           f"knows ({exc})", argument="window", value=window) from None
+    if detrend not in ("constant", "linear", False):
+        raise SettingError(f"argument `detrend` = {detrend!r}: use 'constant', 'linear' or "
+                           "False", argument="detrend", value=detrend)
+    with np.errstate(all="ignore"):
+        f, P = _signal.welch(arr, fs=1.0 / step, window=win, nperseg=seg,
+                             noverlap=noverlap, detrend=detrend, return_onesided=True,
+                             scaling="density", axis=0)
+    if not np.all(np.isfinite(P)) or not np.all(np.isfinite(f)):
+        raise ParameterError("arguments `x`, `dt`: the PSD overflows (values or step beyond "
+                             "double precision)", argument="x")
     return f, (P[:, 0] if one_d else P)
 
 

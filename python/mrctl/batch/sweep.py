@@ -15,6 +15,7 @@ from typing import Any, Sequence
 
 import numpy as np
 
+from .. import limits
 from ..cases import Case
 from ..exceptions import ParameterError
 
@@ -78,6 +79,10 @@ class Sweep:
                     raise ParameterError(f"argument `{name}` must be a non-empty sequence of "
                                          "names", argument=name)
                 object.__setattr__(self, name, tuple(v))
+        n = self.samples * len(self.records or (1,)) * len(self.controllers or (1,))
+        limits.check_runs(n, f"the sweep ({self.samples} samples x "
+                             f"{len(self.records or (1,))} records x "
+                             f"{len(self.controllers or (1,))} controllers)")
 
     @classmethod
     def from_case(cls, case: Case, **overrides: Any) -> Sweep:

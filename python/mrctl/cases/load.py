@@ -1,12 +1,32 @@
-"""`load_case`: read and validate a TOML case file (keys and units of `schema`)."""
+"""`load_case`: read and validate a TOML case file (keys and units of `schema`).
+
+What a case file may read. A case file is data, often someone else's: it must not be
+able to read the machine. Its ``excitation.file`` is resolved relative to the case
+file's folder (relative to the working directory for a case given as a string), symbolic
+links followed, and must then lie inside one of the **allowed folders**:
+
+* the case file's folder and its subfolders (the working directory for a string case);
+* the records bundled with mrctl (``mrctl/records/data``);
+* the folders the caller allows: ``allow_paths=[...]`` of `load_case` / `parse_case`, or
+  on the command line ``mrctl --allow-path DIR ...`` (repeatable; also the environment
+  variable ``MRCTL_ALLOW_PATH``, folders separated by ``os.pathsep``).
+
+The working directory is not allowed by itself (a service started in ``/`` would allow
+everything). Anything else is a `PathNotAllowedError` naming the key; the record file
+itself must be a regular file no larger than `mrctl.limits.max_file_bytes` (a named
+pipe, ``/dev/zero`` or a directory is refused, not read), and no error quotes its
+content. The case file itself is read under the same size and regular-file rules.
+"""
 
 from __future__ import annotations
 
+import contextvars
 import math
 import os
 from dataclasses import dataclass, field
+from importlib import resources
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any, Iterable, Mapping
 
 try:
     import tomllib
@@ -15,11 +35,21 @@ except ModuleNotFoundError:  # Python 3.10
 
 import numpy as np
 
-from ..exceptions import CaseFileError
+from .._files import check_within, read_file
+from ..exceptions import (CaseFileError, FileAccessError, FileMissingError, MrctlError,
+                          NotARegularFileError)
 from .schema import (ARRAY_TABLES, CHANNEL_DIMENSIONS, DIMENSIONS, REQUIRED_TABLES, SCHEMA,
                      Field, any_unit_factor, split_quantity, unit_factor)
 
-__all__ = ["Case", "load_case", "parse_case"]
+__all__ = ["Case", "load_case", "parse_case", "allowed_folders", "ALLOW_PATHS"]
+
+#: Folders the command line allows for this invocation (``mrctl --allow-path DIR``): a
+#: context variable, so that one invocation's choice never leaks into the next.
+ALLOW_PATHS: contextvars.ContextVar[tuple[str, ...]] = contextvars.ContextVar(
+    "mrctl_allow_paths", default=())
+
+#: Deepest nesting of tables and arrays a case file may have (TOML parsers recurse).
+MAX_DEPTH = 64
 
 
 @dataclass(frozen=True)
@@ -272,14 +302,23 @@ def _check(path: str, data: dict[str, Any]) -> None:
             raise _err(path, f"failures[{i}].v", "only with mode = \"stuck\"")
 
 
-def parse_case(raw: Mapping[str, Any], path: str | os.PathLike[str] = "<string>") -> Case:
+def parse_case(raw: Mapping[str, Any], path: str | os.PathLike[str] = "<string>", *,
+               allow_paths: Iterable[str | os.PathLike[str]] | None = None) -> Case:
     """Validate the tables of a parsed case file (a dict as `tomllib` returns it).
+
+    ``path`` is the file the tables come from (``"<string>"`` for none): a relative
+    ``excitation.file`` is resolved against its folder, and must lie inside the allowed
+    folders (module docstring), ``allow_paths`` among them.
 
     Raises
     ------
     mrctl.exceptions.CaseFileError
-        Naming the offending ``key`` and the ``path``.
+        Naming the offending ``key`` and the ``path`` (for a record path outside the
+        allowed folders, ``reason`` and ``roots`` say so).
     """
+    if not isinstance(raw, Mapping):
+        raise CaseFileError(f"case file {path}: expected a table of tables, got "
+                            f"{type(raw).__name__}", argument="path", key=None, path=str(path))
     p = str(path)
     data: dict[str, Any] = {}
     for name, value in raw.items():
@@ -297,19 +336,57 @@ def parse_case(raw: Mapping[str, Any], path: str | os.PathLike[str] = "<string>"
             raise _err(p, name, f"required table [{name}] missing")
     _check(p, data)
     file = data["excitation"].get("file")
-    if file is not None and p != "<string>" and not os.path.isabs(file):
-        data["excitation"]["file"] = str((Path(p).parent / file).resolve())
+    if file is not None:
+        data["excitation"]["file"] = str(_record_path(p, file, allow_paths))
     return Case(p, data)
 
 
-def load_case(path: str | os.PathLike[str]) -> Case:
+def _is_file_path(p: str) -> bool:
+    return not (p.startswith("<") and p.endswith(">"))
+
+
+def allowed_folders(path: str | os.PathLike[str] = "<string>",
+                    allow_paths: Iterable[str | os.PathLike[str]] | None = None) -> list[str]:
+    """The folders the case file at ``path`` may read records from (module docstring):
+    its folder (the working directory for ``"<string>"``), the bundled records, then
+    ``allow_paths``, ``--allow-path`` and ``MRCTL_ALLOW_PATH``."""
+    p = str(path)
+    own = Path(p).parent if _is_file_path(p) else Path.cwd()
+    bundled = Path(str(resources.files("mrctl.records").joinpath("data")))
+    env = [e for e in os.environ.get("MRCTL_ALLOW_PATH", "").split(os.pathsep) if e.strip()]
+    extra = [os.fspath(a) for a in (allow_paths or ())]
+    return [str(own), str(bundled), *extra, *ALLOW_PATHS.get(), *env]
+
+
+def _record_path(p: str, file: str, allow_paths: Iterable[str | os.PathLike[str]] | None
+                 ) -> Path:
+    """``excitation.file`` resolved against the case's folder and checked against the
+    allowed folders."""
+    base = Path(p).parent if _is_file_path(p) else Path.cwd()
+    target = Path(file) if os.path.isabs(file) else base / file
+    try:
+        return check_within(target, allowed_folders(p, allow_paths),
+                            argument="excitation.file", what="case file")
+    except FileAccessError as e:
+        raise CaseFileError(f"case file {p}: key `excitation.file`: {e}", argument="excitation.file",
+                            key="excitation.file", path=p, roots=getattr(e, "roots", None),
+                            reason=e.reason) from None
+
+
+def load_case(path: str | os.PathLike[str], *,
+              allow_paths: Iterable[str | os.PathLike[str]] | None = None) -> Case:
     """Read and validate the TOML case file at ``path`` (units and keys of
     `mrctl.cases.schema`).
 
     Parameters
     ----------
     path : str or path-like
-        The case file; a shipped case can be named by `mrctl.cases.shipped` instead.
+        The case file (UTF-8 TOML, a regular file of at most
+        `mrctl.limits.max_file_bytes`); a shipped case can be named by
+        `mrctl.cases.shipped` instead.
+    allow_paths : iterable of str or path-like, optional
+        More folders its ``excitation.file`` may lie in, besides the case file's own
+        folder and the bundled records (see the module docstring).
 
     Returns
     -------
@@ -319,9 +396,11 @@ def load_case(path: str | os.PathLike[str]) -> Case:
     Raises
     ------
     mrctl.exceptions.CaseFileError
-        File not found or not TOML, unknown table or key, wrong type, unit missing or
-        of the wrong dimension, inconsistent keys; the message is one line naming the
-        key and the file, and the error carries ``key`` and ``path``.
+        File not found, not a regular file, too large, not UTF-8, not TOML or nested
+        deeper than 64 levels; unknown table or key, wrong type, unit missing or of the
+        wrong dimension, inconsistent keys; a record path outside the allowed folders.
+        The message is one line naming the key and the file (never its content), and the
+        error carries ``key`` and ``path``.
 
     Examples
     --------
@@ -330,17 +409,51 @@ def load_case(path: str | os.PathLike[str]) -> Case:
     >>> case.get("integration", "dt"), case.get("excitation", "scale")
     (0.0005, 0.4)
     """
-    p = str(path)
+    p = os.fsdecode(os.fspath(path)) if isinstance(path, (str, bytes, os.PathLike)) \
+        else str(path)
     try:
-        with open(p, "rb") as fh:
-            raw = tomllib.load(fh)
-    except FileNotFoundError:
+        data = read_file(path, argument="path", what="case file")
+    except FileMissingError:
         raise CaseFileError(f"case file {p}: file not found", argument="path", key=None,
                             path=p) from None
-    except IsADirectoryError:
-        raise CaseFileError(f"case file {p}: a directory, not a file", argument="path",
-                            key=None, path=p) from None
+    except NotARegularFileError as e:
+        raise CaseFileError(f"case file {p}: a {e.kind}, not a regular file",
+                            argument="path", key=None, path=p) from None
+    except MrctlError as e:
+        raise CaseFileError(f"case file {p}: {e}".replace(f": case file {p}", ":"),
+                            argument="path", key=None, path=p) from None
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise CaseFileError(f"case file {p}: not a UTF-8 text file (byte {e.start} cannot be "
+                            "decoded): is it a case file?", argument="path", key=None,
+                            path=p) from None
+    try:
+        raw = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
         raise CaseFileError(f"case file {p}: not valid TOML: {e}", argument="path", key=None,
                             path=p) from None
-    return parse_case(raw, p)
+    except RecursionError:
+        raise CaseFileError(f"case file {p}: tables or arrays nested too deeply to parse",
+                            argument="path", key=None, path=p) from None
+    if _depth(raw) > MAX_DEPTH:
+        raise CaseFileError(f"case file {p}: tables or arrays nested more than {MAX_DEPTH} "
+                            "levels deep", argument="path", key=None, path=p) from None
+    return parse_case(raw, p, allow_paths=allow_paths)
+
+
+def _depth(value: Any, limit: int = MAX_DEPTH + 1) -> int:
+    """Nesting depth of dicts and lists, counted up to ``limit`` (iteratively)."""
+    deepest = 0
+    stack = [(value, 0)]
+    while stack:
+        v, d = stack.pop()
+        if d > deepest:
+            deepest = d
+            if deepest >= limit:
+                return deepest
+        if isinstance(v, dict):
+            stack.extend((x, d + 1) for x in v.values())
+        elif isinstance(v, list):
+            stack.extend((x, d + 1) for x in v)
+    return deepest

@@ -106,6 +106,9 @@ def user_errors(options: Mapping[str, str] | None = None) -> Iterator[None]:
         raise click.UsageError(f"a directory, not a file: {exc.filename}") from None
     except PermissionError as exc:
         raise click.UsageError(f"permission denied: {exc.filename}") from None
+    except MemoryError:
+        raise RuntimeFailure("out of memory: the request is too large for this machine; "
+                             "use a coarser step, a shorter record or fewer runs") from None
 
 
 def _bundled_names() -> list[str]:
@@ -121,11 +124,9 @@ def load_record(spec: str, units: str | None, dt: float | None,
     when it does not state them) or else a bundled record; and where it came from
     (``"file PATH"`` or ``"bundled"``). ``options`` names the options of ``units``, ``dt``."""
     path = Path(spec)
-    if path.is_file():
+    if path.exists():  # a file, or a directory, FIFO, device: records.load says which
         with user_errors(options):
             return records.load(path, units=units, dt=dt), f"file {path}"
-    if path.exists():
-        raise click.UsageError(f"record {spec!r} is a directory, not a record file")
     try:
         rec = records.bundled(spec)
     except MrctlError:

@@ -1,17 +1,25 @@
 """The ``mrctl`` command group: subcommands, ``--version``, and one-line errors.
 
-Every user error prints one line ``mrctl: error: ...`` to stderr, with no traceback,
-and exits with 2 (bad command line or input) or 1 (the work failed); see `_common`.
+Every error prints one line ``mrctl: error: ...`` to stderr, with no traceback, and
+exits with 2 (bad command line or input: any `mrctl.exceptions` input error, a file that
+is missing or not a regular file, a size limit) or 1 (the work failed: a diverging
+simulation, an output that cannot be written, out of memory); see `_common`. An
+exception mrctl did not expect is a bug: exit 1 with a one-line message and the hint to
+rerun with ``mrctl --traceback ...`` (or ``MRCTL_DEBUG=1``), which shows the traceback.
 """
 
 from __future__ import annotations
 
+import contextvars
+import os
 import sys
 from typing import Any, Sequence
 
 import click
 
 from .. import __version__
+from ..cases.load import ALLOW_PATHS
+from ..exceptions import MrctlError, SimulationError
 from ._common import EXIT_RUNTIME, EXIT_USAGE, one_line
 from .batch import batch
 from .records import records
@@ -25,10 +33,22 @@ __all__ = ["cli", "main"]
 
 _NO_ARGS_IS_HELP = getattr(click.exceptions, "NoArgsIsHelpError", ())
 
+#: Whether this invocation asked for tracebacks (``--traceback``).
+_TRACEBACK: contextvars.ContextVar[bool] = contextvars.ContextVar("mrctl_traceback",
+                                                                  default=False)
+
 
 def _fail(message: str, code: int) -> None:
     click.echo(f"mrctl: error: {one_line(message)}", err=True)
     sys.exit(code)
+
+
+def _debug() -> bool:
+    return _TRACEBACK.get() or os.environ.get("MRCTL_DEBUG", "").strip() not in ("", "0")
+
+
+_BUG_HINT = ("this is a bug in mrctl: please report it with the command; rerun with "
+             "'mrctl --traceback ...' (or MRCTL_DEBUG=1) for the traceback")
 
 
 class MrctlGroup(click.Group):
@@ -37,6 +57,8 @@ class MrctlGroup(click.Group):
     def main(self, args: Sequence[str] | None = None, prog_name: str | None = None,
              complete_var: str | None = None, standalone_mode: bool = True,
              **extra: Any) -> Any:
+        allow = ALLOW_PATHS.set(())
+        trace = _TRACEBACK.set(False)
         try:
             rv = super().main(args, prog_name or "mrctl", complete_var,
                               standalone_mode=False, **extra)
@@ -54,21 +76,52 @@ class MrctlGroup(click.Group):
             _fail("aborted", EXIT_RUNTIME)
         except BrokenPipeError:
             sys.exit(EXIT_RUNTIME)
+        except SimulationError as exc:  # a failure no subcommand mapped: the work failed
+            _fail(str(exc), EXIT_RUNTIME)
+        except MrctlError as exc:  # an input error no subcommand mapped
+            _fail(str(exc), EXIT_USAGE)
+        except MemoryError:
+            if _debug():
+                raise
+            _fail("out of memory: the request is too large for this machine (use a coarser "
+                  "step, a shorter record or fewer runs)", EXIT_RUNTIME)
+        except RecursionError:
+            if _debug():
+                raise
+            _fail("input nested too deeply to process (maximum recursion depth); "
+                  + _BUG_HINT, EXIT_RUNTIME)
+        except Exception as exc:  # noqa: BLE001 - the last resort: one line, exit 1
+            if _debug():
+                raise
+            _fail(f"internal error: {type(exc).__name__}: {exc}; {_BUG_HINT}", EXIT_RUNTIME)
+        finally:
+            ALLOW_PATHS.reset(allow)
+            _TRACEBACK.reset(trace)
         sys.exit(rv if isinstance(rv, int) else 0)
 
 
 @click.group(cls=MrctlGroup, context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(__version__, "--version", prog_name="mrctl",
                       message="%(prog)s %(version)s")
-def cli() -> None:
+@click.option("--allow-path", "allow_paths", multiple=True, metavar="DIR",
+              type=click.Path(exists=True, file_okay=False, resolve_path=True),
+              help="Let case files read record files in DIR (repeatable). Without it a "
+                   "case's excitation.file must lie in the case file's folder or the "
+                   "bundled records (also MRCTL_ALLOW_PATH=DIR1:DIR2). Give it before "
+                   "the subcommand: mrctl --allow-path ../records batch study.toml")
+@click.option("--traceback", "traceback_", is_flag=True,
+              help="Show the Python traceback of an unexpected error (also MRCTL_DEBUG=1).")
+def cli(allow_paths: tuple[str, ...], traceback_: bool) -> None:
     """Semiactive control of structures with MR dampers (Zapateiro 2009).
 
     \b
     Exit status: 0 success; 1 the work failed (e.g. a diverging simulation, an
     output file that cannot be written); 2 a bad command line or input (unknown
-    name, bad number, missing units, record file not found). Errors are one line
-    on stderr: "mrctl: error: ...".
+    name, bad number, missing units, record file not found or not a regular file,
+    a size limit of mrctl.limits). Errors are one line on stderr: "mrctl: error: ...".
     """
+    ALLOW_PATHS.set(tuple(allow_paths))
+    _TRACEBACK.set(traceback_)
 
 
 cli.add_command(simulate)

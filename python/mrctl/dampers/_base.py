@@ -2,13 +2,15 @@
 
 from __future__ import annotations
 
+import math
 import numbers
 from typing import Any, ClassVar
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..exceptions import ParameterError, SettingError, ShapeError
+from .._validate import float_array, is_bool, is_complex, is_integer, real, show
+from ..exceptions import NonFiniteError, ParameterError, SettingError, ShapeError
 
 __all__ = ["Damper", "as_history"]
 
@@ -21,12 +23,10 @@ def as_history(name: str, a: ArrayLike, n: int | None = None) -> NDArray[np.floa
     Raises
     ------
     ShapeError
-        If ``a`` is not 1-D (or a scalar when ``n`` is given).
+        If ``a`` is not 1-D (or a scalar when ``n`` is given), or not real numbers
+        (complex, booleans, strings: see `mrctl._validate.float_array`).
     """
-    try:
-        arr = np.asarray(a, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise ShapeError(f"argument `{name}` is not a numeric array: {exc}", argument=name) from None
+    arr = float_array(name, a)
     if arr.ndim == 0 and n is not None:
         arr = np.full(n, float(arr))
     if arr.ndim != 1:
@@ -37,10 +37,13 @@ def as_history(name: str, a: ArrayLike, n: int | None = None) -> NDArray[np.floa
 
 
 def _scalar(name: str, value: Any) -> float:
-    """An input value as a float, or a `ShapeError` naming it."""
-    if isinstance(value, numbers.Real) and not isinstance(value, bool):
-        return float(value)
-    raise ShapeError(f"argument `{name}` = {value!r}: must be a real number", argument=name)
+    """An input value as a finite float, or a `ShapeError` (not a real number) or
+    `NonFiniteError` naming it."""
+    x = real(name, value, finite=False, error=ShapeError)
+    if not math.isfinite(x):
+        raise NonFiniteError(f"argument `{name}` = {value!r}: must be finite", argument=name,
+                             value=value)
+    return x
 
 
 def _setting(name: str, value: Any, integer: bool = False, flag: bool = False) -> Any:
@@ -49,13 +52,13 @@ def _setting(name: str, value: Any, integer: bool = False, flag: bool = False) -
         if isinstance(value, (bool, np.bool_, numbers.Integral)):
             return bool(value)
         raise SettingError(f"argument `{name}` = {value!r}: must be a bool", argument=name)
-    ok = isinstance(value, numbers.Real) and not isinstance(value, bool)
+    ok = isinstance(value, numbers.Real) and not is_bool(value)
     if ok and integer:
-        ok = float(value).is_integer() and 1 <= value < 2**63
+        ok = 1 <= value < 2**63 and (is_integer(value) or float(value).is_integer())
     if not ok:
         want = "an integer >= 1" if integer else "a real number"
-        raise SettingError(f"argument `{name}` = {value!r}: must be {want}", argument=name)
-    return int(value) if integer else float(value)
+        raise SettingError(f"argument `{name}` = {show(value)}: must be {want}", argument=name)
+    return int(value) if integer else real(name, value, finite=False, error=SettingError)
 
 
 class Damper:
@@ -70,6 +73,11 @@ class Damper:
     command: ClassVar[str] = "voltage"
 
     def __init__(self, **params: Any) -> None:
+        for k, v in params.items():  # bool and complex would pass a float conversion
+            if is_bool(v) or is_complex(v):
+                raise ParameterError(
+                    f"{type(self).__name__}: argument `{k}` = {v!r}: must be a real number, "
+                    f"not {'a boolean' if is_bool(v) else 'complex'}", argument=k, value=v)
         try:
             self._model = self._core_class(**params)
         except (TypeError, OverflowError) as exc:  # a value of the wrong type

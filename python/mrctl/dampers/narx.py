@@ -9,6 +9,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .. import _core
+from .._validate import float_array, is_bool, real
 from ..exceptions import ParameterError, ShapeError
 from ._base import as_history
 
@@ -17,12 +18,7 @@ __all__ = ["NARX"]
 
 def _array(name: str, a: ArrayLike, ndim: int) -> NDArray[np.float64]:
     """``a`` as a float64 array with ``ndim`` dimensions (a bias may be a column)."""
-    try:
-        arr = np.asarray(a, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise ShapeError(
-            f"argument `{name}` is not a numeric array: {exc}", argument=name
-        ) from None
+    arr = float_array(name, a)
     if ndim == 1 and arr.ndim == 2 and arr.shape[1] == 1:
         arr = arr[:, 0]  # MATLAB stores biases as columns
     if arr.ndim != ndim:
@@ -33,10 +29,13 @@ def _array(name: str, a: ArrayLike, ndim: int) -> NDArray[np.float64]:
 
 
 def _ints(name: str, seq: Sequence[int]) -> list[int]:
+    out = None
     try:
-        out = [operator.index(d) for d in seq]
+        items = list(seq)
+        if not any(is_bool(d) for d in items):  # True is not a delay of 1
+            out = [operator.index(d) for d in items]
     except TypeError:
-        out = None
+        pass
     if out is None or any(abs(d) >= 2**62 for d in out):
         raise ParameterError(
             f"argument `{name}` must be a sequence of integers, got {seq!r}", argument=name
@@ -47,12 +46,7 @@ def _ints(name: str, seq: Sequence[int]) -> list[int]:
 def _float(name: str, a: Any) -> float | None:
     if a is None:
         return None
-    try:
-        return float(a)
-    except (TypeError, ValueError):
-        raise ParameterError(
-            f"argument `{name}` must be a number, got {a!r}", argument=name
-        ) from None
+    return real(name, a, finite=False)
 
 
 class NARX:

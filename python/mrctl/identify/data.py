@@ -9,6 +9,7 @@ velocity is not measured, `central_difference_velocity` computes it as the seed 
 
 from __future__ import annotations
 
+import io
 import re
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -17,6 +18,7 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .._files import read_file
 from ..dampers._base import as_history
 from ..exceptions import NonFiniteError, ParameterError, ShapeError, TimeVectorError, UnitsError
 
@@ -253,14 +255,17 @@ def _read_table(path: Path) -> tuple[list[str] | None, NDArray[np.float64]]:
     (missing cells are NaN)."""
     import pandas as pd
 
+    raw = read_file(path, argument="path", what="damper test file")
+    if b"\x00" in raw[:65536]:
+        raise ShapeError(f"file {path}: a binary file, not a text table", argument="path")
+    text = raw.decode("utf-8", errors="replace")
     first = ""
     skip = 0
-    with open(path, encoding="utf-8", errors="replace") as fh:
-        for line in fh:
-            if line.strip() and not line.lstrip().startswith(("#", "%")):
-                first = line
-                break
-            skip += 1
+    for line in io.StringIO(text):
+        if line.strip() and not line.lstrip().startswith(("#", "%")):
+            first = line
+            break
+        skip += 1
     if not first:
         raise ShapeError(f"file {path}: no data", argument="path")
     delim = "," if "," in first else (";" if ";" in first else None)
@@ -272,11 +277,13 @@ def _read_table(path: Path) -> tuple[list[str] | None, NDArray[np.float64]]:
     except ValueError:
         header = cells
     try:
-        df = pd.read_csv(path, sep=delim if delim else r"\s+", header=None, comment=None,
-                         skiprows=skip + (header is not None), engine="c" if delim else "python",
-                         skip_blank_lines=True, dtype=float)
-    except (ValueError, pd.errors.ParserError) as exc:
-        raise ShapeError(f"file {path}: not a numeric table: {one_line(exc)}",
+        df = pd.read_csv(io.StringIO(text), sep=delim if delim else r"\s+", header=None,
+                         comment=None, skiprows=skip + (header is not None),
+                         engine="c" if delim else "python", skip_blank_lines=True, dtype=float)
+    except (ValueError, pd.errors.ParserError, pd.errors.EmptyDataError):
+        # pandas' message quotes the offending cell: never echo a file's content
+        raise ShapeError(f"file {path}: not a numeric table (a row below the header holds a "
+                         "non-number or the rows have different numbers of fields)",
                          argument="path") from None
     table = df.to_numpy(dtype=float)
     if table.size == 0:

@@ -6,16 +6,21 @@ line (Fortran ``5E15.7``). The NPTS/DT line is found by regular expression, as i
 and trailing comma vary: ``NPTS=   5372, DT=   .0100 SEC,`` (NGA), ``NPTS=  4000, DT= .01000
 SEC`` (old PEER), or ``4000   0.01000   NPTS, DT`` (older). Units are taken from the header
 when it states them (``UNITS OF G``, ``CM/SEC/SEC``, ...).
+
+NPTS rules the count: fewer values than NPTS is a `RecordFormatError`; more values (a
+padded last line, trailing data) are read up to NPTS with a `RecordWarning` saying how
+many were dropped.
 """
 
 from __future__ import annotations
 
 import re
+import warnings
 
 import numpy as np
 
-from ..exceptions import RecordFormatError, TimeVectorError, UnitsError
-from ._numbers import NUMBER, check_finite
+from ..exceptions import RecordFormatError, RecordWarning, TimeVectorError, UnitsError
+from ._numbers import NUMBER, check_finite, token_hint
 from .record import Record
 from .units import canonical_units
 
@@ -65,8 +70,9 @@ def parse_at2(lines: list[str], where: str, units: str | None = None,
     Raises
     ------
     RecordFormatError
-        No NPTS/DT line, a non-number among the values, a count other than NPTS, or a
-        velocity/displacement file.
+        No NPTS/DT line, a non-number among the values, fewer values than NPTS, or a
+        velocity/displacement file (more values than NPTS: the first NPTS are read, with
+        a `RecordWarning`).
     UnitsError
         Units neither stated nor given, unknown, or in conflict with the header.
     NonFiniteError
@@ -118,13 +124,21 @@ def parse_at2(lines: list[str], where: str, units: str | None = None,
     for i, ln in enumerate(lines[k + 1:], start=k + 2):
         tokens = NUMBER.findall(ln)
         if NUMBER.sub("", ln).strip():
-            raise RecordFormatError(f"{where}, line {i}: not a list of numbers: {ln.strip()!r}",
-                                    argument="path", line=i)
+            bad = next((tok for tok in re.split(r"[\s,]+", ln.strip())
+                        if NUMBER.sub("", tok)), "")
+            raise RecordFormatError(f"{where}, line {i}: not a list of numbers"
+                                    f"{token_hint(bad)}", argument="path", line=i)
         values.extend(float(tok.replace("D", "E").replace("d", "e")) for tok in tokens)
         line_of.extend([i] * len(tokens))
-    if len(values) != npts:
+    if len(values) < npts:
         raise RecordFormatError(f"{where}: NPTS = {npts} but {len(values)} values follow",
                                 argument="path")
+    if len(values) > npts:
+        warnings.warn(f"{where}: NPTS = {npts} but {len(values)} values follow; the first "
+                      f"{npts} are read and {len(values) - npts} after them dropped (the "
+                      "header's count rules, as in PEER's readers)", RecordWarning,
+                      stacklevel=3)
+        values, line_of = values[:npts], line_of[:npts]
     acc = np.array(values, dtype=np.float64)
     check_finite(acc, where, np.array(line_of))
     if file_dt <= 0 or not np.isfinite(file_dt):

@@ -7,6 +7,7 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .._validate import finite_array
 from ..exceptions import ParameterError
 from .record import _real
 
@@ -27,7 +28,7 @@ def jennings(t: ArrayLike, t1: float, t2: float, c: float) -> NDArray[np.float64
     k = _real("c", c, positive=True)
     if b < a:
         raise ParameterError(f"argument `t2` = {t2!r} must be >= t1 = {t1!r}", argument="t2")
-    tt = np.asarray(t, dtype=np.float64)
+    tt = finite_array("t", t)
     return np.where(tt < a, (np.maximum(tt, 0.0) / a) ** 2,
                     np.where(tt <= b, 1.0, np.exp(-k * (tt - b))))
 
@@ -57,5 +58,6 @@ def saragoni_hart(t: ArrayLike, t_eta: float, eps: float = 0.2, eta: float = 0.0
     b = -e * math.log(h) / (1.0 + e * (math.log(e) - 1.0))
     c = b / e
     a = (math.e / e) ** b
-    x = np.maximum(np.asarray(t, dtype=np.float64), 0.0) / te
-    return a * x**b * np.exp(-c * x)
+    x = np.maximum(finite_array("t", t), 0.0) / te
+    with np.errstate(divide="ignore"):  # log 0 = -inf gives exp(-inf) = 0, as x^b does
+        return np.exp(math.log(a) + b * np.log(x) - c * x)

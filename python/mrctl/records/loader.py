@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
-import errno
 import os
 from pathlib import Path
 
+from .._files import read_file
 from ..exceptions import ParameterError, RecordFormatError, SettingError
 from .at2 import is_at2, parse_at2
 from .record import Record
@@ -21,15 +21,17 @@ def read_lines(path: str | os.PathLike[str]) -> tuple[list[str], str]:
 
     Raises
     ------
-    FileNotFoundError
-        If there is no such file.
+    FileMissingError
+        If there is no such file (a `FileNotFoundError` too).
+    NotARegularFileError
+        If ``path`` is a directory, a named pipe, a device or a socket.
+    SizeLimitError
+        If the file is larger than `mrctl.limits.max_file_bytes`.
     RecordFormatError
         If the file is empty or binary.
     """
-    p = Path(path)
-    if not p.exists():
-        raise FileNotFoundError(errno.ENOENT, "record file not found", str(p))
-    raw = p.read_bytes()
+    raw = read_file(path, argument="path", what="record file")
+    p = Path(os.fsdecode(os.fspath(path)))
     if b"\x00" in raw[:65536]:
         raise RecordFormatError(f"{p}: a binary file, not a text record", argument="path")
     try:
@@ -86,8 +88,12 @@ def load(
 
     Raises
     ------
-    FileNotFoundError
-        No such file.
+    FileMissingError
+        No such file (also a `FileNotFoundError`).
+    NotARegularFileError
+        ``path`` is a directory, a named pipe, a device or a socket.
+    SizeLimitError
+        The file is larger than `mrctl.limits.max_file_bytes` (256 MiB by default).
     UnitsError
         Units missing where the file does not state them, unknown, or contradicting it.
     NonFiniteError

@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-import math
-import numbers
 from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .._validate import float_array, real
 from ..exceptions import NonFiniteError, ParameterError, ShapeError, TimeVectorError, UnitsError
 from .baseline import GroundMotion, baseline_correct
 from .resample import resample
@@ -21,12 +20,7 @@ UNIFORM_TOLERANCE = 1e-3
 
 
 def _real(name: str, value: Any, positive: bool = False) -> float:
-    ok = isinstance(value, numbers.Real) and not isinstance(value, bool) and math.isfinite(value)
-    if ok and (not positive or value > 0):
-        return float(value)
-    want = "a finite number > 0" if positive else "a finite number"
-    raise ParameterError(f"argument `{name}` = {value!r}: must be {want}", argument=name,
-                         value=value)
+    return real(name, value, positive=positive)
 
 
 def _finite(name: str, a: NDArray[np.float64]) -> None:
@@ -41,11 +35,7 @@ def _finite(name: str, a: NDArray[np.float64]) -> None:
 
 
 def _vector(name: str, a: ArrayLike) -> NDArray[np.float64]:
-    try:
-        arr = np.array(a, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise ShapeError(f"argument `{name}` is not a numeric array: {exc}",
-                         argument=name) from None
+    arr = float_array(name, a, copy=True)
     if arr.ndim != 1 or arr.size < 2:
         raise ShapeError(f"argument `{name}` must be 1-D with at least 2 samples, got shape "
                          f"{arr.shape}", argument=name)
@@ -302,6 +292,15 @@ class Record:
         (``scipy.signal.resample_poly``) that keeps the content below the old Nyquist
         frequency and anti-aliases on a coarser step. See `mrctl.records.resample`.
 
+        Raises
+        ------
+        ParameterError
+            ``dt`` not a finite step > 0.
+        SizeLimitError
+            The new record would hold more than `mrctl.limits.max_samples` samples.
+        SettingError
+            Unknown ``method``, or a step ratio ``"bandlimited"`` cannot take.
+
         Examples
         --------
         >>> rec = Record([0.0, 1.0, 0.0], dt=0.02, units="m/s2")
@@ -309,7 +308,8 @@ class Record:
         array([0.  , 0.25, 0.5 , 0.75, 1.  , 0.75, 0.5 , 0.25, 0.  ])
         """
         a = resample(self._acc, self._dt, dt, method)
-        return self._derived(a, float(dt), f"resampled to dt = {float(dt):g} s ({method})")
+        h = float(dt)
+        return self._derived(a, h, f"resampled to dt = {h:g} s ({method})")
 
     def ground_motion(self, order: int = 3, rest_at_end: bool = True) -> GroundMotion:
         """Ground acceleration, velocity and displacement, baseline-corrected.

@@ -18,14 +18,15 @@ samples).
 from __future__ import annotations
 
 import math
-import numbers
 from fractions import Fraction
 
 import numpy as np
 from numpy.typing import NDArray
 from scipy.signal import resample_poly
 
-from ..exceptions import ParameterError, SettingError
+from .. import limits
+from .._validate import real
+from ..exceptions import SettingError
 
 __all__ = ["METHODS", "resample", "resampled_length"]
 
@@ -33,15 +34,22 @@ METHODS = ("linear", "bandlimited")
 
 
 def _check_dt(dt: object) -> float:
-    if isinstance(dt, numbers.Real) and not isinstance(dt, bool) and math.isfinite(dt) and dt > 0:
-        return float(dt)
-    raise ParameterError(f"argument `dt` = {dt!r}: must be a finite step > 0 (s)",
-                         argument="dt", value=dt)
+    return real("dt", dt, positive=True)
 
 
 def resampled_length(n: int, dt: float, dt_new: float) -> int:
-    """Number of samples at ``dt_new`` within the span ``(n - 1) dt`` of ``n`` samples."""
-    return int(math.floor((n - 1) * dt / dt_new * (1.0 + 1e-12))) + 1
+    """Number of samples at ``dt_new`` within the span ``(n - 1) dt`` of ``n`` samples.
+
+    Raises
+    ------
+    SizeLimitError
+        More than `mrctl.limits.max_samples`.
+    """
+    x = (n - 1) * dt / dt_new * (1.0 + 1e-12)
+    m = math.floor(x) + 1 if math.isfinite(x) else math.inf
+    return limits.check_samples(
+        m, f"resampling {n} samples at dt = {dt:g} s to dt = {dt_new:g} s",
+        "use a larger dt (resample only as finely as the integration step needs)")
 
 
 def resample(acc: NDArray[np.float64], dt: float, dt_new: float,
@@ -66,6 +74,8 @@ def resample(acc: NDArray[np.float64], dt: float, dt_new: float,
     ------
     ParameterError
         If ``dt_new`` is not a positive finite step.
+    SizeLimitError
+        If the result would hold more than `mrctl.limits.max_samples` samples.
     SettingError
         If ``method`` is unknown, or ``"bandlimited"`` meets a ratio of steps that is not
         a ratio of integers up to 1000.

@@ -24,7 +24,8 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..exceptions import ShapeError
+from .._validate import float_array, seed as _seed
+from ..exceptions import ParameterError, ShapeError
 from .record import Record, _finite, _real
 from .synthetic import n_samples
 
@@ -53,9 +54,20 @@ def kanai_tajimi_psd(omega: ArrayLike, S0: float, omega_g: float, zeta_g: float
     s0 = _real("S0", S0, positive=True)
     wg = _real("omega_g", omega_g, positive=True)
     zg = _real("zeta_g", zeta_g, positive=True)
-    w = np.asarray(omega, dtype=np.float64)
-    c = 4 * zg**2 * wg**2 * w**2
-    return s0 * (wg**4 + c) / ((wg**2 - w**2) ** 2 + c)
+    w = float_array("omega", omega)
+    _finite("omega", np.atleast_1d(w))
+    with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
+        c = 4 * zg**2 * wg**2 * w**2
+        low = s0 * (wg**4 + c) / ((wg**2 - w**2) ** 2 + c)
+        # above omega_g, the same ratio divided through by omega^2 (no inf/inf at large omega)
+        k = 4 * zg**2 * wg**2
+        wa = np.where(np.abs(w) > wg, w, 1.0)
+        high = s0 * (wg**4 / wa**2 + k) / ((wg**2 / wa - wa) ** 2 + k)
+        out = np.where(np.abs(w) > wg, high, low)
+    if not np.all(np.isfinite(out)):
+        raise ParameterError(f"argument `S0` = {S0!r}: the PSD overflows; use smaller "
+                             "values", argument="S0", value=S0)
+    return out
 
 
 def kanai_tajimi(
@@ -105,10 +117,11 @@ def kanai_tajimi(
     ...                               envelope=env).acc).all())
     True
     """
-    n = n_samples(duration, dt)
+    n = n_samples(duration, dt, "kanai_tajimi")
     s0 = _real("S0", S0, positive=True)
     wg = _real("omega_g", omega_g, positive=True)
     zg = _real("zeta_g", zeta_g, positive=True)
+    seed = _seed("seed", seed)
     rng = np.random.default_rng(seed)
     w = rng.standard_normal(n) * np.sqrt(2 * np.pi * s0 / dt)
     omega = 2 * np.pi * np.fft.rfftfreq(n, dt)
@@ -116,13 +129,16 @@ def kanai_tajimi(
     env_text = "none"
     if envelope is not None:
         t = np.arange(n) * dt
-        e = np.asarray(envelope(t) if callable(envelope) else envelope, dtype=np.float64)
+        e = float_array("envelope", envelope(t) if callable(envelope) else envelope)
         if e.shape != (n,):
             raise ShapeError(f"argument `envelope` gives shape {e.shape}, need ({n},)",
                              argument="envelope")
         _finite("envelope", e)
         a = a * e
         env_text = getattr(envelope, "__name__", "samples")
+    if not np.all(np.isfinite(a)):
+        raise ParameterError(f"argument `S0` = {S0!r}: the realization overflows (non-finite "
+                             "samples); use a smaller S0 or a larger dt", argument="S0", value=S0)
     return Record(a, dt=dt, units="m/s2", name=f"Kanai-Tajimi seed {seed}",
                   provenance=f"synthetic Kanai-Tajimi: S0 = {s0:g} (m/s2)^2 s/rad, omega_g = "
                              f"{wg:g} rad/s, zeta_g = {zg:g}, seed {seed}, envelope {env_text}")

@@ -11,28 +11,45 @@ quantity the model takes as its excitation, in SI).
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 
 import numpy as np
 
+from .. import limits
+from .._validate import seed as _seed
 from ..exceptions import ParameterError, ShapeError
 from .record import Record, _real
 
 __all__ = ["n_samples", "sine", "chirp", "stepped_sine", "white_noise"]
 
 
-def n_samples(duration: float, dt: float) -> int:
-    """Samples on ``[0, duration]`` at step ``dt``: ``floor(duration / dt) + 1``."""
+def n_samples(duration: float, dt: float, what: str = "signal") -> int:
+    """Samples on ``[0, duration]`` at step ``dt``: ``floor(duration / dt) + 1``.
+
+    Raises
+    ------
+    ParameterError
+        ``duration`` or ``dt`` not finite and > 0, or shorter than one step.
+    SizeLimitError
+        More than `mrctl.limits.max_samples` samples.
+    """
     d = _real("duration", duration, positive=True)
     h = _real("dt", dt, positive=True)
-    n = int(math.floor(d / h * (1.0 + 1e-12))) + 1
+    x = d / h * (1.0 + 1e-12)
+    n = limits.check_samples(math.floor(x) + 1 if math.isfinite(x) else math.inf,
+                             f"{what}: duration {d:g} s at dt = {h:g} s",
+                             "use a larger dt or a shorter duration")
     if n < 2:
         raise ParameterError(f"argument `duration` = {duration!r} is shorter than one step "
                              f"dt = {dt!r}", argument="duration", value=duration)
     return n
 
 
-def _record(acc: np.ndarray, dt: float, name: str, prov: str) -> Record:
+def _record(acc: np.ndarray, dt: float, name: str, prov: str,
+            culprit: str = "amplitude") -> Record:
+    if not np.all(np.isfinite(acc)):
+        raise ParameterError(f"argument `{culprit}`: the {name} overflows (non-finite "
+                             "samples); use smaller values", argument=culprit)
     return Record(acc, dt=dt, units="m/s2", name=name, provenance=prov)
 
 
@@ -60,10 +77,11 @@ def sine(frequency: float = 1.6, amplitude: float = 1.0, duration: float = 20.0,
     f = _real("frequency", frequency, positive=True)
     A = _real("amplitude", amplitude)
     ph = _real("phase", phase)
-    n = n_samples(duration, dt)
+    n = n_samples(duration, dt, "sine")
     t = np.arange(n) * dt
     return _record(A * np.sin(2 * np.pi * f * t + ph), dt, f"sine {f:g} Hz",
-                   f"synthetic sine: f = {f:g} Hz, amplitude {A:g}, phase {ph:g} rad")
+                   f"synthetic sine: f = {f:g} Hz, amplitude {A:g}, phase {ph:g} rad",
+                   culprit="frequency")
 
 
 def chirp(f0: float = 0.75, f1: float = 2.0, duration: float = 20.0, dt: float = 1e-3,
@@ -83,12 +101,13 @@ def chirp(f0: float = 0.75, f1: float = 2.0, duration: float = 20.0, dt: float =
     a0 = _real("f0", f0, positive=True)
     a1 = _real("f1", f1, positive=True)
     A = _real("amplitude", amplitude)
-    n = n_samples(duration, dt)
+    n = n_samples(duration, dt, "chirp")
     t = np.arange(n) * dt
     T = float(duration)
     phi = 2 * np.pi * (a0 * t + (a1 - a0) / (2 * T) * t**2)
     return _record(A * np.sin(phi), dt, f"chirp {a0:g}-{a1:g} Hz",
-                   f"synthetic linear chirp: {a0:g} Hz to {a1:g} Hz over {T:g} s, amplitude {A:g}")
+                   f"synthetic linear chirp: {a0:g} Hz to {a1:g} Hz over {T:g} s, amplitude {A:g}",
+                   culprit="f1")
 
 
 def stepped_sine(frequencies: Sequence[float] = (1.6, 0.1),
@@ -116,26 +135,23 @@ def stepped_sine(frequencies: Sequence[float] = (1.6, 0.1),
     >>> rec.npts, rec.duration
     (17, 2.0)
     """
-    try:
-        fs = [float(f) for f in frequencies]
-    except (TypeError, ValueError):
+    if isinstance(frequencies, (str, bytes)) or not isinstance(frequencies, Iterable):
         raise ShapeError("argument `frequencies` must be a sequence of numbers",
-                         argument="frequencies") from None
+                         argument="frequencies")
+    fs = [_real("frequencies", f, positive=True) for f in frequencies]
     if not fs:
         raise ShapeError("argument `frequencies` is empty", argument="frequencies")
-    for f in fs:
-        _real("frequencies", f, positive=True)
-    if np.ndim(durations) == 0:
+    if isinstance(durations, (str, bytes)) or not isinstance(durations, Iterable):
         ds = [durations] * len(fs)
     else:
-        ds = list(durations)  # type: ignore[arg-type]
+        ds = list(durations)
     if len(ds) != len(fs):
         raise ShapeError(f"argument `durations` has {len(ds)} entries for {len(fs)} frequencies",
                          argument="durations")
     ds = [_real("durations", d, positive=True) for d in ds]
     A = _real("amplitude", amplitude)
     total = float(sum(ds))
-    n = n_samples(total, dt)
+    n = n_samples(total, dt, "stepped_sine")
     t = np.arange(n) * dt
     edges = np.concatenate([[0.0], np.cumsum(ds)])
     phase_at_edge = np.concatenate([[0.0], np.cumsum(2 * np.pi * np.array(fs) * np.array(ds))])
@@ -143,7 +159,8 @@ def stepped_sine(frequencies: Sequence[float] = (1.6, 0.1),
     phi = phase_at_edge[i] + 2 * np.pi * np.array(fs)[i] * (t - edges[i])
     steps = ", ".join(f"{f:g} Hz for {d:g} s" for f, d in zip(fs, ds))
     return _record(A * np.sin(phi), dt, "stepped sine " + "/".join(f"{f:g}" for f in fs) + " Hz",
-                   f"synthetic stepped sine (continuous phase): {steps}; amplitude {A:g}")
+                   f"synthetic stepped sine (continuous phase): {steps}; amplitude {A:g}",
+                   culprit="frequencies")
 
 
 def white_noise(duration: float, dt: float, *, seed: int, band: tuple[float, float | None] =
@@ -172,9 +189,13 @@ def white_noise(duration: float, dt: float, *, seed: int, band: tuple[float, flo
     >>> bool((a.acc == b.acc).all()), round(float(np.sqrt(np.mean(a.acc**2))), 12)
     (True, 0.3)
     """
-    n = n_samples(duration, dt)
+    n = n_samples(duration, dt, "white_noise")
+    seed = _seed("seed", seed)
+    if isinstance(band, (str, bytes)) or not isinstance(band, Sequence) or len(band) != 2:
+        raise ParameterError(f"argument `band` = {band!r}: must be a pair (low, high) in Hz, "
+                             "high None for the Nyquist frequency", argument="band", value=band)
     lo = _real("band", band[0])
-    nyq = 0.5 / dt
+    nyq = 0.5 / float(dt)
     hi = nyq if band[1] is None else _real("band", band[1], positive=True)
     if not 0.0 <= lo < hi <= nyq * (1 + 1e-12):
         raise ParameterError(f"argument `band` = {band!r}: need 0 <= low < high <= Nyquist "
@@ -191,4 +212,5 @@ def white_noise(duration: float, dt: float, *, seed: int, band: tuple[float, flo
         raise ParameterError(f"argument `band` = {band!r} holds no frequency bin of a "
                              f"{n}-sample record", argument="band", value=band)
     return _record(x * (r / s), dt, f"white noise {lo:g}-{hi:g} Hz",
-                   f"synthetic band-limited white noise: {lo:g}-{hi:g} Hz, rms {r:g}, seed {seed}")
+                   f"synthetic band-limited white noise: {lo:g}-{hi:g} Hz, rms {r:g}, seed {seed}",
+                   culprit="rms")

@@ -26,7 +26,7 @@ import re
 import numpy as np
 
 from ..exceptions import ParameterError, RecordFormatError, TimeVectorError, UnitsError
-from ._numbers import check_finite
+from ._numbers import check_finite, token_hint
 from .record import Record, uniform_step
 from .units import canonical_units
 
@@ -41,6 +41,14 @@ TIME_FRACTION = 0.9
 
 def _float(tok: str) -> float:
     return float(tok.strip().replace("D", "E").replace("d", "e"))
+
+
+def _is_number(tok: str) -> bool:
+    try:
+        _float(tok)
+    except ValueError:
+        return False
+    return True
 
 
 def parse_text(lines: list[str], where: str, units: str | None = None, dt: float | None = None,
@@ -97,8 +105,10 @@ def parse_text(lines: list[str], where: str, units: str | None = None, dt: float
             if first_data and names is None:
                 names = [f.strip() for f in fields]
                 continue
-            raise RecordFormatError(f"{where}, line {i}: not a row of numbers: {ln!r}",
-                                    argument="path", line=i) from None
+            k = next(k for k, f in enumerate(fields) if not _is_number(f))
+            raise RecordFormatError(f"{where}, line {i}: field {k + 1} is not a number"
+                                    f"{token_hint(fields[k])}", argument="path", line=i,
+                                    field=k + 1) from None
         first_data = False
         if rows and len(vals) != len(rows[0]):
             raise RecordFormatError(f"{where}, line {i}: {len(vals)} fields where the first data "

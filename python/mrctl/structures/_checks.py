@@ -9,6 +9,7 @@ import numpy as np
 import scipy.linalg as sla
 from numpy.typing import ArrayLike, NDArray
 
+from .._validate import float_array
 from ..exceptions import NonFiniteError, ParameterError, ShapeError
 
 __all__ = ["as_matrix", "as_vector", "symmetric", "positive_definite",
@@ -24,12 +25,7 @@ def is_integer(value: Any) -> bool:
 
 
 def _as_float(name: str, a: ArrayLike) -> NDArray[np.float64]:
-    try:
-        arr = np.array(a, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise ShapeError(f"argument `{name}` is not a numeric array: {exc}",
-                         argument=name) from None
-    return arr
+    return float_array(name, a, copy=True)
 
 
 def _finite(name: str, arr: NDArray[np.float64]) -> None:

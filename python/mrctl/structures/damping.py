@@ -12,6 +12,7 @@ from typing import Sequence
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .._validate import finite_array, float_array
 from ..exceptions import ParameterError, ShapeError
 from ._checks import as_vector, is_integer
 from .modal import undamped_modes
@@ -45,7 +46,10 @@ def chain_matrix(values: ArrayLike) -> NDArray[np.float64]:
            [-2.,  3., -1.],
            [ 0., -1.,  1.]])
     """
-    a = np.asarray(values, dtype=np.float64)
+    a = finite_array("values", values)
+    if a.ndim != 1 or a.size == 0:
+        raise ShapeError(f"argument `values` must be a non-empty 1-D array, got shape "
+                         f"{a.shape}", argument="values")
     n = a.size
     out = np.diag(a.copy())
     out[: n - 1, : n - 1] += np.diag(a[1:])
@@ -56,7 +60,7 @@ def chain_matrix(values: ArrayLike) -> NDArray[np.float64]:
 
 
 def _ratios(name: str, value: ArrayLike) -> NDArray[np.float64]:
-    arr = as_vector(name, np.atleast_1d(np.asarray(value, dtype=float)))
+    arr = as_vector(name, np.atleast_1d(float_array(name, value)))
     if np.any(arr < 0):
         raise ParameterError(f"argument `{name}` = {arr}: damping ratios must be >= 0",
                              argument=name)

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .._validate import finite_array
 from ..exceptions import ParameterError
 from ._checks import is_integer
 
@@ -83,7 +84,7 @@ class FrictionIsolator:
 
     def coefficient(self, sliding_velocity: ArrayLike) -> NDArray[np.float64]:
         """Friction coefficient ``mu_max - delta_mu exp(-nu |v|)`` at a sliding velocity."""
-        v = np.asarray(sliding_velocity, dtype=np.float64)
+        v = finite_array("sliding_velocity", sliding_velocity)
         return self.mu_max - self.delta_mu * np.exp(-self.nu * np.abs(v))
 
     def force(self, sliding_velocity: ArrayLike) -> NDArray[np.float64]:
@@ -91,5 +92,5 @@ class FrictionIsolator:
 
         ``sgn(0) = 0``: at rest the force is left to the caller (stick phase).
         """
-        v = np.asarray(sliding_velocity, dtype=np.float64)
+        v = finite_array("sliding_velocity", sliding_velocity)
         return 0.0 - np.sign(v) * self.coefficient(v) * self.Q

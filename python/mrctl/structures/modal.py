@@ -6,7 +6,10 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.linalg as sla
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
+
+from ..exceptions import ParameterError
+from ._checks import as_matrix, as_vector, positive_definite, positive_semidefinite, symmetric
 
 __all__ = ["ModalProperties", "modal_analysis", "undamped_modes"]
 
@@ -35,10 +38,34 @@ def undamped_modes(M: NDArray[np.float64],
     >>> np.round(w**2, 6)
     array([0.381966, 2.618034])
     """
-    w2, Phi = sla.eigh(K, M)
+    M, K = _mass_stiffness(M, K)
+    try:
+        w2, Phi = sla.eigh(K, M)
+    except (ValueError, np.linalg.LinAlgError):  # overflowed entries
+        raise ParameterError("arguments `M`, `K`: the eigenproblem cannot be solved in "
+                             "double precision (entries too large or ill-scaled)",
+                             argument="K") from None
     idx = np.argmax(np.abs(Phi), axis=0)
     Phi = Phi * np.sign(Phi[idx, np.arange(Phi.shape[1])])
     return np.sqrt(np.clip(w2, 0.0, None)), Phi
+
+
+def _mass_stiffness(M: ArrayLike, K: ArrayLike) -> tuple[NDArray[np.float64],
+                                                          NDArray[np.float64]]:
+    """``M`` (symmetric positive-definite) and ``K`` (symmetric positive semidefinite,
+    same shape), checked."""
+    M = symmetric("M", as_matrix("M", M))
+    positive_definite("M", M)
+    n = M.shape[0]
+    K = symmetric("K", as_matrix("K", K, n, n))
+    positive_semidefinite("K", K)
+    return M, K
+
+
+def _finite_result(name: str, *arrays: NDArray) -> None:
+    if not all(np.all(np.isfinite(a)) for a in arrays):
+        raise ParameterError(f"argument `{name}`: the modal properties overflow (matrices "
+                             "too large or too ill-scaled for double precision)", argument=name)
 
 
 def _mode_poles(lam: NDArray[np.complex128]) -> NDArray[np.complex128]:
@@ -140,20 +167,28 @@ def modal_analysis(M: NDArray[np.float64], C: NDArray[np.float64], K: NDArray[np
     >>> float(m.frequencies[0]), round(float(m.damping_ratios[0]), 12)
     (1.0, 0.1)
     """
+    M, K = _mass_stiffness(M, K)
+    positive_definite("K", K)  # a zero frequency has no damping ratio
     n = M.shape[0]
+    C = symmetric("C", as_matrix("C", C, n, n))
+    positive_semidefinite("C", C)
+    L_s = as_vector("L_s", L_s, n)
     omega, Phi = undamped_modes(M, K)
     minv_k = sla.solve(M, K, assume_a="pos")
     minv_c = sla.solve(M, C, assume_a="pos")
     A = np.block([[np.zeros((n, n)), np.eye(n)], [-minv_k, -minv_c]])
-    poles = _mode_poles(np.linalg.eigvals(A))
-    w_p = np.sqrt(np.abs(poles[:, 0] * poles[:, 1]))
-    zeta = -0.5 * (poles[:, 0] + poles[:, 1]).real / w_p
+    _finite_result("K", A)
+    with np.errstate(all="ignore"):  # overflow is reported below, naming the input
+        poles = _mode_poles(np.linalg.eigvals(A))
+        w_p = np.sqrt(np.abs(poles[:, 0] * poles[:, 1]))
+        zeta = -0.5 * (poles[:, 0] + poles[:, 1]).real / w_p
     gamma = Phi.T @ M @ L_s
     modal_c = Phi.T @ C @ Phi
     off = modal_c - np.diag(np.diag(modal_c))
     scale = float(np.max(np.abs(modal_c)))
     classical = bool(scale == 0.0 or np.max(np.abs(off)) <= 1e-9 * scale)
     two_pi = 2.0 * np.pi
+    _finite_result("K", omega, Phi, poles, zeta, gamma)
     return ModalProperties(
         frequencies=omega / two_pi,
         shapes=Phi,

@@ -172,7 +172,7 @@ class Structure:
         C = symmetric("C", C)
         positive_semidefinite("C", C)
         L = np.ones(n) if self.L_s is None else as_vector("L_s", self.L_s, n)
-        if self.coordinates not in COORDINATES:
+        if not isinstance(self.coordinates, str) or self.coordinates not in COORDINATES:
             raise ParameterError(f"argument `coordinates` = {self.coordinates!r}: use "
                                  "'relative' or 'absolute'", argument="coordinates")
         if self.floor_names is None:

@@ -8,7 +8,7 @@
 use super::controller::{error_norm, initial_step, too_small, PiController};
 use super::state::{first_non_finite, StateVec};
 use super::{Integrator, OdeSystem, Stats};
-use crate::error::{positive, MrError, MrResult};
+use crate::error::{MrError, MrResult};
 
 const C2: f64 = 1.0 / 5.0;
 const C3: f64 = 3.0 / 10.0;
@@ -80,20 +80,7 @@ impl<S: StateVec> Dopri5<S> {
     /// An integrator for states shaped like `template` with relative and absolute
     /// tolerances `rtol`, `atol` (> 0) and largest step `h_max` (> 0, may be infinite).
     pub fn new(template: &S, rtol: f64, atol: f64, h_max: f64) -> MrResult<Self> {
-        for (name, value) in [("rtol", rtol), ("atol", atol)] {
-            positive(name, value).map_err(|_| MrError::Setting {
-                name,
-                value,
-                reason: "must be finite and > 0",
-            })?;
-        }
-        if h_max.is_nan() || h_max <= 0.0 {
-            return Err(MrError::Setting {
-                name: "h_max",
-                value: h_max,
-                reason: "must be > 0 (infinity for no limit)",
-            });
-        }
+        super::check_tolerances(rtol, atol, h_max)?;
         let z = template.zeros_like();
         Ok(Self {
             rtol,
@@ -268,10 +255,12 @@ impl<S: StateVec> Dopri5<S> {
             }
             *budget -= 1;
             let err = self.attempt(sys, t, y, h);
+            // A non-finite state is a blow-up; a non-finite error norm of finite states
+            // (the squares overflowing with a tiny atol) is only a failed error test.
             non_finite = first_non_finite(&self.ynew).or(if err.is_finite() {
                 None
             } else {
-                first_non_finite(&self.k[6]).or(Some((0, err)))
+                first_non_finite(&self.k[6])
             });
             if non_finite.is_some() {
                 self.stats.n_rejected += 1;

@@ -71,6 +71,49 @@ pub(crate) fn check_step_end(t: f64, t_end: f64) -> MrResult<()> {
     }
 }
 
+/// Smallest relative tolerance of the adaptive methods: 100 machine epsilons
+/// (2.2e-14). Below it the error test asks for more digits than a float holds and the
+/// step size collapses (scipy's `solve_ivp` raises tighter requests to the same bound).
+pub const MIN_RTOL: f64 = 100.0 * f64::EPSILON;
+
+/// Check the settings of an adaptive method: `MIN_RTOL <= rtol` (finite), `atol`
+/// finite and at least the smallest normal float, `h_max > 0` (may be infinite).
+pub(crate) fn check_tolerances(rtol: f64, atol: f64, h_max: f64) -> MrResult<()> {
+    use crate::error::MrError;
+    for (name, value) in [("rtol", rtol), ("atol", atol)] {
+        if !(value.is_finite() && value > 0.0) {
+            return Err(MrError::Setting {
+                name,
+                value,
+                reason: "must be finite and > 0",
+            });
+        }
+    }
+    if rtol < MIN_RTOL {
+        return Err(MrError::Setting {
+            name: "rtol",
+            value: rtol,
+            reason: "is below machine precision: must be >= 2.2e-14 (100 x the float \
+                     epsilon); ask for at most ~13 significant digits",
+        });
+    }
+    if atol < f64::MIN_POSITIVE {
+        return Err(MrError::Setting {
+            name: "atol",
+            value: atol,
+            reason: "is below the smallest normal float (2.2e-308): use a larger atol",
+        });
+    }
+    if h_max.is_nan() || h_max <= 0.0 {
+        return Err(MrError::Setting {
+            name: "h_max",
+            value: h_max,
+            reason: "must be > 0 (infinity for no limit)",
+        });
+    }
+    Ok(())
+}
+
 /// Most fixed steps allowed in one sample interval: a bound that keeps a mistyped
 /// setting from running for hours.
 pub const MAX_SUBSTEPS: usize = 1_000_000;
@@ -90,9 +133,10 @@ pub enum Method {
 }
 
 impl Method {
-    /// Check the settings: positive tolerances and step bounds, at least one substep.
+    /// Check the settings: tolerances of [`check_tolerances`], step bounds, at least one
+    /// substep.
     pub fn validate(&self) -> MrResult<()> {
-        use crate::error::{positive, MrError};
+        use crate::error::MrError;
         let check_sub = |n: usize| {
             if n == 0 {
                 Err(MrError::Setting {
@@ -110,28 +154,63 @@ impl Method {
                 Ok(())
             }
         };
-        let check_tol = |rtol: f64, atol: f64, h_max: f64| -> MrResult<()> {
-            for (name, value) in [("rtol", rtol), ("atol", atol)] {
-                positive(name, value).map_err(|_| MrError::Setting {
-                    name,
-                    value,
-                    reason: "must be finite and > 0",
-                })?;
-            }
-            if h_max.is_nan() || h_max <= 0.0 {
-                return Err(MrError::Setting {
-                    name: "h_max",
-                    value: h_max,
-                    reason: "must be > 0 (infinity for no limit)",
-                });
-            }
-            Ok(())
-        };
         match *self {
             Method::Rk4 { substeps } | Method::RosenbrockFixed { substeps } => check_sub(substeps),
             Method::Dopri5 { rtol, atol, h_max } | Method::Rosenbrock { rtol, atol, h_max } => {
-                check_tol(rtol, atol, h_max)
+                check_tolerances(rtol, atol, h_max)
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::error::MrError;
+
+    fn setting_name(e: MrError) -> &'static str {
+        match e {
+            MrError::Setting { name, .. } => name,
+            other => panic!("expected a setting error, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn tolerances_below_machine_precision_are_setting_errors() {
+        for m in [
+            Method::Dopri5 {
+                rtol: 1e-300,
+                atol: 1e-300,
+                h_max: f64::INFINITY,
+            },
+            Method::Rosenbrock {
+                rtol: 1e-15,
+                atol: 1e-9,
+                h_max: f64::INFINITY,
+            },
+        ] {
+            assert_eq!(setting_name(m.validate().unwrap_err()), "rtol");
+        }
+        let m = Method::Dopri5 {
+            rtol: 1e-6,
+            atol: 1e-310,
+            h_max: 1.0,
+        };
+        assert_eq!(setting_name(m.validate().unwrap_err()), "atol");
+        let ok = Method::Dopri5 {
+            rtol: MIN_RTOL,
+            atol: 1e-300,
+            h_max: 1.0,
+        };
+        assert!(ok.validate().is_ok());
+        let y = vec![0.0; 2];
+        assert_eq!(
+            setting_name(Dopri5::new(&y, 1e-300, 1e-300, 1.0).err().unwrap()),
+            "rtol"
+        );
+        assert_eq!(
+            setting_name(Rosenbrock::adaptive(&y, 1e-300, 1e-300, 1.0).err().unwrap()),
+            "rtol"
+        );
     }
 }

@@ -24,7 +24,7 @@ use super::finite_diff::{jacobian_fd, time_derivative_fd};
 use super::linalg::{Lu, LuError};
 use super::state::{first_non_finite, StateVec};
 use super::{Integrator, OdeSystem, Stats};
-use crate::error::{positive, MrError, MrResult};
+use crate::error::{MrError, MrResult};
 
 /// Diagonal coefficient `gamma`.
 const GAMMA: f64 = 0.5;
@@ -107,20 +107,7 @@ impl<S: StateVec> Rosenbrock<S> {
     /// An adaptive integrator for states shaped like `template`, with tolerances
     /// `rtol`, `atol` (> 0) and largest step `h_max` (> 0, may be infinite).
     pub fn adaptive(template: &S, rtol: f64, atol: f64, h_max: f64) -> MrResult<Self> {
-        for (name, value) in [("rtol", rtol), ("atol", atol)] {
-            positive(name, value).map_err(|_| MrError::Setting {
-                name,
-                value,
-                reason: "must be finite and > 0",
-            })?;
-        }
-        if h_max.is_nan() || h_max <= 0.0 {
-            return Err(MrError::Setting {
-                name: "h_max",
-                value: h_max,
-                reason: "must be > 0 (infinity for no limit)",
-            });
-        }
+        super::check_tolerances(rtol, atol, h_max)?;
         Ok(Self::with_mode(
             template,
             Mode::Adaptive { rtol, atol, h_max },

@@ -1,5 +1,6 @@
 //! `mrctl._core.Bingham`.
 
+use crate::dampers::common::{real, real_opt};
 use crate::errors::IntoPyResult;
 use mr_core::dampers::Bingham;
 use pyo3::prelude::*;
@@ -12,7 +13,12 @@ damper_pyclass!(
     #[pyo3(signature = (*, f_ca, f_cb, c_0a, c_0b, f_0, eta=None))]
     fn new(
         py: Python<'_>,
-        f_ca: f64, f_cb: f64, c_0a: f64, c_0b: f64, f_0: f64, eta: Option<f64>,
+        #[pyo3(from_py_with = real)] f_ca: f64,
+        #[pyo3(from_py_with = real)] f_cb: f64,
+        #[pyo3(from_py_with = real)] c_0a: f64,
+        #[pyo3(from_py_with = real)] c_0b: f64,
+        #[pyo3(from_py_with = real)] f_0: f64,
+        #[pyo3(from_py_with = real_opt)] eta: Option<f64>,
     ) -> PyResult<Self> {
         let inner = Bingham::new(f_ca, f_cb, c_0a, c_0b, f_0, eta).py_err(py)?;
         Ok(Self { inner })

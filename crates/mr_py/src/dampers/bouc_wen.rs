@@ -1,5 +1,6 @@
 //! `mrctl._core.BoucWen`.
 
+use crate::dampers::common::{real, real_opt};
 use crate::errors::IntoPyResult;
 use mr_core::dampers::BoucWen;
 use pyo3::prelude::*;
@@ -13,8 +14,18 @@ damper_pyclass!(
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
-        alpha_a: f64, alpha_b: f64, c_a: f64, c_b: f64, k_a: f64, k_b: f64, x0: f64,
-        phi: f64, beta: f64, kappa: f64, n: f64, eta: Option<f64>,
+        #[pyo3(from_py_with = real)] alpha_a: f64,
+        #[pyo3(from_py_with = real)] alpha_b: f64,
+        #[pyo3(from_py_with = real)] c_a: f64,
+        #[pyo3(from_py_with = real)] c_b: f64,
+        #[pyo3(from_py_with = real)] k_a: f64,
+        #[pyo3(from_py_with = real)] k_b: f64,
+        #[pyo3(from_py_with = real)] x0: f64,
+        #[pyo3(from_py_with = real)] phi: f64,
+        #[pyo3(from_py_with = real)] beta: f64,
+        #[pyo3(from_py_with = real)] kappa: f64,
+        #[pyo3(from_py_with = real)] n: f64,
+        #[pyo3(from_py_with = real_opt)] eta: Option<f64>,
     ) -> PyResult<Self> {
         let inner = BoucWen::new(alpha_a, alpha_b, c_a, c_b, k_a, k_b, x0, phi, beta, kappa, n, eta)
             .py_err(py)?;

@@ -8,7 +8,78 @@ use mr_core::ode::StateVec;
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyReadonlyArray1};
 use pyo3::prelude::*;
-use pyo3::types::PyTuple;
+use pyo3::types::{PyBool, PyComplex, PyTuple};
+
+/// A float argument: any real number Python converts to a float, but not a bool (`True`
+/// is not 1.0 V) and not a complex number (whose imaginary part would be dropped). Used as
+/// `#[pyo3(from_py_with = real)]`; the `TypeError` gets the argument's name from pyo3. An
+/// integer beyond the float range becomes an infinity, which the finiteness checks of
+/// the inputs and of the core's parameters then refuse by name.
+pub fn real(obj: &Bound<'_, PyAny>) -> PyResult<f64> {
+    let type_name = obj.get_type().name()?.to_string();
+    if obj.is_instance_of::<PyBool>() || type_name == "bool" || type_name == "bool_" {
+        return Err(pyo3::exceptions::PyTypeError::new_err(
+            "must be a real number, not a boolean",
+        ));
+    }
+    if obj.is_instance_of::<PyComplex>() || type_name.starts_with("complex") {
+        return Err(pyo3::exceptions::PyTypeError::new_err(
+            "must be a real number, not complex",
+        ));
+    }
+    match obj.extract::<f64>() {
+        // an integer beyond the float range: infinite, refused below with its name
+        Err(e) if e.is_instance_of::<pyo3::exceptions::PyOverflowError>(obj.py()) => {
+            Ok(if obj.gt(0)? {
+                f64::INFINITY
+            } else {
+                f64::NEG_INFINITY
+            })
+        }
+        other => other,
+    }
+}
+
+/// [`real`] for an optional argument (`None` is `None`).
+pub fn real_opt(obj: &Bound<'_, PyAny>) -> PyResult<Option<f64>> {
+    if obj.is_none() {
+        Ok(None)
+    } else {
+        real(obj).map(Some)
+    }
+}
+
+/// The input of one instant, each value finite, or a `NonFiniteError` naming it.
+pub fn finite_input(py: Python<'_>, x: f64, xdot: f64, v: f64) -> PyResult<DamperInput> {
+    for (name, value) in [("x", x), ("xdot", xdot), ("v", v)] {
+        if !value.is_finite() {
+            return Err(binding_error(
+                py,
+                "NonFiniteError",
+                name,
+                format!("argument `{name}` = {value}: must be finite"),
+            ));
+        }
+    }
+    Ok(DamperInput { x, xdot, v })
+}
+
+/// `values` if all finite; else a `NonFiniteError` saying that the model's `what` at this
+/// state and input overflowed (a state far outside its range).
+pub fn finite_output<T: AsRef<[f64]>>(py: Python<'_>, what: &str, values: T) -> PyResult<T> {
+    if let Some(i) = values.as_ref().iter().position(|v| !v.is_finite()) {
+        return Err(binding_error(
+            py,
+            "NonFiniteError",
+            "state",
+            format!(
+                "the {what} is not finite (component {i}) at this state and input: the \
+                 state is outside the model's range"
+            ),
+        ));
+    }
+    Ok(values)
+}
 
 /// A contiguous view of a 1-D float64 array, or a `ShapeError` naming it.
 pub fn slice<'a>(
@@ -94,11 +165,6 @@ pub fn simulate_py<M: DamperModel>(
     }
 }
 
-/// The input of one instant.
-pub fn input(x: f64, xdot: f64, v: f64) -> DamperInput {
-    DamperInput { x, xdot, v }
-}
-
 /// Define a Python damper class `$py` (Python name `$name`) around the core model
 /// `$core`; `$($body)*` holds its constructor and getters.
 macro_rules! damper_pyclass {
@@ -142,21 +208,38 @@ macro_rules! damper_pyclass {
                 )
             }
 
-            /// Time derivative of the state at input (x, xdot, v).
-            fn derivative(&self, py: Python<'_>, state: Vec<f64>, x: f64, xdot: f64, v: f64) -> PyResult<Vec<f64>> {
+            /// Time derivative of the state at input (x, xdot, v), each finite.
+            fn derivative(
+                &self,
+                py: Python<'_>,
+                state: Vec<f64>,
+                #[pyo3(from_py_with = $crate::dampers::common::real)] x: f64,
+                #[pyo3(from_py_with = $crate::dampers::common::real)] xdot: f64,
+                #[pyo3(from_py_with = $crate::dampers::common::real)] v: f64,
+            ) -> PyResult<Vec<f64>> {
                 use mr_core::dampers::DamperModel;
                 use mr_core::ode::StateVec;
                 let s = $crate::dampers::common::state_from(py, &self.inner, &state)?;
+                let u = $crate::dampers::common::finite_input(py, x, xdot, v)?;
                 let mut ds = s.zeros_like();
-                self.inner.derivative(&s, &$crate::dampers::common::input(x, xdot, v), &mut ds);
-                Ok(ds.as_slice().to_vec())
+                self.inner.derivative(&s, &u, &mut ds);
+                $crate::dampers::common::finite_output(py, "state derivative", ds.as_slice().to_vec())
             }
 
-            /// Damper force (N) at state and input (x, xdot, v).
-            fn force(&self, py: Python<'_>, state: Vec<f64>, x: f64, xdot: f64, v: f64) -> PyResult<f64> {
+            /// Damper force (N) at state and input (x, xdot, v), each finite.
+            fn force(
+                &self,
+                py: Python<'_>,
+                state: Vec<f64>,
+                #[pyo3(from_py_with = $crate::dampers::common::real)] x: f64,
+                #[pyo3(from_py_with = $crate::dampers::common::real)] xdot: f64,
+                #[pyo3(from_py_with = $crate::dampers::common::real)] v: f64,
+            ) -> PyResult<f64> {
                 use mr_core::dampers::DamperModel;
                 let s = $crate::dampers::common::state_from(py, &self.inner, &state)?;
-                Ok(self.inner.force(&s, &$crate::dampers::common::input(x, xdot, v)))
+                let u = $crate::dampers::common::finite_input(py, x, xdot, v)?;
+                let f = self.inner.force(&s, &u);
+                $crate::dampers::common::finite_output(py, "force", [f]).map(|a| a[0])
             }
 
             /// The state at rest with zero command.

@@ -1,5 +1,6 @@
 //! `mrctl._core.Dahl`.
 
+use crate::dampers::common::{real, real_opt};
 use crate::errors::IntoPyResult;
 use mr_core::dampers::Dahl;
 use pyo3::prelude::*;
@@ -13,7 +14,13 @@ damper_pyclass!(
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
-        k_xa: f64, k_xb: f64, k_wa: f64, k_wb: f64, rho: f64, sigma: f64, eta: Option<f64>,
+        #[pyo3(from_py_with = real)] k_xa: f64,
+        #[pyo3(from_py_with = real)] k_xb: f64,
+        #[pyo3(from_py_with = real)] k_wa: f64,
+        #[pyo3(from_py_with = real)] k_wb: f64,
+        #[pyo3(from_py_with = real)] rho: f64,
+        #[pyo3(from_py_with = real)] sigma: f64,
+        #[pyo3(from_py_with = real_opt)] eta: Option<f64>,
     ) -> PyResult<Self> {
         let inner = Dahl::new(k_xa, k_xb, k_wa, k_wb, rho, sigma, eta).py_err(py)?;
         Ok(Self { inner })

@@ -1,5 +1,6 @@
 //! `mrctl._core.ExtendedBingham`.
 
+use crate::dampers::common::{real, real_opt};
 use crate::errors::IntoPyResult;
 use mr_core::dampers::ExtendedBingham;
 use pyo3::prelude::*;
@@ -13,8 +14,15 @@ damper_pyclass!(
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
-        f_ca: f64, f_cb: f64, c_0a: f64, c_0b: f64, k1: f64, c1: f64, k2: f64, f_0: f64,
-        eta: Option<f64>,
+        #[pyo3(from_py_with = real)] f_ca: f64,
+        #[pyo3(from_py_with = real)] f_cb: f64,
+        #[pyo3(from_py_with = real)] c_0a: f64,
+        #[pyo3(from_py_with = real)] c_0b: f64,
+        #[pyo3(from_py_with = real)] k1: f64,
+        #[pyo3(from_py_with = real)] c1: f64,
+        #[pyo3(from_py_with = real)] k2: f64,
+        #[pyo3(from_py_with = real)] f_0: f64,
+        #[pyo3(from_py_with = real_opt)] eta: Option<f64>,
     ) -> PyResult<Self> {
         let inner = ExtendedBingham::new(f_ca, f_cb, c_0a, c_0b, k1, c1, k2, f_0, eta)
             .py_err(py)?;

@@ -1,5 +1,6 @@
 //! `mrctl._core.FrictionIsolator`.
 
+use crate::dampers::common::real;
 use crate::errors::IntoPyResult;
 use mr_core::dampers::FrictionIsolator;
 use pyo3::prelude::*;
@@ -12,7 +13,14 @@ damper_pyclass!(
     #[new]
     #[pyo3(signature = (*, mu_max, delta_mu, nu, Q, v_s=0.0))]
     #[allow(non_snake_case)]
-    fn new(py: Python<'_>, mu_max: f64, delta_mu: f64, nu: f64, Q: f64, v_s: f64) -> PyResult<Self> {
+    fn new(
+        py: Python<'_>,
+        #[pyo3(from_py_with = real)] mu_max: f64,
+        #[pyo3(from_py_with = real)] delta_mu: f64,
+        #[pyo3(from_py_with = real)] nu: f64,
+        #[pyo3(from_py_with = real)] Q: f64,
+        #[pyo3(from_py_with = real)] v_s: f64,
+    ) -> PyResult<Self> {
         let inner = FrictionIsolator::new(mu_max, delta_mu, nu, Q, v_s).py_err(py)?;
         Ok(Self { inner })
     }

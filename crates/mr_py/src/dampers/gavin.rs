@@ -1,5 +1,6 @@
 //! `mrctl._core.Gavin`.
 
+use crate::dampers::common::{real, real_opt};
 use crate::errors::IntoPyResult;
 use mr_core::dampers::Gavin;
 use pyo3::prelude::*;
@@ -13,8 +14,18 @@ damper_pyclass!(
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
-        k0_a: f64, k0_b: f64, k1_a: f64, k1_b: f64, c1_a: f64, c1_b: f64, f0_a: f64,
-        f0_b: f64, c0: f64, m0: f64, v_ref: f64, eta: Option<f64>,
+        #[pyo3(from_py_with = real)] k0_a: f64,
+        #[pyo3(from_py_with = real)] k0_b: f64,
+        #[pyo3(from_py_with = real)] k1_a: f64,
+        #[pyo3(from_py_with = real)] k1_b: f64,
+        #[pyo3(from_py_with = real)] c1_a: f64,
+        #[pyo3(from_py_with = real)] c1_b: f64,
+        #[pyo3(from_py_with = real)] f0_a: f64,
+        #[pyo3(from_py_with = real)] f0_b: f64,
+        #[pyo3(from_py_with = real)] c0: f64,
+        #[pyo3(from_py_with = real)] m0: f64,
+        #[pyo3(from_py_with = real)] v_ref: f64,
+        #[pyo3(from_py_with = real_opt)] eta: Option<f64>,
     ) -> PyResult<Self> {
         let inner = Gavin::new(k0_a, k0_b, k1_a, k1_b, c1_a, c1_b, f0_a, f0_b, c0, m0, v_ref, eta)
             .py_err(py)?;

@@ -1,5 +1,6 @@
 //! `mrctl._core.Guo`.
 
+use crate::dampers::common::{real, real_opt};
 use crate::errors::IntoPyResult;
 use mr_core::dampers::Guo;
 use pyo3::prelude::*;
@@ -13,8 +14,14 @@ damper_pyclass!(
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
-        a1_a: f64, a1_b: f64, a2_a: f64, a2_b: f64, a3: f64, v0: f64, x0: f64,
-        eta: Option<f64>,
+        #[pyo3(from_py_with = real)] a1_a: f64,
+        #[pyo3(from_py_with = real)] a1_b: f64,
+        #[pyo3(from_py_with = real)] a2_a: f64,
+        #[pyo3(from_py_with = real)] a2_b: f64,
+        #[pyo3(from_py_with = real)] a3: f64,
+        #[pyo3(from_py_with = real)] v0: f64,
+        #[pyo3(from_py_with = real)] x0: f64,
+        #[pyo3(from_py_with = real_opt)] eta: Option<f64>,
     ) -> PyResult<Self> {
         let inner = Guo::new(a1_a, a1_b, a2_a, a2_b, a3, v0, x0, eta).py_err(py)?;
         Ok(Self { inner })

@@ -1,5 +1,6 @@
 //! `mrctl._core.LuGre`.
 
+use crate::dampers::common::{real, real_opt};
 use crate::errors::IntoPyResult;
 use mr_core::dampers::LuGre;
 use pyo3::prelude::*;
@@ -13,8 +14,13 @@ damper_pyclass!(
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
-        sigma_a: f64, sigma_0: f64, sigma_1: f64, sigma_2: f64, sigma_b: f64, a_0: f64,
-        eta: Option<f64>,
+        #[pyo3(from_py_with = real)] sigma_a: f64,
+        #[pyo3(from_py_with = real)] sigma_0: f64,
+        #[pyo3(from_py_with = real)] sigma_1: f64,
+        #[pyo3(from_py_with = real)] sigma_2: f64,
+        #[pyo3(from_py_with = real)] sigma_b: f64,
+        #[pyo3(from_py_with = real)] a_0: f64,
+        #[pyo3(from_py_with = real_opt)] eta: Option<f64>,
     ) -> PyResult<Self> {
         let inner = LuGre::new(sigma_a, sigma_0, sigma_1, sigma_2, sigma_b, a_0, eta).py_err(py)?;
         Ok(Self { inner })

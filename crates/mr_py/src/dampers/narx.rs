@@ -1,7 +1,7 @@
 //! `mrctl._core.NARX`: the NARX network damper model (seed 3.2.4). Discrete-time, so
 //! it has its own class rather than `damper_pyclass!`.
 
-use crate::dampers::common::slice;
+use crate::dampers::common::{real, real_opt, slice};
 use crate::errors::{binding_error, IntoPyResult};
 use mr_core::dampers::narx::{Matrix, Narx, Normalization};
 use numpy::{IntoPyArray, PyArray1, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
@@ -77,11 +77,11 @@ impl NarxPy {
         hidden_sizes: Vec<i64>,
         input_gain: Option<Vec<f64>>,
         input_offset: Option<Vec<f64>>,
-        input_ymin: f64,
-        output_gain: Option<f64>,
-        output_offset: Option<f64>,
-        output_ymin: f64,
-        sample_period: Option<f64>,
+        #[pyo3(from_py_with = real)] input_ymin: f64,
+        #[pyo3(from_py_with = real_opt)] output_gain: Option<f64>,
+        #[pyo3(from_py_with = real_opt)] output_offset: Option<f64>,
+        #[pyo3(from_py_with = real)] output_ymin: f64,
+        #[pyo3(from_py_with = real_opt)] sample_period: Option<f64>,
     ) -> PyResult<Self> {
         if hidden_sizes.len() != 2 {
             return Err(binding_error(

@@ -1,5 +1,6 @@
 //! `mrctl._core.SpencerBoucWen`.
 
+use crate::dampers::common::{real, real_opt};
 use crate::errors::IntoPyResult;
 use mr_core::dampers::SpencerBoucWen;
 use pyo3::prelude::*;
@@ -14,8 +15,20 @@ damper_pyclass!(
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
-        alpha_a: f64, alpha_b: f64, c0_a: f64, c0_b: f64, c1_a: f64, c1_b: f64, k0: f64,
-        k1: f64, x0: f64, phi: f64, beta: f64, kappa: f64, n: f64, eta: Option<f64>,
+        #[pyo3(from_py_with = real)] alpha_a: f64,
+        #[pyo3(from_py_with = real)] alpha_b: f64,
+        #[pyo3(from_py_with = real)] c0_a: f64,
+        #[pyo3(from_py_with = real)] c0_b: f64,
+        #[pyo3(from_py_with = real)] c1_a: f64,
+        #[pyo3(from_py_with = real)] c1_b: f64,
+        #[pyo3(from_py_with = real)] k0: f64,
+        #[pyo3(from_py_with = real)] k1: f64,
+        #[pyo3(from_py_with = real)] x0: f64,
+        #[pyo3(from_py_with = real)] phi: f64,
+        #[pyo3(from_py_with = real)] beta: f64,
+        #[pyo3(from_py_with = real)] kappa: f64,
+        #[pyo3(from_py_with = real)] n: f64,
+        #[pyo3(from_py_with = real_opt)] eta: Option<f64>,
     ) -> PyResult<Self> {
         let inner = SpencerBoucWen::new(
             alpha_a, alpha_b, c0_a, c0_b, c1_a, c1_b, k0, k1, x0, phi, beta, kappa, n, eta,

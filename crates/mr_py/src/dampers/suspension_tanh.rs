@@ -1,6 +1,7 @@
 //! `mrctl._core.SuspensionTanh`.
 
 use crate::dampers::common::slice;
+use crate::dampers::common::{real, real_opt};
 use crate::errors::IntoPyResult;
 use mr_core::dampers::SuspensionTanh;
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
@@ -15,7 +16,13 @@ damper_pyclass!(
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
-        f_c1: f64, f_c2: f64, c_mr1: f64, c_mr2: f64, mu: f64, p: f64, eta: Option<f64>,
+        #[pyo3(from_py_with = real)] f_c1: f64,
+        #[pyo3(from_py_with = real)] f_c2: f64,
+        #[pyo3(from_py_with = real)] c_mr1: f64,
+        #[pyo3(from_py_with = real)] c_mr2: f64,
+        #[pyo3(from_py_with = real)] mu: f64,
+        #[pyo3(from_py_with = real)] p: f64,
+        #[pyo3(from_py_with = real_opt)] eta: Option<f64>,
     ) -> PyResult<Self> {
         let inner = SuspensionTanh::new(f_c1, f_c2, c_mr1, c_mr2, mu, p, eta).py_err(py)?;
         Ok(Self { inner })
