@@ -262,7 +262,8 @@ def test_unexpected_exceptions_are_one_line_with_a_hint(monkeypatch):
 # --- item 6: silently wrong data --------------------------------------------------------
 def _at2(npts: int, values) -> str:
     body = "".join(f"{v:15.7E}" for v in values)
-    return f"PEER\nToy\nACCELERATION TIME SERIES IN UNITS OF G\nNPTS= {npts}, DT= .01 SEC\n{body}\n"
+    return (f"PEER\nToy\nACCELERATION TIME SERIES IN UNITS OF G\nNPTS= {npts}, DT= .01 SEC\n"
+            f"{body}\n")
 
 
 def test_at2_npts_rules_the_count(tmp_path):

@@ -147,13 +147,13 @@ def check_within(path: object, roots: Iterable[object], *, argument: str,
     >>> check_within("/etc/passwd", ["/tmp"], argument="excitation.file")
     Traceback (most recent call last):
     ...
-    mrctl.exceptions.PathNotAllowedError: excitation.file: /etc/passwd is outside the folders ...
+    mrctl.exceptions.PathNotAllowedError: /etc/passwd is outside the folders a file may read ...
     """
     p = Path(_path(path, argument, what))
     try:
         resolved = p.resolve()
     except (OSError, RuntimeError) as exc:  # a symlink loop
-        raise FileAccessError(f"{argument}: {p} cannot be resolved ({exc})", argument=argument,
+        raise FileAccessError(f"{p} cannot be resolved ({exc})", argument=argument,
                               path=str(p), reason="cannot be resolved") from None
     allowed = []
     for r in roots:
@@ -166,7 +166,7 @@ def check_within(path: object, roots: Iterable[object], *, argument: str,
             return resolved
     names = ", ".join(str(r) for r in allowed) or "none"
     raise PathNotAllowedError(
-        f"{argument}: {p} is outside the folders a {what} may read ({names}); allow its "
-        "folder explicitly (allow_paths=[...]; on the command line mrctl --allow-path DIR)",
+        f"{p} is outside the folders a {what} may read ({names}); allow its folder "
+        "explicitly (allow_paths=[...]; on the command line mrctl --allow-path DIR)",
         argument=argument, path=str(p), reason="outside the allowed folders",
         roots=[str(r) for r in allowed])

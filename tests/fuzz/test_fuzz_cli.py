@@ -44,64 +44,82 @@ def files(tmp_path_factory):
 
 
 FILE_KEYS = ["acc.txt", "bin.dat", "test.csv", "case.toml", "deep.toml", "binary.toml", "dir",
-             "fifo"]
+             "fifo", "out"]
 WORDS = ["el-centro", "loma-prieta", "x", "", "-1", "0", "1e-300", "1e300", "nan", "inf", "5",
          "0.4", "g", "gal", "furlong", "rk4", "dopri5", "passive-on", "uncontrolled",
          "three-story", "six-story", "/dev/zero", "/dev/null", "/etc/passwd", "--", "-",
-         "\x00", "é", "a" * 300, "samples=1", "samples=10000000000000", "samples=x",
-         "stiffness=10 %", "records=x", "seed=-1", "=", "bogus=1"]
+         "\x00", "\u00e9", "a" * 300, "--bogus"]
+SWEEPS = ["samples=1", "samples=2", "samples=0", "samples=10000000000000", "samples=x",
+          "stiffness=10 %", "stiffness=10", "damping=200 %", "records=el-centro", "records=x",
+          "controllers=passive-off", "controllers=", "seed=-1", "seed=3", "=", "bogus=1"]
+#: Per command: (required options, each with its pool; optional options with theirs).
+#: --dt of simulate is left out: the engine's memory pre-check for a tiny step is the
+#: next pass's (issue 16, item 1), and a tiny step would abort this process.
+NUM = ["0.01", "0", "-1", "nan", "inf", "x", "1e-300", "1e300", "5"]
+REC = ["el-centro", "northridge", "x", "@acc.txt", "@bin.dat", "@dir", "@fifo", "/dev/zero",
+       "/etc/passwd", ""]
 COMMANDS = {
-    "records list": ["--json", "--bogus"],
-    "records inspect": ["@file", "@word", "--units", "--dt", "--json"],
-    "records plot": ["@file", "@word", "--out", "--scale", "--units", "--dt"],
-    "simulate": ["--structure", "--controller", "--record", "--scale", "--units", "--dt-record",
-                 "--v-max", "--method", "--substeps", "--json", "--case", "@word"],
-    "batch": ["@file", "@word", "--sweep", "--sweep", "--no-progress", "--json", "--list",
-              "--threads"],
-    "identify": ["--model", "--data", "--columns", "--units", "--voltage", "--starts", "--json"],
-    "qft": ["--bogus", "@word"],
-    "reproduce": ["--bogus", "--only"],
-    "": ["--allow-path", "--version", "--help", "--bogus", "@word"],
+    "records list": ([], {"--json": None, "--bogus": None}),
+    "records inspect": ([("", REC)], {"--units": ["g", "gal", "furlong", ""], "--dt": NUM,
+                                      "--json": None}),
+    "records plot": ([("", REC), ("--out", ["@out", "@dir", "x.xyz", "/dev/null"])],
+                     {"--units": ["g", "x"], "--dt": NUM, "--scale": NUM,
+                      "--ground-motion": None}),
+    "simulate": ([("--structure", ["three-story", "x", ""]),
+                  ("--controller", ["passive-on", "uncontrolled", "passive-off", "x"]),
+                  ("--record", REC)],
+                 {"--scale": NUM, "--units": ["g", "gal", "x"], "--dt-record": NUM,
+                  "--v-max": NUM, "--s-l": NUM, "--method": ["rk4", "dopri5", "x"],
+                  "--damper": ["rd1005", "x"], "--actuator": ["ideal", "rtht", "x"],
+                  "--json": None}),
+    "simulate --case": ([("", ["@case.toml", "@deep.toml", "@binary.toml", "@bin.dat",
+                               "@fifo", "@dir", "three-story-passive-on-el-centro", "x",
+                               "/dev/zero"])],
+                        {"--controller": ["passive-off", "x"], "--record": REC,
+                         "--json": None, "--dt": ["0.01"]}),
+    "batch": ([("", ["three-story-monte-carlo", "@case.toml", "@deep.toml", "@bin.dat",
+                     "@fifo", "x"]), ("--sweep", ["samples=1"]), ("--no-progress", None)],
+              {"--sweep": SWEEPS, "--json": None, "--threads": ["1", "0", "x"],
+               "--out": ["@out", "@dir"], "--list": None}),
+    "identify": ([("--model", ["bingham", "bouc-wen", "x"]),
+                  ("--data", ["@test.csv", "@bin.dat", "@fifo", "@dir", "/dev/zero", "x"]),
+                  ("--columns", ["t,x,f", "t,x", "q", ""]),
+                  ("--units", ["s,mm,N", "s,m", "s,parsec,N", ""])],
+                 {"--voltage": NUM, "--current": NUM, "--starts": ["1"], "--json": None,
+                  "--decimate": ["1", "2", "0", "x"], "--transient": NUM}),
+    "qft": ([], {"--bogus": None, "--help": None}),
+    "reproduce": ([], {"--bogus": None, "--only": ["9.9"]}),
 }
-#: Options whose value must stay cheap: the engine's memory pre-check for a tiny --dt is
-#: the next pass's (issue 16, item 1), so --dt itself is left out of this fuzz.
-VALUES = {"--dt-record": ["0.01", "0", "-1", "nan", "x", "1e-300"],
-          "--substeps": ["1", "0", "2", "x", "10000000"],
-          "--starts": ["1", "0", "x"],
-          "--threads": ["1", "0", "x"],
-          "--model": ["bingham", "x", ""],
-          "--columns": ["t,x,f", "t,x", "q", ""],
-          "--method": ["rk4", "dopri5", "euler"]}
 
 
 @st.composite
 def argvs(draw, files):
+    def value(pool):
+        v = draw(st.sampled_from(pool))
+        return files.get(v[1:], files["dir"]) if v.startswith("@") else v
+
+    argv: list[str] = []
+    if draw(st.integers(0, 4)) == 0:
+        argv += ["--allow-path", draw(st.sampled_from([files["dir"], "/dev", "/nonexistent",
+                                                       "x"]))]
+    if draw(st.integers(0, 9)) == 0:
+        argv.append(draw(st.sampled_from(["--version", "--help", "--traceback", "--bogus"])))
     cmd = draw(st.sampled_from(sorted(COMMANDS)))
-    argv = cmd.split()
-    if cmd == "" and draw(st.booleans()):
-        argv += ["--allow-path", draw(st.sampled_from([files["dir"], "/nonexistent", "x"]))]
-        cmd = draw(st.sampled_from(sorted(c for c in COMMANDS if c)))
-        argv += cmd.split()
-    for tok in draw(st.lists(st.sampled_from(COMMANDS[cmd]), max_size=6)):
-        if tok == "@file":
-            key = draw(st.sampled_from(FILE_KEYS))
-            argv.append(files.get(key, files["dir"]))
-        elif tok == "@word":
-            argv.append(draw(st.sampled_from(WORDS)))
-        elif tok.startswith("--") and tok not in ("--json", "--list", "--no-progress",
-                                                    "--version", "--help"):
-            argv.append(tok)
-            pool = VALUES.get(tok, WORDS + [files.get(k, files["dir"]) for k in FILE_KEYS]
-                              + [files["out"]])
-            if tok == "--substeps" and "--method" not in argv:
-                pool = ["1", "0", "x"]
-            if draw(st.integers(0, 9)):
-                argv.append(draw(st.sampled_from(pool)))
-        else:
-            argv.append(tok)
-    if argv[:1] == ["simulate"] and "--case" not in argv:
-        # a full record at the default step is a real run: keep it to the cheap building
-        argv += ["--structure", "three-story", "--controller", "passive-on"]
+    argv += cmd.split()
+    required, optional = COMMANDS[cmd]
+    for opt, pool in required:
+        if draw(st.integers(0, 9)) == 0:
+            continue  # sometimes leave a required one out
+        if opt:
+            argv.append(opt)
+        if pool is not None:
+            argv.append(value(pool))
+    for opt in draw(st.lists(st.sampled_from(sorted(optional)), max_size=4)):
+        argv.append(opt)
+        if optional[opt] is not None and draw(st.integers(0, 9)):
+            argv.append(value(optional[opt]))
+    if draw(st.integers(0, 9)) == 0:
+        argv.insert(draw(st.integers(0, len(argv))), draw(st.sampled_from(WORDS)))
     return argv
 
 

@@ -8,7 +8,7 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum MrError {
     /// A model parameter is out of its admissible range.
-    #[error("parameter `{name}` = {value}: {reason}")]
+    #[error("parameter `{name}` = {}: {reason}", num(.value))]
     Parameter {
         name: &'static str,
         value: f64,
@@ -48,7 +48,7 @@ pub enum MrError {
         expected: f64,
     },
     /// An integrator setting is invalid (non-positive step, tolerance, ...).
-    #[error("integrator setting `{name}` = {value}: {reason}")]
+    #[error("integrator setting `{name}` = {}: {reason}", num(.value))]
     Setting {
         name: &'static str,
         value: f64,
@@ -70,6 +70,26 @@ pub enum MrError {
     /// The adaptive integrator hit its step budget.
     #[error("maximum number of steps ({n_steps}) reached at t = {t} s")]
     MaxStepsReached { t: f64, n_steps: usize },
+}
+
+/// A value as a person writes it: `0.0005`, `2.5`, `1e-300`, `1e300` (Rust's `{}`
+/// prints every digit of 1e-300).
+struct Num(f64);
+
+/// [`Num`] of a field, for the messages above.
+fn num(v: &f64) -> Num {
+    Num(*v)
+}
+
+impl std::fmt::Display for Num {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let a = self.0.abs();
+        if self.0 == 0.0 || !self.0.is_finite() || (1e-4..1e15).contains(&a) {
+            write!(f, "{}", self.0)
+        } else {
+            write!(f, "{:e}", self.0)
+        }
+    }
 }
 
 /// Result alias of the core.

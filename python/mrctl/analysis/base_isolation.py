@@ -25,7 +25,9 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ..exceptions import ParameterError
+from .._validate import finite_array
+from ..exceptions import ParameterError, ShapeError
+from ._arrays import time_vector
 
 __all__ = ["CASES", "QUANTITIES", "BaseIsolationResult", "base_isolated_cases",
            "ground_motion_at"]
@@ -49,12 +51,15 @@ def ground_motion_at(t_record: NDArray[np.float64], acc: NDArray[np.float64],
     >>> float(v[0]), float(x[0])      # a = 6 t: v = 3 t^2, x = t^3
     (3.0, 1.0)
     """
-    tr, a = np.asarray(t_record, float), np.asarray(acc, float)
+    tr, a = time_vector("t_record", t_record), finite_array("acc", acc)
+    if a.shape != tr.shape:
+        raise ShapeError(f"argument `acc` has shape {a.shape}, `t_record` {tr.shape}",
+                         argument="acc")
     h = np.diff(tr)
     da = np.diff(a)
     v = np.concatenate([[0.0], np.cumsum(h * (a[:-1] + 0.5 * da))])
     x = np.concatenate([[0.0], np.cumsum(h * v[:-1] + h**2 * (a[:-1] / 2 + da / 6))])
-    tt = np.asarray(t, float)
+    tt = finite_array("t", t)
     i = np.clip(np.searchsorted(tr, tt, side="right") - 1, 0, tr.size - 2)
     tau = tt - tr[i]
     slope = da[i] / h[i]

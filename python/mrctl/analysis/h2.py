@@ -17,6 +17,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
+from .._validate import float_array
 from ..closed_loop import SimulationResult
 from ..exceptions import ParameterError, ShapeError
 from ._arrays import history, time_vector
@@ -27,7 +28,7 @@ __all__ = ["h2_cost"]
 def _weight(name: str, S: ArrayLike | None, m: int) -> np.ndarray:
     if S is None:
         return np.eye(m)
-    W = np.asarray(S, dtype=float)
+    W = float_array(name, S)
     if W.ndim == 1:
         W = np.diag(W)
     if W.shape != (m, m):

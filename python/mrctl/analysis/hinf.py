@@ -19,6 +19,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .._validate import finite_array
 from ..closed_loop import SimulationResult
 from ..exceptions import ParameterError, ShapeError
 from ._arrays import energy, history, time_vector
@@ -111,8 +112,8 @@ def controlled_output(result: SimulationResult, lambda_1: ArrayLike = LAMBDA_1,
     if not isinstance(result, SimulationResult):
         raise ParameterError("argument `result` must be a SimulationResult", argument="result")
     n = result.qd.shape[1]
-    l1 = np.asarray(lambda_1, dtype=float)
-    l2 = np.asarray(lambda_2, dtype=float)
+    l1 = finite_array("lambda_1", lambda_1)
+    l2 = finite_array("lambda_2", lambda_2)
     for name, lam in (("lambda_1", l1), ("lambda_2", l2)):
         if lam.shape != (n,):
             raise ShapeError(f"argument `{name}` has shape {lam.shape}, expected ({n},)",

@@ -15,6 +15,7 @@ from typing import Mapping, Union
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .._validate import finite_array, float_array
 from ..closed_loop import SimulationResult
 from ..exceptions import NonFiniteError, ParameterError, ShapeError
 
@@ -44,8 +45,8 @@ def reduction_percent(peak: ArrayLike, reference: ArrayLike) -> NDArray[np.float
     >>> reduction_percent([1.0, 3.0], [2.0, 2.0]).tolist()
     [50.0, -50.0]
     """
-    p = np.asarray(peak, dtype=float)
-    r = np.asarray(reference, dtype=float)
+    p = float_array("peak", peak)
+    r = float_array("reference", reference)
     if p.shape != r.shape:
         raise ShapeError(f"peaks of shape {p.shape} against a reference of shape {r.shape}",
                          argument="reference")
@@ -66,7 +67,7 @@ def _peaks(name: str, run: Peaks) -> dict[str, NDArray[np.float64]]:
     if missing:
         raise ParameterError(f"argument `{name}` lacks the peaks {', '.join(missing)}",
                              argument=name)
-    return {q: np.abs(np.asarray(src[q], dtype=float)).ravel() for q in QUANTITIES}
+    return {q: np.abs(finite_array(f"{name}[{q!r}]", src[q])).ravel() for q in QUANTITIES}
 
 
 @dataclass(frozen=True)

@@ -12,7 +12,8 @@ links followed, and must then lie inside one of the **allowed folders**:
   variable ``MRCTL_ALLOW_PATH``, folders separated by ``os.pathsep``).
 
 The working directory is not allowed by itself (a service started in ``/`` would allow
-everything). Anything else is a `PathNotAllowedError` naming the key; the record file
+everything). Anything else is a `CaseFileError` naming the key, with ``reason`` "outside
+the allowed folders" and the folders in ``roots``; the record file
 itself must be a regular file no larger than `mrctl.limits.max_file_bytes` (a named
 pipe, ``/dev/zero`` or a directory is refused, not read), and no error quotes its
 content. The case file itself is read under the same size and regular-file rules.
@@ -368,9 +369,9 @@ def _record_path(p: str, file: str, allow_paths: Iterable[str | os.PathLike[str]
         return check_within(target, allowed_folders(p, allow_paths),
                             argument="excitation.file", what="case file")
     except FileAccessError as e:
-        raise CaseFileError(f"case file {p}: key `excitation.file`: {e}", argument="excitation.file",
-                            key="excitation.file", path=p, roots=getattr(e, "roots", None),
-                            reason=e.reason) from None
+        raise CaseFileError(f"case file {p}: key `excitation.file`: {e}",
+                            argument="excitation.file", key="excitation.file", path=p,
+                            roots=getattr(e, "roots", None), reason=e.reason) from None
 
 
 def load_case(path: str | os.PathLike[str], *,
