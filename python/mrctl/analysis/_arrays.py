@@ -6,7 +6,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._validate import float_array
-from ..exceptions import NonFiniteError, ShapeError, TimeVectorError
+from ..exceptions import NonFiniteError, ParameterError, ShapeError, TimeVectorError
 
 
 def history(name: str, a: ArrayLike, n: int | None = None) -> NDArray[np.float64]:
@@ -41,7 +41,18 @@ def time_vector(name: str, t: ArrayLike) -> NDArray[np.float64]:
     return arr
 
 
-def energy(t: NDArray[np.float64], y: NDArray[np.float64]) -> float:
+def energy(t: NDArray[np.float64], y: NDArray[np.float64], name: str = "y") -> float:
     """int y^T y dt over ``t``, trapezoidal; ``y`` of shape (N, m)."""
-    s = np.sum(y * y, axis=1)
-    return float(np.sum(0.5 * (s[1:] + s[:-1]) * np.diff(t)))
+    with np.errstate(over="ignore", invalid="ignore"):
+        s = np.sum(y * y, axis=1)
+        e = float(np.sum(0.5 * (s[1:] + s[:-1]) * np.diff(t)))
+    return finite_result(name, e)
+
+
+def finite_result(name: str, value: float) -> float:
+    """``value`` if finite, else a `ParameterError`: the input ``name`` is so large that
+    the result overflows double precision."""
+    if not np.isfinite(value):
+        raise ParameterError(f"argument `{name}`: the result overflows (values beyond double "
+                             "precision); check the units", argument=name)
+    return value

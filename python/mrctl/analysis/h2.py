@@ -20,7 +20,7 @@ from numpy.typing import ArrayLike
 from .._validate import float_array
 from ..closed_loop import SimulationResult
 from ..exceptions import ParameterError, ShapeError
-from ._arrays import history, time_vector
+from ._arrays import finite_result, history, time_vector
 
 __all__ = ["h2_cost"]
 
@@ -83,5 +83,7 @@ def h2_cost(x: SimulationResult | ArrayLike, u: ArrayLike | None = None,
     us = history("u", us, t_.size)
     W1 = _weight("S1", S1, xs.shape[1])
     W2 = _weight("S2", S2, us.shape[1])
-    s = np.einsum("ij,jk,ik->i", xs, W1, xs) + np.einsum("ij,jk,ik->i", us, W2, us)
-    return float(np.sum(0.5 * (s[1:] + s[:-1]) * np.diff(t_)))
+    with np.errstate(over="ignore", invalid="ignore"):
+        s = np.einsum("ij,jk,ik->i", xs, W1, xs) + np.einsum("ij,jk,ik->i", us, W2, us)
+        J = float(np.sum(0.5 * (s[1:] + s[:-1]) * np.diff(t_)))
+    return finite_result("x", J)

@@ -22,7 +22,7 @@ from numpy.typing import ArrayLike, NDArray
 from .._validate import finite_array
 from ..closed_loop import SimulationResult
 from ..exceptions import ParameterError, ShapeError
-from ._arrays import energy, history, time_vector
+from ._arrays import energy, finite_result, history, time_vector
 
 __all__ = ["hinf_index", "controlled_output", "LAMBDA_1", "LAMBDA_2"]
 
@@ -68,11 +68,13 @@ def hinf_index(y_c: ArrayLike, w: ArrayLike, t: ArrayLike) -> float:
     t = time_vector("t", t)
     yc = history("y_c", y_c, t.size)
     wv = history("w", w, t.size)
-    ew = energy(t, wv)
+    ew = energy(t, wv, "w")
     if ew == 0.0:
         raise ParameterError("argument `w` is identically zero: the Hinf index is undefined",
                              argument="w")
-    return float(np.sqrt(np.sqrt(energy(t, yc)) / np.sqrt(ew)))
+    with np.errstate(over="ignore"):
+        ratio = float(np.sqrt(np.sqrt(energy(t, yc, "y_c")) / np.sqrt(ew)))
+    return finite_result("w", ratio)
 
 
 def controlled_output(result: SimulationResult, lambda_1: ArrayLike = LAMBDA_1,

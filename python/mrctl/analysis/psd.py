@@ -16,7 +16,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy import signal as _signal
 
-from .._validate import is_integer, real
+from .._validate import is_integer, real, show
 from ..closed_loop import SimulationResult
 from ..exceptions import ParameterError, SettingError
 from ._arrays import history
@@ -99,10 +99,13 @@ def psd(x: ArrayLike, dt: float, *, nperseg: int | None = None, window: str = "h
         raise ParameterError(f"argument `noverlap` = {noverlap!r}: must be an integer in "
                              f"[0, {seg})", argument="noverlap")
     try:
-        win = _signal.get_window(window, seg)
+        win = np.asarray(_signal.get_window(window, seg), dtype=np.float64)
     except (TypeError, ValueError) as exc:
-        raise SettingError(f"argument `window` = {window!r}: not a window scipy.signal "
+        raise SettingError(f"argument `window` = {show(window)}: not a window scipy.signal "
                            f"knows ({exc})", argument="window", value=window) from None
+    if win.shape != (seg,) or not np.all(np.isfinite(win)):
+        raise SettingError(f"argument `window` = {show(window)}: not a finite window of "
+                           f"{seg} samples", argument="window", value=window)
     if detrend not in ("constant", "linear", False):
         raise SettingError(f"argument `detrend` = {detrend!r}: use 'constant', 'linear' or "
                            "False", argument="detrend", value=detrend)

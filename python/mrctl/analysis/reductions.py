@@ -55,7 +55,12 @@ def reduction_percent(peak: ArrayLike, reference: ArrayLike) -> NDArray[np.float
     if np.any(r <= 0):
         raise ParameterError("a reference peak is zero: the reduction is undefined",
                              argument="reference")
-    return 100.0 * (1.0 - p / r)
+    with np.errstate(over="ignore"):
+        out = 100.0 * (1.0 - p / r)
+    if not np.all(np.isfinite(out)):
+        raise ParameterError("a peak is too large against its reference: the reduction "
+                             "overflows", argument="peak")
+    return out
 
 
 def _peaks(name: str, run: Peaks) -> dict[str, NDArray[np.float64]]:

@@ -19,6 +19,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._files import read_file
+from .._validate import finite_array, is_integer, real, show
 from ..dampers._base import as_history
 from ..exceptions import NonFiniteError, ParameterError, ShapeError, TimeVectorError, UnitsError
 
@@ -52,6 +53,11 @@ def _unit_factor(role: str, unit: str | None) -> float:
                      f"{', '.join(table)}", argument="units")
 
 
+#: Smallest low-pass cut-off of `central_difference_velocity`, as a fraction of the
+#: Nyquist frequency (a 4th-order Butterworth below it has poles at 1 to rounding).
+MIN_CUTOFF = 1e-6
+
+
 def central_difference_velocity(t: ArrayLike, x: ArrayLike,
                                 cutoff: float | None = 80.0) -> NDArray[np.float64]:
     """Velocity by central differences of a low-pass filtered displacement (seed 3.1).
@@ -74,24 +80,44 @@ def central_difference_velocity(t: ArrayLike, x: ArrayLike,
     -------
     ndarray, shape (N,)
         Velocity (m/s).
+
+    Raises
+    ------
+    ShapeError, NonFiniteError, TimeVectorError
+        ``t`` and ``x`` of different lengths, not finite, ``t`` not increasing.
+    ParameterError
+        ``cutoff`` not a number > 0, or below `MIN_CUTOFF` of the Nyquist frequency; a
+        velocity that overflows.
     """
     from scipy.signal import butter, sosfiltfilt
 
     tt, xx = as_history("t", t), as_history("x", x)
     if xx.size != tt.size:
         raise ShapeError(f"argument `x` has length {xx.size}, expected {tt.size}", argument="x")
+    finite_array("t", tt), finite_array("x", xx)
     if tt.size < 3 or np.any(np.diff(tt) <= 0):
         raise TimeVectorError("argument `t` must be strictly increasing with >= 3 samples",
                               argument="t")
     if cutoff is not None:
-        if not cutoff > 0:
-            raise ParameterError(f"argument `cutoff` = {cutoff!r}: must be > 0",
-                                 argument="cutoff")
+        fc = real("cutoff", cutoff, positive=True)
         fs = 1.0 / float(np.median(np.diff(tt)))
-        wn = min(float(cutoff), 0.4 * fs) / (0.5 * fs)
+        wn = min(fc, 0.4 * fs) / (0.5 * fs)
+        if not wn >= MIN_CUTOFF:
+            raise ParameterError(f"argument `cutoff` = {cutoff!r} Hz: below {MIN_CUTOFF:g} of "
+                                 f"the Nyquist frequency ({0.5 * fs:.6g} Hz), no filter can be "
+                                 "designed; give None for no filter", argument="cutoff")
         if tt.size > 30:
-            xx = sosfiltfilt(butter(4, wn, output="sos"), xx)
-    return np.gradient(xx, tt, edge_order=2)
+            try:
+                xx = sosfiltfilt(butter(4, wn, output="sos"), xx)
+            except (ValueError, np.linalg.LinAlgError) as exc:
+                raise ParameterError(f"argument `cutoff` = {cutoff!r} Hz: the low-pass filter "
+                                     f"fails on this record ({exc})", argument="cutoff") from None
+    with np.errstate(all="ignore"):
+        xdot = np.gradient(xx, tt, edge_order=2)
+    if not np.all(np.isfinite(xdot)):
+        raise ParameterError("arguments `t`, `x`: the velocity overflows (steps or values "
+                             "beyond double precision); check the units", argument="x")
+    return xdot
 
 
 @dataclass(frozen=True, eq=False)
@@ -158,7 +184,7 @@ class DamperTest:
         if np.ptp(arrays["f"]) == 0.0:
             raise ParameterError("argument `f`: the force is constant: nothing to identify",
                                  argument="f")
-        if self.command not in ("voltage", "current"):
+        if not isinstance(self.command, str) or self.command not in ("voltage", "current"):
             raise ParameterError(f"argument `command` = {self.command!r}: 'voltage' or "
                                  "'current'", argument="command")
         for key, a in arrays.items():
@@ -194,8 +220,8 @@ class DamperTest:
 
     def window(self, t_start: float | None = None, t_end: float | None = None) -> "DamperTest":
         """The samples with ``t_start <= t <= t_end`` (time not shifted)."""
-        lo = -np.inf if t_start is None else t_start
-        hi = np.inf if t_end is None else t_end
+        lo = -np.inf if t_start is None else real("t_start", t_start, finite=False)
+        hi = np.inf if t_end is None else real("t_end", t_end, finite=False)
         keep = (self.t >= lo) & (self.t <= hi)
         return self._take(keep, f"{self.name}[{lo:g}:{hi:g}]")
 
@@ -206,10 +232,13 @@ class DamperTest:
         test at ``q = 10`` becomes 300.48 Hz."""
         from scipy.signal import decimate as _decimate
 
-        if not isinstance(q, (int, np.integer)) or q < 1:
+        if not is_integer(q) or q < 1:
             raise ParameterError(f"argument `q` = {q!r}: must be an integer >= 1", argument="q")
         if q == 1:
             return self
+        if q > self.n // 10:
+            raise ParameterError(f"argument `q` = {show(q)}: keeps fewer than the 10 samples a "
+                                 f"test needs of {self.n}", argument="q")
         if not self.is_uniform:
             raise TimeVectorError("decimate needs uniform sampling", argument="t")
         chans = {"v": self.v[::q].copy()}
