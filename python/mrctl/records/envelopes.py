@@ -57,7 +57,11 @@ def saragoni_hart(t: ArrayLike, t_eta: float, eps: float = 0.2, eta: float = 0.0
         raise ParameterError("arguments `eps` and `eta` must lie in (0, 1)", argument="eps")
     b = -e * math.log(h) / (1.0 + e * (math.log(e) - 1.0))
     c = b / e
-    a = (math.e / e) ** b
+    log_a = b * (1.0 - math.log(e))  # a = (e / eps)^b, in logs (a overflows for tiny eta)
     x = np.maximum(finite_array("t", t), 0.0) / te
-    with np.errstate(divide="ignore"):  # log 0 = -inf gives exp(-inf) = 0, as x^b does
-        return np.exp(math.log(a) + b * np.log(x) - c * x)
+    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
+        w = np.exp(log_a + b * np.log(x) - c * x)  # log 0 = -inf: exp gives 0, as x^b does
+    if not np.all(np.isfinite(w)):
+        raise ParameterError("arguments `eps`, `eta`: the envelope overflows (an exponent "
+                             f"b = {b:.4g} too large for double precision)", argument="eta")
+    return w

@@ -118,7 +118,7 @@ def load(
     ...
     mrctl.exceptions.UnitsError: acc.txt: the file does not state its units; argument `units` ...
     """
-    if format not in FORMATS:
+    if not isinstance(format, str) or format not in FORMATS:
         raise SettingError(f"argument `format` = {format!r}: must be one of {FORMATS}",
                            argument="format", value=format)
     lines, where = read_lines(path)

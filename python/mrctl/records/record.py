@@ -43,6 +43,16 @@ def _vector(name: str, a: ArrayLike) -> NDArray[np.float64]:
     return arr
 
 
+def _times(name: str, a: NDArray[np.float64], factor: float) -> NDArray[np.float64]:
+    """``a * factor`` if finite; else a `ParameterError`: ``name`` made it overflow."""
+    with np.errstate(over="ignore"):
+        acc_si = a * factor
+    if not np.all(np.isfinite(acc_si)):
+        raise ParameterError(f"argument `{name}`: the acceleration overflows double precision "
+                             "(in m/s2)", argument=name)
+    return acc_si
+
+
 def uniform_step(t: NDArray[np.float64]) -> tuple[float, float]:
     """``(t0, dt)`` of a strictly increasing, uniformly spaced time vector.
 
@@ -146,7 +156,8 @@ class Record:
             t0, step = uniform_step(tv)
         else:
             t0, step = 0.0, _real("dt", dt, positive=True)
-        self._set(a * to_si(u), step, t0, str(name), u, str(provenance))
+        self._set(_times("acc", a, to_si(u)), step, t0, str(name), u,
+                  str(provenance))
 
     def _set(self, acc_si: NDArray[np.float64], dt: float, t0: float, name: str, units: str,
              provenance: str) -> None:
@@ -238,7 +249,13 @@ class Record:
         >>> Record([0.0, 9.80665], dt=0.01, units="m/s2").in_units("g")
         array([0., 1.])
         """
-        return self._acc / to_si(units)
+        factor = to_si(units)
+        with np.errstate(over="ignore"):
+            out = self._acc / factor
+        if not np.all(np.isfinite(out)):
+            raise ParameterError(f"argument `units` = {units!r}: the acceleration overflows "
+                                 "double precision in these units", argument="units")
+        return out
 
     # --- transformations ------------------------------------------------------------
     def scaled(self, factor: float) -> Record:
@@ -254,7 +271,8 @@ class Record:
         0.4
         """
         f = _real("factor", factor)
-        return self._derived(self._acc * f, self._dt, f"scaled by {f:g}")
+        return self._derived(_times("factor", self._acc, f), self._dt,
+                             f"scaled by {f:g}")
 
     def time_scaled(self, factor: float) -> Record:
         """The record on a stretched time axis, ``t -> t0 + factor (t - t0)``, same acceleration.

@@ -87,6 +87,9 @@ def resample(acc: NDArray[np.float64], dt: float, dt_new: float,
     array([0. , 0.5, 1. , 0.5, 0. ])
     """
     dt_new = _check_dt(dt_new)
+    if not isinstance(method, str) or method not in METHODS:
+        raise SettingError(f"argument `method` = {method!r}: must be one of {METHODS}",
+                           argument="method", value=method)
     a = np.asarray(acc, dtype=np.float64)
     n_new = resampled_length(a.size, dt, dt_new)
     if method == "linear":

@@ -36,8 +36,9 @@ def kanai_tajimi_transfer(omega: ArrayLike, omega_g: float, zeta_g: float
                           ) -> NDArray[np.complex128]:
     """Frequency response from the white noise to the ground acceleration, ``|H|^2 = S/S0``."""
     w = np.asarray(omega, dtype=np.float64)
-    num = omega_g**2 + 2j * zeta_g * omega_g * w
-    return num / (omega_g**2 - w**2 + 2j * zeta_g * omega_g * w)
+    wg, zg = np.float64(omega_g), np.float64(zeta_g)  # overflow gives inf, not OverflowError
+    num = wg**2 + 2j * zg * wg * w
+    return num / (wg**2 - w**2 + 2j * zg * wg * w)
 
 
 def kanai_tajimi_psd(omega: ArrayLike, S0: float, omega_g: float, zeta_g: float
@@ -51,9 +52,10 @@ def kanai_tajimi_psd(omega: ArrayLike, S0: float, omega_g: float, zeta_g: float
     >>> round(float(kanai_tajimi_psd(15.6, S0=1.0, omega_g=15.6, zeta_g=0.5)), 12)  # 1 + 1/(4 z^2)
     2.0
     """
-    s0 = _real("S0", S0, positive=True)
-    wg = _real("omega_g", omega_g, positive=True)
-    zg = _real("zeta_g", zeta_g, positive=True)
+    # numpy scalars: an overflow gives inf (refused below), not OverflowError
+    s0 = np.float64(_real("S0", S0, positive=True))
+    wg = np.float64(_real("omega_g", omega_g, positive=True))
+    zg = np.float64(_real("zeta_g", zeta_g, positive=True))
     w = float_array("omega", omega)
     _finite("omega", np.atleast_1d(w))
     with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
@@ -65,8 +67,9 @@ def kanai_tajimi_psd(omega: ArrayLike, S0: float, omega_g: float, zeta_g: float
         high = s0 * (wg**4 / wa**2 + k) / ((wg**2 / wa - wa) ** 2 + k)
         out = np.where(np.abs(w) > wg, high, low)
     if not np.all(np.isfinite(out)):
-        raise ParameterError(f"argument `S0` = {S0!r}: the PSD overflows; use smaller "
-                             "values", argument="S0", value=S0)
+        raise ParameterError(f"arguments `S0` = {S0!r}, `omega_g` = {omega_g!r}, `zeta_g` = "
+                             f"{zeta_g!r}: the PSD overflows double precision", argument="S0",
+                             value=S0)
     return out
 
 
@@ -123,9 +126,10 @@ def kanai_tajimi(
     zg = _real("zeta_g", zeta_g, positive=True)
     seed = _seed("seed", seed)
     rng = np.random.default_rng(seed)
-    w = rng.standard_normal(n) * np.sqrt(2 * np.pi * s0 / dt)
-    omega = 2 * np.pi * np.fft.rfftfreq(n, dt)
-    a = np.fft.irfft(kanai_tajimi_transfer(omega, wg, zg) * np.fft.rfft(w), n)
+    with np.errstate(all="ignore"):  # an overflow is refused below, naming S0
+        w = rng.standard_normal(n) * np.sqrt(2 * np.pi * np.float64(s0) / dt)
+        omega = 2 * np.pi * np.fft.rfftfreq(n, dt)
+        a = np.fft.irfft(kanai_tajimi_transfer(omega, wg, zg) * np.fft.rfft(w), n)
     env_text = "none"
     if envelope is not None:
         t = np.arange(n) * dt
