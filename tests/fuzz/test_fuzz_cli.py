@@ -108,8 +108,8 @@ def argvs(draw, files):
     argv += cmd.split()
     required, optional = COMMANDS[cmd]
     for opt, pool in required:
-        if draw(st.integers(0, 9)) == 0:
-            continue  # sometimes leave a required one out
+        if draw(st.integers(0, 9)) == 0 and not (cmd == "batch" and opt == "--sweep"):
+            continue  # sometimes leave a required one out (not the batch's small sweep)
         if opt:
             argv.append(opt)
         if pool is not None:

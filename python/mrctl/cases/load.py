@@ -37,6 +37,7 @@ except ModuleNotFoundError:  # Python 3.10
 import numpy as np
 
 from .._files import check_within, read_file
+from .._validate import show
 from ..exceptions import (CaseFileError, FileAccessError, FileMissingError, MrctlError,
                           NotARegularFileError)
 from .schema import (ARRAY_TABLES, CHANNEL_DIMENSIONS, DIMENSIONS, REQUIRED_TABLES, SCHEMA,
@@ -85,6 +86,14 @@ class Case:
         return Case(self.path, data)
 
 
+def _finite(value: float) -> bool:
+    """Whether a TOML number is a finite float (an integer beyond the float range is not)."""
+    try:
+        return math.isfinite(value)
+    except OverflowError:
+        return False
+
+
 def _err(path: str, key: str, msg: str) -> CaseFileError:
     return CaseFileError(f"case file {path}: key `{key}`: {msg}", argument=key, key=key,
                          path=path)
@@ -108,8 +117,8 @@ def _quantity(path: str, key: str, value: Any, dim: str) -> float:
     factor = unit_factor(unit, dim)
     if factor is None:
         raise _err(path, key, f"unit {unit!r} is not a unit of {dim} ({DIMENSIONS[dim]})")
-    if not math.isfinite(number):
-        raise _err(path, key, f"{value!r} is not finite")
+    if not math.isfinite(number * factor):
+        raise _err(path, key, f"{value!r} is not finite (in SI)")
     return number * factor
 
 
@@ -157,8 +166,8 @@ def _value(path: str, key: str, f: Field, value: Any) -> Any:
     if kind == "float":
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise _err(path, key, f"expected a number, got {type(value).__name__}")
-        if not math.isfinite(value):
-            raise _err(path, key, f"{value!r} is not finite")
+        if not _finite(value):
+            raise _err(path, key, f"{show(value)} is not finite")
         return float(value)
     if kind == "bool":
         if not isinstance(value, bool):
@@ -203,8 +212,8 @@ def _value(path: str, key: str, f: Field, value: Any) -> Any:
                     raise _err(path, k, f"unknown unit {parts[1]!r} (units: "
                                + "; ".join(DIMENSIONS.values()) + ")")
                 v = parts[0] * factor
-            if not math.isfinite(v):
-                raise _err(path, k, f"{v!r} is not finite")
+            if not _finite(v):
+                raise _err(path, k, f"{show(v)} is not finite")
             params[name] = float(v)
         return params
     if kind == "channels":

@@ -19,6 +19,7 @@ import warnings
 
 import numpy as np
 
+from .._validate import real
 from ..exceptions import RecordFormatError, RecordWarning, TimeVectorError, UnitsError
 from ._numbers import NUMBER, check_finite, token_hint
 from .record import Record
@@ -116,7 +117,7 @@ def parse_at2(lines: list[str], where: str, units: str | None = None,
     if stated is None:
         raise UnitsError(f"{where}: the header does not state the units; argument `units` is "
                          "required ('g', 'm/s2' or 'cm/s2')", argument="units")
-    if dt is not None and abs(float(dt) - file_dt) > 1e-6 * file_dt:
+    if dt is not None and abs(real("dt", dt, positive=True) - file_dt) > 1e-6 * file_dt:
         raise TimeVectorError(f"{where}: argument `dt` = {dt!r} contradicts the file's "
                               f"DT = {file_dt:g} s", argument="dt", value=dt)
     values: list[float] = []

@@ -25,6 +25,7 @@ import re
 
 import numpy as np
 
+from .._validate import real
 from ..exceptions import ParameterError, RecordFormatError, TimeVectorError, UnitsError
 from ._numbers import check_finite, token_hint
 from .record import Record, uniform_step
@@ -208,7 +209,7 @@ def parse_text(lines: list[str], where: str, units: str | None = None, dt: float
             i = exc.index
             raise TimeVectorError(f"{where}, line {int(lines_arr[i])}: {exc}", argument="t",
                                   index=i, line=int(lines_arr[i])) from None
-        if dt is not None and abs(float(dt) - file_dt) > 1e-6 * file_dt:
+        if dt is not None and abs(real("dt", dt, positive=True) - file_dt) > 1e-6 * file_dt:
             raise TimeVectorError(f"{where}: argument `dt` = {dt!r} contradicts the file's time "
                                   f"column (dt = {file_dt:.6g} s)", argument="dt", value=dt)
         return Record(acc, t=t, units=stated, name=label, provenance="\n".join(prov))

@@ -134,7 +134,12 @@ def state_space(structure: "Structure", outputs: Sequence[str] = DEFAULT_OUTPUTS
     M, C, K, G, L, D_s = (structure.M, structure.C, structure.K, structure.G_s,
                           structure.L_s, structure.D_s)
     n, nd = structure.n_dof, structure.n_dampers
-    minv = sla.cho_solve(sla.cho_factor(M), np.hstack([K, C, G, np.column_stack([L])]))
+    with np.errstate(all="ignore"):
+        minv = sla.cho_solve(sla.cho_factor(M), np.hstack([K, C, G, np.column_stack([L])]))
+    if not np.all(np.isfinite(minv)):
+        raise ParameterError("argument `structure`: M^-1 K, M^-1 C or M^-1 G overflows double "
+                             "precision (masses too small against the stiffness; check the "
+                             "units)", argument="structure")
     minv_k, minv_c, minv_g = minv[:, :n], minv[:, n:2 * n], minv[:, 2 * n:2 * n + nd]
     Z, I = np.zeros((n, n)), np.eye(n)
     A = np.block([[Z, I], [-minv_k, -minv_c]])
