@@ -28,6 +28,7 @@ __all__ = [
     "PathNotAllowedError",
     "SizeLimitError",
     "RecordWarning",
+    "ResultFileError",
 ]
 
 
@@ -133,3 +134,9 @@ class PathNotAllowedError(FileAccessError, PermissionError):
 class RecordWarning(UserWarning):
     """A record file was read with a repair the caller should know of (values beyond an
     AT2 file's NPTS dropped)."""
+
+
+class ResultFileError(MrctlError, ValueError):
+    """A saved result file is not one mrctl wrote, is damaged, or has a newer format
+    version than this mrctl reads; ``path`` names the file, ``format_version`` its
+    version when known."""

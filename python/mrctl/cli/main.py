@@ -27,6 +27,7 @@ from .reproduce import reproduce
 from .simulate import simulate
 from .identify import identify
 from .qft import qft
+from .ida import ida
 
 __all__ = ["cli", "main"]
 
@@ -130,6 +131,7 @@ cli.add_command(identify)
 cli.add_command(batch)
 cli.add_command(reproduce)
 cli.add_command(qft)
+cli.add_command(ida)
 
 
 def main(argv: Sequence[str] | None = None) -> None:
