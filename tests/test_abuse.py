@@ -158,6 +158,76 @@ def test_allow_paths_opens_a_folder(tmp_path):
     one_line_error(run("--allow-path", str(tmp_path / "nope"), "batch", "--list"), 2, "nope")
 
 
+
+def test_ida_folders_follow_the_same_rule(tmp_path):
+    """``ida.records`` (a folder of AT2 files) and ``ida.store`` (written to) are case
+    paths too: relative to the case file, inside the allowed folders."""
+    (tmp_path / "recs").mkdir()
+
+    def ida_case(body: str) -> Path:
+        p = _case(tmp_path, "acc.txt", "ida.toml")
+        p.write_text(p.read_text() + "[ida]\n" + body + "\n")
+        return p
+
+    case = cases.load_case(ida_case('records = "recs"\nstore = "runs"'))
+    assert case.get("ida", "records") == str((tmp_path / "recs").resolve())
+    assert case.get("ida", "store") == str((tmp_path / "runs").resolve())
+    assert cases.load_case(ida_case('records = "far-field"')).get("ida", "records") \
+        == "far-field"
+    for body, key in (('records = "/etc"', "ida.records"), ('records = "../"', "ida.records"),
+                      ('store = "/tmp/elsewhere"', "ida.store"),
+                      ('store = "../runs"', "ida.store")):
+        with pytest.raises(ex.CaseFileError, match="outside the folders") as e:
+            cases.load_case(ida_case(body))
+        assert e.value.key == key
+    allowed = cases.load_case(ida_case('store = "../runs"'), allow_paths=[tmp_path.parent])
+    assert allowed.get("ida", "store") == str((tmp_path.parent / "runs").resolve())
+
+
+def test_hostile_result_files_are_result_file_errors(tmp_path):
+    """`mrctl.io.load` of a truncated, foreign or rewritten file: a `ResultFileError`
+    naming the file (not a KeyError/ValueError of the reader); special files by kind."""
+    xr = pytest.importorskip("xarray")
+    from mrctl import io
+
+    data = Path(__file__).parent / "data"
+    good = (data / "result_format_v1.nc").read_bytes()
+    p = tmp_path / "bad.nc"
+    p.write_bytes(good[:200])
+    with pytest.raises(ex.ResultFileError, match="not a netCDF-4 file"):
+        io.load(p)
+    ds = io.read_dataset(data / "result_format_v1.nc")
+    study = io.read_dataset(data / "study_format_v1.nc")
+    edits = [
+        (ds, lambda d: d.attrs.pop("steps"), "'steps' is missing"),
+        (ds, lambda d: d.attrs.update(indices="{"), "JSONDecodeError"),
+        (ds, lambda d: d.attrs.update(mrctl_format_version="x"), "is not an integer"),
+        (ds, lambda d: d.attrs.update(peaks='["zz"]'), "'peak_zz' is missing"),
+        (study, lambda d: d.attrs.update(wall_s="abc"), "could not convert"),
+    ]
+    for base, edit, words in edits:
+        d = base.copy()
+        edit(d)
+        d.to_netcdf(p, engine="h5netcdf")
+        with pytest.raises(ex.ResultFileError, match=words) as e:
+            io.load(p)
+        assert e.value.path == str(p) and e.value.argument == "path"
+    d = ds.drop_vars("q").assign(q=xr.Variable(("z",), np.zeros(3)))
+    d.to_netcdf(p, engine="h5netcdf")
+    with pytest.raises(ex.ResultFileError, match="'q' has shape"):
+        io.load(p)
+    with limits.override(max_samples=10):  # a file declaring a huge variable
+        with pytest.raises(ex.SizeLimitError, match="max_samples"):
+            io.load(data / "result_format_v1.nc")
+    with pytest.raises(ex.NotARegularFileError, match="is a directory"):
+        io.load(tmp_path)
+    with pytest.raises(ex.FileMissingError):
+        io.load(tmp_path / "none.nc")
+    if hasattr(os, "mkfifo"):
+        os.mkfifo(tmp_path / "fifo.nc")
+        with pytest.raises(ex.NotARegularFileError, match="named pipe"):
+            io.load(tmp_path / "fifo.nc")
+
 def test_special_files_are_refused_by_kind(tmp_path):
     assert isinstance(ex.NotARegularFileError("x"), ex.FileAccessError)
     with pytest.raises(ex.NotARegularFileError, match="is a directory") as e:

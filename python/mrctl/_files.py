@@ -20,7 +20,7 @@ from . import limits
 from .exceptions import (FileAccessError, FileMissingError, NotARegularFileError,
                          PathNotAllowedError, SizeLimitError)
 
-__all__ = ["read_file", "check_within", "file_kind"]
+__all__ = ["read_file", "regular_file", "check_within", "file_kind"]
 
 
 def file_kind(mode: int) -> str:
@@ -59,12 +59,15 @@ def _os_error(exc: OSError, p: str, argument: str, what: str) -> FileAccessError
                            argument=argument, path=p, reason=exc.strerror or str(exc))
 
 
-def _check_stat(st: os.stat_result, p: str, argument: str, what: str) -> None:
+def _check_stat(st: os.stat_result, p: str, argument: str, what: str,
+                size: bool = True) -> None:
     kind = file_kind(st.st_mode)
     if kind != "regular file":
         raise NotARegularFileError(f"{what} {p} is a {kind}, not a regular file",
                                    argument=argument, path=p, reason="not a regular file",
                                    kind=kind)
+    if not size:
+        return
     limit = limits.max_file_bytes
     if st.st_size > limit:
         raise SizeLimitError(
@@ -137,6 +140,28 @@ def read_file(path: object, *, argument: str = "path", what: str = "file") -> by
     return b"".join(chunks)
 
 
+def regular_file(path: object, *, argument: str = "path", what: str = "file",
+                 size_limit: bool = True) -> str:
+    """``path`` as a string if it names a regular file (symbolic links followed) of at
+    most `mrctl.limits.max_file_bytes` (unless ``size_limit`` is false), for a reader
+    that opens the file itself (h5py); the errors are those of `read_file`.
+
+    Examples
+    --------
+    >>> regular_file("/tmp", what="result file")
+    Traceback (most recent call last):
+    ...
+    mrctl.exceptions.NotARegularFileError: result file /tmp is a directory, not a regular file
+    """
+    p = _path(path, argument, what)
+    try:
+        st = os.stat(p)
+    except OSError as exc:
+        raise _os_error(exc, p, argument, what) from None
+    _check_stat(st, p, argument, what, size_limit)
+    return p
+
+
 def check_within(path: object, roots: Iterable[object], *, argument: str,
                  what: str = "file") -> Path:
     """The resolved ``path`` (symbolic links followed) if it lies inside one of ``roots``
@@ -147,7 +172,7 @@ def check_within(path: object, roots: Iterable[object], *, argument: str,
     >>> check_within("/etc/passwd", ["/tmp"], argument="excitation.file")
     Traceback (most recent call last):
     ...
-    mrctl.exceptions.PathNotAllowedError: /etc/passwd is outside the folders a file may read ...
+    mrctl.exceptions.PathNotAllowedError: /etc/passwd is outside the folders a file may use ...
     """
     p = Path(_path(path, argument, what))
     try:
@@ -166,7 +191,7 @@ def check_within(path: object, roots: Iterable[object], *, argument: str,
             return resolved
     names = ", ".join(str(r) for r in allowed) or "none"
     raise PathNotAllowedError(
-        f"{p} is outside the folders a {what} may read ({names}); allow its folder "
+        f"{p} is outside the folders a {what} may use ({names}); allow its folder "
         "explicitly (allow_paths=[...]; on the command line mrctl --allow-path DIR)",
         argument=argument, path=str(p), reason="outside the allowed folders",
         roots=[str(r) for r in allowed])

@@ -11,6 +11,10 @@ links followed, and must then lie inside one of the **allowed folders**:
   on the command line ``mrctl --allow-path DIR ...`` (repeatable; also the environment
   variable ``MRCTL_ALLOW_PATH``, folders separated by ``os.pathsep``).
 
+The same rule holds for the folders an ``[ida]`` table names: ``ida.records`` (a folder
+of AT2 files, unless it names a bundled record set) and ``ida.store`` (the folder the
+finished runs are written to), so a case file can neither read nor write outside them.
+
 The working directory is not allowed by itself (a service started in ``/`` would allow
 everything). Anything else is a `CaseFileError` naming the key, with ``reason`` "outside
 the allowed folders" and the folders in ``roots``; the record file
@@ -348,7 +352,19 @@ def parse_case(raw: Mapping[str, Any], path: str | os.PathLike[str] = "<string>"
     file = data["excitation"].get("file")
     if file is not None:
         data["excitation"]["file"] = str(_record_path(p, file, allow_paths))
+    ida = data.get("ida", {})
+    if "records" in ida and not _is_record_set(ida["records"]):
+        ida["records"] = str(_record_path(p, ida["records"], allow_paths, "ida.records"))
+    if "store" in ida:
+        ida["store"] = str(_record_path(p, ida["store"], allow_paths, "ida.store"))
     return Case(p, data)
+
+
+def _is_record_set(name: str) -> bool:
+    """Whether ``ida.records`` names a bundled record set rather than a folder."""
+    from ..records.sets import record_sets
+
+    return name in record_sets()
 
 
 def _is_file_path(p: str) -> bool:
@@ -368,19 +384,19 @@ def allowed_folders(path: str | os.PathLike[str] = "<string>",
     return [str(own), str(bundled), *extra, *ALLOW_PATHS.get(), *env]
 
 
-def _record_path(p: str, file: str, allow_paths: Iterable[str | os.PathLike[str]] | None
-                 ) -> Path:
-    """``excitation.file`` resolved against the case's folder and checked against the
-    allowed folders."""
+def _record_path(p: str, file: str, allow_paths: Iterable[str | os.PathLike[str]] | None,
+                 key: str = "excitation.file") -> Path:
+    """A path of the case (``excitation.file``, ``ida.records``, ``ida.store``) resolved
+    against the case's folder and checked against the allowed folders."""
     base = Path(p).parent if _is_file_path(p) else Path.cwd()
     target = Path(file) if os.path.isabs(file) else base / file
     try:
-        return check_within(target, allowed_folders(p, allow_paths),
-                            argument="excitation.file", what="case file")
+        return check_within(target, allowed_folders(p, allow_paths), argument=key,
+                            what="case file")
     except FileAccessError as e:
-        raise CaseFileError(f"case file {p}: key `excitation.file`: {e}",
-                            argument="excitation.file", key="excitation.file", path=p,
-                            roots=getattr(e, "roots", None), reason=e.reason) from None
+        raise CaseFileError(f"case file {p}: key `{key}`: {e}", argument=key, key=key,
+                            path=p, roots=getattr(e, "roots", None),
+                            reason=e.reason) from None
 
 
 def load_case(path: str | os.PathLike[str], *,

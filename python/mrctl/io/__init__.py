@@ -29,7 +29,7 @@ import os
 from typing import Any
 
 from ..exceptions import ResultFileError
-from .format import FORMAT_VERSION, file_info, read_dataset
+from .format import FORMAT_VERSION, decoding, file_info, read_dataset
 from .result_file import result_from_xarray, result_to_xarray, save_result
 from .study_file import study_from_xarray, study_to_xarray, save_study
 
@@ -68,16 +68,21 @@ def load(path: str | os.PathLike[str]) -> Any:
 
     Raises
     ------
-    FileNotFoundError
-        No such file.
+    FileMissingError
+        No such file (a `FileNotFoundError`); `NotARegularFileError` for a directory,
+        FIFO or device.
     ResultFileError
-        Not a file mrctl wrote, damaged, or of a newer format version.
+        Not a file mrctl wrote, damaged (truncated, an attribute or variable missing or
+        of the wrong type or shape), or of a newer format version.
+    SizeLimitError
+        A variable larger than `mrctl.limits.max_samples` values.
     """
     ds = read_dataset(path)
     info = file_info(ds)
-    if info["kind"] == "mrctl.SimulationResult":
-        return result_from_xarray(ds, info["format_version"])
-    if info["kind"] == "mrctl.StudyResult":
-        return study_from_xarray(ds, info["format_version"])
+    with decoding(path):
+        if info["kind"] == "mrctl.SimulationResult":
+            return result_from_xarray(ds, info["format_version"])
+        if info["kind"] == "mrctl.StudyResult":
+            return study_from_xarray(ds, info["format_version"])
     raise ResultFileError(f"{path}: unknown kind {info['kind']!r}", argument="path",
                           path=str(path))

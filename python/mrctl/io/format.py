@@ -16,6 +16,13 @@ Every file carries global attributes ``mrctl_kind`` (what was saved),
 A reader exists for every version ever written (`mrctl.io.load` dispatches on it);
 a file of a newer version than this mrctl knows raises `ResultFileError`.
 
+A file from elsewhere is data to check, not to trust: `read_dataset` refuses what is
+not a regular file (a directory, a FIFO, a device) and a variable of more than
+`mrctl.limits.max_samples` values (a compressed file can declare terabytes) before it
+reads, and `decoding` turns whatever a damaged or hostile file makes the readers trip
+on (a missing attribute, text where a number belongs, an array of the wrong shape)
+into a `ResultFileError` naming the file.
+
 Version history
 ---------------
 1
@@ -25,17 +32,20 @@ Version history
 
 from __future__ import annotations
 
+import contextlib
 import os
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Iterator
 
-from ..exceptions import ResultFileError
+from .. import limits
+from .._files import regular_file
+from ..exceptions import MrctlError, ResultFileError
 
 if TYPE_CHECKING:
     import xarray as xr
 
 __all__ = ["FORMAT_VERSION", "ENGINE", "header", "write_dataset", "read_dataset",
-           "file_info"]
+           "file_info", "decoding"]
 
 #: Version of the file layout written by this mrctl (see the version history above).
 FORMAT_VERSION = 1
@@ -71,16 +81,50 @@ def write_dataset(ds: xr.Dataset, path: str | os.PathLike[str]) -> Path:
 def read_dataset(path: str | os.PathLike[str]) -> xr.Dataset:
     """Read a whole file into memory (values as stored: no masking or time decoding)."""
     xr = _xarray()
-    p = Path(path)
-    if not p.is_file():
-        raise FileNotFoundError(2, "result file not found", str(p))
+    p = Path(regular_file(path, argument="path", what="result file", size_limit=False))
     try:
         with xr.open_dataset(p, engine=ENGINE, mask_and_scale=False, decode_times=False,
                              decode_timedelta=False) as ds:
+            for name, var in ds.variables.items():
+                limits.check_samples(var.size, f"result file {p}: variable {name!r} of "
+                                               f"shape {var.shape}",
+                                     "check that the file is one mrctl wrote",
+                                     argument="path")
             return ds.load()
-    except (OSError, ValueError) as exc:
+    except MrctlError:
+        raise
+    except (OSError, ValueError, TypeError, KeyError, IndexError, RuntimeError,
+            AttributeError) as exc:
         raise ResultFileError(f"{p}: not a netCDF-4 file mrctl can read ({exc})",
-                              argument="path", path=str(p)) from None
+                              argument="path", path=str(p)) from exc
+
+
+@contextlib.contextmanager
+def decoding(where: object) -> Iterator[None]:
+    """Inside the block, what a damaged file makes a reader raise (``KeyError`` of a
+    missing attribute, ``ValueError``/``TypeError`` of text where a number belongs,
+    ``IndexError`` of a short array ...) becomes a `ResultFileError` naming ``where``
+    (the original chained, for ``--traceback``).
+
+    Examples
+    --------
+    >>> with decoding("run.nc"):
+    ...     int("seven")
+    Traceback (most recent call last):
+    ...
+    mrctl.exceptions.ResultFileError: run.nc: damaged or not written by mrctl (ValueError: invalid literal for int() with base 10: 'seven')
+    """
+    try:
+        yield
+    except ResultFileError:
+        raise
+    except KeyError as exc:
+        raise ResultFileError(f"{where}: damaged or not written by mrctl ({exc.args[0]!r} "
+                              "is missing)", argument="path", path=str(where)) from exc
+    except (ValueError, TypeError, IndexError, AttributeError, OverflowError) as exc:
+        raise ResultFileError(f"{where}: damaged or not written by mrctl "
+                              f"({type(exc).__name__}: {exc})", argument="path",
+                              path=str(where)) from exc
 
 
 def file_info(ds_or_path: xr.Dataset | str | os.PathLike[str]) -> dict[str, Any]:
@@ -97,7 +141,11 @@ def file_info(ds_or_path: xr.Dataset | str | os.PathLike[str]) -> dict[str, Any]
     if "mrctl_kind" not in attrs or "mrctl_format_version" not in attrs:
         raise ResultFileError(f"{where}: not a file written by mrctl (no mrctl_kind / "
                               "mrctl_format_version attributes)", argument="path", path=where)
-    version = int(attrs["mrctl_format_version"])
+    with decoding(where):
+        raw = attrs["mrctl_format_version"]
+        if isinstance(raw, (str, bytes, float)) or getattr(raw, "ndim", 0) != 0:
+            raise ValueError(f"mrctl_format_version = {raw!r} is not an integer")
+        version = int(raw)
     if version > FORMAT_VERSION:
         raise ResultFileError(
             f"{where}: format version {version} (written by mrctl "

@@ -18,7 +18,7 @@ import numpy as np
 
 from ..exceptions import ResultFileError
 from ._values import from_json, join_arrays, split_arrays, to_json
-from .format import _xarray, header, read_dataset, write_dataset
+from .format import _xarray, decoding, header, read_dataset, write_dataset
 
 if TYPE_CHECKING:
     import xarray as xr
@@ -124,8 +124,29 @@ def result_from_xarray(ds: xr.Dataset, format_version: int = 1) -> SimulationRes
     if format_version not in readers:
         raise ResultFileError(f"{where}: no reader of format version {format_version}",
                               argument="path", path=where, format_version=format_version)
-    kw = readers[format_version](ds, where)
+    with decoding(where):
+        kw = readers[format_version](ds, where)
+        _check_shapes(kw, where)
     return SimulationResult(**kw)
+
+
+def _check_shapes(kw: dict[str, Any], where: str) -> None:
+    """The histories of a read result: real numbers, ``t`` 1-D and each history
+    ``(len(t), n)`` with the floors and dampers agreeing."""
+    sizes: dict[str, int] = {"t": -1}
+    for name in ("t", *HISTORIES):
+        arr = kw[name]
+        dim = "t" if name == "t" else HISTORIES[name][0]
+        ok = arr.dtype.kind in "fiu" and arr.ndim == (1 if name == "t" else 2)
+        if ok and name == "t":
+            sizes["t"] = arr.shape[0]
+        elif ok:
+            ok = arr.shape[0] == sizes["t"] and sizes.setdefault(dim, arr.shape[1]) == \
+                arr.shape[1]
+        if not ok:
+            raise ResultFileError(f"{where}: variable {name!r} has shape {arr.shape} and "
+                                  f"dtype {arr.dtype}, not the layout mrctl writes",
+                                  argument="path", path=where)
 
 
 def _v1(ds: xr.Dataset, where: str) -> dict[str, Any]:

@@ -110,6 +110,10 @@ def study_from_xarray(ds: xr.Dataset, format_version: int = 1) -> StudyResult:
     except KeyError as exc:
         raise ResultFileError(f"{where}: {exc.args[0]!r} is missing", argument="path",
                               path=where) from None
+    except (ValueError, TypeError, IndexError, AttributeError, OverflowError) as exc:
+        raise ResultFileError(f"{where}: damaged or not written by mrctl "
+                              f"({type(exc).__name__}: {exc})", argument="path",
+                              path=where) from exc
 
 
 def save_study(s: StudyResult, path: str | os.PathLike[str]) -> None:
