@@ -18,9 +18,11 @@ from typing import TYPE_CHECKING, Any, Callable, Sequence
 
 from .. import simulate_batch
 from ..cases import Case, build
+from .._validate import real
 from ..exceptions import ParameterError, SettingError
 from ..io._values import plain
 from .frame import to_dataframe
+from .scheduler import check_address
 from .sweep import RunSpec, Sweep, runs
 
 if TYPE_CHECKING:
@@ -101,7 +103,7 @@ def run_study(case: Case, sweep: Sweep | None = None, *, client: Any = None,
               scheduler: str | None = None, threads: int | None = None,
               chunk_size: int | None = None,
               progress: Callable[[int], None] | None = None,
-              connect_timeout: float = 10.0) -> StudyResult:
+              connect_timeout: float = 10.0, security: Any = None) -> StudyResult:
     """Run the sweep ``sweep`` of ``case`` (default the case's ``[sweep]`` table).
 
     Parameters
@@ -113,8 +115,10 @@ def run_study(case: Case, sweep: Sweep | None = None, *, client: Any = None,
     client : dask.distributed.Client, optional
         Run on this Dask cluster.
     scheduler : str, optional
-        Or the address of a Dask scheduler (``"tcp://host:8786"``): a client is opened
-        for the study and closed after it.
+        Or the address of a Dask scheduler (``"tcp://host:8786"``, ``"tls://host:8786"``):
+        a client is opened for the study and closed after it. The address is checked
+        before any wait (`mrctl.batch.scheduler.check_address`). Results come back
+        pickled: use only schedulers you trust.
     threads : int, optional
         Local Rust threads (default: all cores); ignored on Dask.
     chunk_size : int, optional
@@ -124,6 +128,9 @@ def run_study(case: Case, sweep: Sweep | None = None, *, client: Any = None,
         Called with the number of runs just finished, as chunks complete.
     connect_timeout : float
         With ``scheduler``, seconds to wait for it (default 10).
+    security : distributed.Security, optional
+        With ``scheduler``, its TLS certificates (``tls://``;
+        `mrctl.batch.scheduler.tls_security` makes one from files).
 
     Returns
     -------
@@ -141,6 +148,12 @@ def run_study(case: Case, sweep: Sweep | None = None, *, client: Any = None,
     """
     if client is not None and scheduler is not None:
         raise ParameterError("give `client` or `scheduler`, not both", argument="scheduler")
+    if scheduler is not None:
+        check_address(scheduler)
+        real("connect_timeout", connect_timeout, positive=True, error=SettingError)
+    elif security is not None:
+        raise ParameterError("argument `security` applies to a `scheduler` address",
+                             argument="security")
     sweep = Sweep.from_case(case) if sweep is None else sweep
     specs = runs(case, sweep)
     meta = plain({"case": case.data, "case_path": case.path, "sweep": asdict(sweep)})
@@ -159,12 +172,14 @@ def run_study(case: Case, sweep: Sweep | None = None, *, client: Any = None,
                 progress(len(ch))
         return StudyResult(specs, results, f"local ({n} threads)", time.perf_counter() - t0,
                            meta)
-    out = _run_dask(case, specs, client, scheduler, chunk_size, progress, connect_timeout)
+    out = _run_dask(case, specs, client, scheduler, chunk_size, progress, connect_timeout,
+                    security)
     out.metadata.update(meta)
     return out
 
 
-def _run_dask(case, specs, client, scheduler, chunk_size, progress, timeout) -> StudyResult:
+def _run_dask(case, specs, client, scheduler, chunk_size, progress, timeout,
+              security=None) -> StudyResult:
     try:
         from dask.distributed import Client, as_completed
     except ImportError:  # pragma: no cover - dask is a declared extra
@@ -173,7 +188,8 @@ def _run_dask(case, specs, client, scheduler, chunk_size, progress, timeout) -> 
     own = client is None
     if own:
         try:
-            client = Client(scheduler, timeout=f"{float(timeout)}s")
+            kw = {} if security is None else {"security": security}
+            client = Client(scheduler, timeout=f"{float(timeout)}s", **kw)
         except (OSError, TimeoutError, ValueError) as e:
             raise SettingError(f"cannot reach the Dask scheduler {scheduler!r}: {e}",
                                argument="scheduler") from None

@@ -12,6 +12,7 @@ import click
 
 from .. import cases
 from ..batch import Sweep, run_study, write_parquet
+from ..batch.scheduler import check_address, tls_security
 from ..cases.schema import SCHEMA
 from ..exceptions import CaseFileError
 from ._common import RuntimeFailure, user_errors
@@ -105,9 +106,17 @@ def _table(out: dict[str, Any]) -> str:
                    "records=el-centro,northridge, controllers=passive-off,passive-on. "
                    "Repeat for several keys.")
 @click.option("--scheduler", metavar="ADDRESS", default=None,
-              help="Run on the Dask cluster of this scheduler (tcp://host:8786); the "
-                   "workers need mrctl installed. Default: locally, the Rust batch on all "
-                   "cores. Same results either way for the same seed.")
+              help="Run on the Dask cluster of this scheduler (tcp://host:8786, or "
+                   "tls://host:8786 with the --tls-* files); the workers need mrctl "
+                   "installed, and results come back pickled: use only a scheduler you "
+                   "trust. Default: locally, the Rust batch on all cores. Same results "
+                   "either way for the same seed.")
+@click.option("--tls-ca-file", default=None, metavar="FILE",
+              help="CA certificate of a tls:// scheduler (with --tls-cert).")
+@click.option("--tls-cert", default=None, metavar="FILE",
+              help="Client certificate for a tls:// scheduler (PEM).")
+@click.option("--tls-key", default=None, metavar="FILE",
+              help="Client key, if not in the --tls-cert file.")
 @click.option("--threads", type=click.IntRange(min=1), default=None,
               help="Local Rust threads (default: all cores).")
 @click.option("--out", "out_path", type=click.Path(dir_okay=False, path_type=Path),
@@ -123,6 +132,7 @@ def _table(out: dict[str, Any]) -> str:
 @click.option("--list", "list_cases", is_flag=True,
               help="List the shipped case names and exit.")
 def batch(case: str | None, sweep_items: tuple[str, ...], scheduler: str | None,
+          tls_ca_file: str | None, tls_cert: str | None, tls_key: str | None,
           threads: int | None, out_path: Path | None, as_json: bool, progress: bool,
           list_cases: bool) -> None:
     """Run the Monte Carlo study of CASE (a .toml case file or a shipped case name).
@@ -140,17 +150,28 @@ def batch(case: str | None, sweep_items: tuple[str, ...], scheduler: str | None,
         return
     if case is None:
         raise click.UsageError("missing argument CASE (a .toml file or a shipped case name)")
+    tls = (tls_ca_file, tls_cert, tls_key)
+    with user_errors({"scheduler": "--scheduler", "security": "--tls-cert",
+                      "tls_ca_file": "--tls-ca-file", "tls_cert": "--tls-cert",
+                      "tls_key": "--tls-key"}):
+        if scheduler is not None:
+            check_address(scheduler)
+        elif any(f is not None for f in tls):
+            raise click.UsageError("--tls-ca-file, --tls-cert and --tls-key apply to a "
+                                   "--scheduler tls://... address")
+        security = tls_security(*tls)
     c = load_case_arg(case)
     overrides = _sweep_overrides(sweep_items)
+    extra = {} if security is None else {"security": security}
     with user_errors({"threads": "--threads", "scheduler": "--scheduler"}):
         sweep = Sweep.from_case(c, **overrides)
         n_runs = sweep.samples * len(sweep.records or (1,)) * len(sweep.controllers or (1,))
         if progress:
             with click.progressbar(length=n_runs, label="runs", file=sys.stderr) as bar:
                 study = run_study(c, sweep, scheduler=scheduler, threads=threads,
-                                  progress=bar.update)
+                                  progress=bar.update, **extra)
         else:
-            study = run_study(c, sweep, scheduler=scheduler, threads=threads)
+            study = run_study(c, sweep, scheduler=scheduler, threads=threads, **extra)
     df = study.to_dataframe()
     if out_path is not None:
         try:

@@ -87,7 +87,8 @@ def _quantity(text: str | None, im, option: str, length: bool = False) -> float 
 @click.option("--threads", type=click.IntRange(min=1), default=None,
               help="Local Rust threads (default: all cores).")
 @click.option("--scheduler", metavar="ADDRESS", default=None,
-              help="Run on the Dask cluster of this scheduler (tcp://host:8786).")
+              help="Run on the Dask cluster of this scheduler (tcp://host:8786); results "
+                   "come back pickled: use only a scheduler you trust.")
 @click.option("--json", "as_json", is_flag=True, help="Print the summary as JSON (SI).")
 @click.option("--progress/--no-progress", default=True, show_default=True,
               help="Progress bar on stderr.")
@@ -116,6 +117,11 @@ def ida(case: str, records_: str | None, n_records: int | None, im: str | None,
     from ..risk import HuntFill, intensity_measure, risk_report
     from ..risk.case import case_model, ida_spec, im_levels
 
+    if scheduler is not None:
+        from ..batch.scheduler import check_address
+
+        with user_errors({"scheduler": "--scheduler"}):
+            check_address(scheduler)  # before the design and the 10 s connection wait
     c = load_case_arg(case)
     with user_errors({"store": "--store", "threads": "--threads", "im": "--im",
                       "levels": "--levels", "limit_states": "--limit-states",

@@ -31,8 +31,9 @@ from typing import Any, Sequence
 
 import numpy as np
 
+from .._validate import real
 from ..dampers import BoucWen
-from ..exceptions import ParameterError
+from ..exceptions import ParameterError, SettingError
 from ..structures import Structure
 from ._registry import register
 from .capacity import XDOT_REF, bouc_wen_capacity
@@ -82,6 +83,9 @@ def gain(design: str = "mixed") -> np.ndarray:
 
 
 def _check_structure(structure: Structure) -> None:
+    if not isinstance(structure, Structure):
+        raise ParameterError(f"argument `structure` must be a mrctl.structures.Structure, "
+                             f"got {type(structure).__name__}", argument="structure")
     d_s = np.asarray(structure.D_s, dtype=float)
     if structure.n_dof != 3 or not np.array_equal(d_s, np.eye(1, 3)):
         raise ParameterError(f"the H2/Hinf gain is designed for the 3-story building with "
@@ -134,6 +138,13 @@ class H2Hinf(LinearFeedback):
         if law == "model" and not isinstance(dampers[0], BoucWen):
             raise ParameterError("argument `dampers`[0] must be a mrctl.dampers.BoucWen for "
                                  "the inversion 7.29", argument="dampers")
+        # The cheap checks before the LMI design (tens of seconds) that `gain` may run.
+        real("period", period, positive=True, error=SettingError)
+        real("eps", eps, positive=True)
+        if f_max is not None and np.ndim(f_max) == 0:
+            real("f_max", f_max, positive=True)
+        if K is None and design not in DESIGNS:
+            gain(design)  # the error naming `design`
         given = K is not None
         super().__init__([("acc", i) for i in range(3)], [], [], [],
                          K if given else gain(design),
@@ -146,6 +157,10 @@ class H2Hinf(LinearFeedback):
 
 
 def _period(period, dt):
+    """The controller period: ``period``, else 5e-4 s or the run's ``dt`` if longer;
+    ``dt`` is checked here, before the design, not after it."""
+    if dt is not None:
+        dt = real("dt", dt, positive=True, error=SettingError)
     if period is not None:
         return period
     return DEFAULT_PERIOD if dt is None else max(dt, DEFAULT_PERIOD)
@@ -171,10 +186,11 @@ def _h2hinf_clipped(structure, dampers, *, v_max=5.0, period=None, dt=None, desi
     Options as ``h2hinf-model``, plus ``f_max`` (N, applied; default the Bouc-Wen
     capacity at ``v_max`` and ``xdot_ref`` = 5 cm/s times ``s_f``, the RTHT force scale).
     """
+    period = _period(period, dt)
     if f_max is None:
         try:
             f_max = bouc_wen_capacity(dampers[0], v_max, xdot_ref=xdot_ref, s_f=s_f)
         except (ParameterError, IndexError) as e:
             raise ParameterError(f"h2hinf-clipped: {e}", argument="f_max") from None
     return H2Hinf(structure, dampers, law="clipped", design=design, K=K, f_max=f_max,
-                  period=_period(period, dt))
+                  period=period)

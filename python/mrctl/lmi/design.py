@@ -24,6 +24,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .._validate import float_array, real
 from ..exceptions import (DesignVerificationError, InfeasibleDesign, NonFiniteError,
                           ParameterError, ShapeError)
 from .conic import ConicSolution, MatrixInequality, solve_conic
@@ -226,13 +227,14 @@ def mixed_h2_hinf_sof(A: ArrayLike, B1: ArrayLike, B2: ArrayLike, C1: ArrayLike,
     n, m, q, r, p = plant.dims
     x0v = None
     if x0 is not None:
-        x0v = np.asarray(x0, dtype=np.float64).ravel()
+        x0v = float_array("x0", x0).ravel()
         if x0v.size != n:
             raise ShapeError(f"argument `x0` has {x0v.size} entries for {n} states",
                              argument="x0")
         if not np.all(np.isfinite(x0v)):
             raise NonFiniteError("argument `x0` holds NaN or infinite entries", argument="x0")
     if gamma is not None:
+        gamma = real("gamma", gamma, positive=True)
         if mode != "mixed":
             raise ParameterError("argument `gamma`: minimizing J0 at a fixed gamma needs "
                                  "the H2 LMI 7.27, mode='mixed'", argument="gamma")
@@ -333,10 +335,12 @@ def _design(plant: Plant, sc: Scaling, mode: str, x0v: Array | None, gamma: floa
     def attempt(sol: ConicSolution, vs: Variables | None):
         if vs is None:
             return None, None
-        K_s = gain_from_variables(data, vs)
-        K = sc.su[:, None] * K_s / sc.so  # K = S_u K_s S_o^-1
-        g_out = float(np.sqrt(max(vs.g, 0.0) / to_scaled_g))
         try:
+            # A singular X1hat (or I + X1tilde X1hat^-1 D21) at the solver's point: no
+            # gain 7.28 there, a point that fails like one that does not verify.
+            K_s = gain_from_variables(data, vs)
+            K = sc.su[:, None] * K_s / sc.so  # K = S_u K_s S_o^-1
+            g_out = float(np.sqrt(max(vs.g, 0.0) / to_scaled_g))
             return (K, g_out, verify_design(plant, sc, vs, K, g_out, mode, x0v)), None
         except (DesignVerificationError, np.linalg.LinAlgError) as err:
             return None, err

@@ -26,6 +26,8 @@ Robust Nonlinear Control 3(1)):
 
 from __future__ import annotations
 
+import math
+import numbers
 from abc import ABC, abstractmethod
 from dataclasses import dataclass
 from typing import Callable, Union
@@ -33,6 +35,7 @@ from typing import Callable, Union
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .._validate import is_bool, show
 from ..exceptions import NonFiniteError, ParameterError
 
 __all__ = ["Spec", "RobustStability", "OutputDisturbance", "InputDisturbance",
@@ -42,7 +45,18 @@ Weight = Union[float, Callable[[float], float]]
 
 
 def _weight(W: Weight, omega: float, argument: str = "W") -> float:
-    w = float(W(omega)) if callable(W) else float(W)
+    value = W(omega) if callable(W) else W
+    if isinstance(value, np.ndarray) and value.size == 1 and value.dtype.kind in "iuf":
+        value = value.reshape(()).item()
+    if is_bool(value) or not isinstance(value, numbers.Real):
+        what = f"{argument}({omega})" if callable(W) else argument
+        raise ParameterError(f"weight `{what}` = {show(value)}: must be a real number > 0 "
+                             "(or a function of omega returning one)", argument=argument,
+                             value=value)
+    try:
+        w = float(value)
+    except OverflowError:
+        w = math.inf
     if not np.isfinite(w):
         raise NonFiniteError(f"weight `{argument}` at omega = {omega} is not finite",
                              argument=argument)
@@ -169,6 +183,11 @@ class Tracking:
     lower: Weight
     name = "tracking"
     closed_form = False
+
+    def __post_init__(self) -> None:
+        for argument in ("upper", "lower"):
+            if not callable(getattr(self, argument)):
+                _weight(getattr(self, argument), 1.0, argument)
 
     def delta_db(self, omega: float) -> float:
         """Allowed spread ``20 log10(B_U / B_L)`` at ``omega``."""
