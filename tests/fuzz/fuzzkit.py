@@ -7,17 +7,19 @@ exception, never a pyo3 ``PanicException``, never a hang.
 
 Profiles, chosen by ``MRCTL_FUZZ_PROFILE``:
 
-* ``bounded`` (default, part of the test command): 30 examples per test, the whole
-  suite in a few minutes;
-* ``soak``: 1,000 examples per test (about 40 tests: over 10,000 in all), for a run
-  before a release, one command::
+* ``bounded`` (default, part of the test command): 10 examples per test (fewer for the
+  costly ones, `fuzz`'s ``cost``), with a **fixed seed** (derandomized: every run sees
+  the same stream), the whole suite in well under a minute of CPU on an idle machine;
+* ``soak``: 1,000 examples per test (about 55 tests: over 50,000 in all), **random**
+  (a new stream each run, to keep finding new cases), for a run before a release, one
+  command::
 
       MRCTL_FUZZ_PROFILE=soak python -m pytest tests/fuzz -q
 
-``MRCTL_FUZZ_EXAMPLES=N`` overrides the count of either; ``MRCTL_FUZZ_SHRINK=0`` reports
-the first failing example as found, without shrinking it. With ``CI`` set (CI=true) the
-examples are derandomized, so CI sees the same stream every time; locally they are
-random, to keep finding new cases (a failure prints its reproducing example).
+``MRCTL_FUZZ_EXAMPLES=N`` overrides the count of either; ``MRCTL_FUZZ_SEED=N`` fixes the
+seed of a soak run (``CI`` set, as CI=true, fixes it too); ``MRCTL_FUZZ_SHRINK=0``
+reports the first failing example as found, without shrinking it. A failure prints its
+reproducing example (``@reproduce_failure`` blob).
 
 Hangs: hypothesis' ``deadline`` only judges a call that returns, so it cannot see one
 that never does. Every example runs under `watchdog` instead: ``SIGALRM`` after
@@ -25,9 +27,10 @@ that never does. Every example runs under `watchdog` instead: ``SIGALRM`` after
 `Hang` in the example, and ``faulthandler`` kills the process with every thread's
 traceback at twice that, for code that never returns to Python.
 
-Adding an entry point (simulate, controllers, lmi, qft in the next pass): write a
-strategy for its arguments (valid values mixed with `JUNK`), call it through `clean`,
-and pass what it returns to `assert_finite`; decorate the test with `fuzz`.
+Adding an entry point (simulate, controllers in the next pass): write a strategy for
+its arguments (valid values mixed with `JUNK`), call it through `clean`, and pass what
+it returns to `assert_finite`; decorate the test with `fuzz` (``cost=k`` runs 1/k of
+the examples, for an entry point that takes seconds a call).
 """
 
 from __future__ import annotations
@@ -45,6 +48,7 @@ from typing import Any, Callable, Iterator
 
 import numpy as np
 import pytest
+import hypothesis
 from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
 
@@ -53,12 +57,15 @@ from mrctl.exceptions import MrctlError
 __all__ = ["fuzz", "clean", "assert_finite", "watchdog", "Hang", "JUNK", "BAD_NUMBERS",
            "NONFINITE", "numbers", "arrays", "PROFILE"]
 
-_EXAMPLES = {"bounded": 30, "soak": 1000}
+_EXAMPLES = {"bounded": 10, "soak": 1000}
 PROFILE = os.environ.get("MRCTL_FUZZ_PROFILE", "bounded")
 if PROFILE not in _EXAMPLES:
     raise ValueError(f"MRCTL_FUZZ_PROFILE={PROFILE!r}: use one of {sorted(_EXAMPLES)}")
 EXAMPLES = int(os.environ.get("MRCTL_FUZZ_EXAMPLES", _EXAMPLES[PROFILE]))
 HANG_S = float(os.environ.get("MRCTL_FUZZ_HANG_S", "60"))
+SEED = os.environ.get("MRCTL_FUZZ_SEED")
+#: Fixed stream: the bounded profile always, a soak run under CI.
+DERANDOMIZE = PROFILE == "bounded" or (bool(os.environ.get("CI")) and SEED is None)
 
 _PHASES = [Phase.explicit, Phase.reuse, Phase.generate, Phase.target]
 if os.environ.get("MRCTL_FUZZ_SHRINK", "1") != "0":
@@ -66,7 +73,7 @@ if os.environ.get("MRCTL_FUZZ_SHRINK", "1") != "0":
 
 SETTINGS = settings(
     max_examples=EXAMPLES, deadline=None, database=None, phases=_PHASES,
-    derandomize=bool(os.environ.get("CI")), print_blob=True,
+    derandomize=DERANDOMIZE and SEED is None, print_blob=True,
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large,
                            HealthCheck.filter_too_much, HealthCheck.function_scoped_fixture])
 
@@ -97,15 +104,19 @@ def watchdog(seconds: float = HANG_S) -> Iterator[None]:
         faulthandler.cancel_dump_traceback_later()
 
 
-def fuzz(*given_args: Any, **given_kwargs: Any) -> Callable:
-    """``@given(...)`` with the profile's settings, each example under `watchdog`."""
+def fuzz(*given_args: Any, cost: int = 1, **given_kwargs: Any) -> Callable:
+    """``@given(...)`` with the profile's settings, each example under `watchdog`;
+    ``cost=k`` runs ``1/k`` of the profile's examples (at least 3)."""
     def deco(fn: Callable) -> Callable:
         @functools.wraps(fn)
         def example(*args: Any, **kwargs: Any) -> Any:
             with watchdog():
                 return fn(*args, **kwargs)
 
-        return SETTINGS(given(*given_args, **given_kwargs)(example))
+        test = given(*given_args, **given_kwargs)(example)
+        if SEED is not None:
+            test = hypothesis.seed(int(SEED))(test)
+        return settings(SETTINGS, max_examples=max(3, EXAMPLES // cost))(test)
 
     return deco
 

@@ -61,6 +61,8 @@ REC = ["el-centro", "northridge", "x", "@acc.txt", "@bin.dat", "@dir", "@fifo", 
 COMMANDS = {
     "records list": ([], {"--json": None, "--bogus": None}),
     "records inspect": ([("", REC)], {"--units": ["g", "gal", "furlong", ""], "--dt": NUM,
+                                      "--dt-record": NUM, "--column": ["0", "1", "x", "-1"],
+                                      "--values-per-line": ["1", "5", "0", "x"],
                                       "--json": None}),
     "records plot": ([("", REC), ("--out", ["@out", "@dir", "x.xyz", "/dev/null"])],
                      {"--units": ["g", "x"], "--dt": NUM, "--scale": NUM,
@@ -80,6 +82,9 @@ COMMANDS = {
     "batch": ([("", ["three-story-monte-carlo", "@case.toml", "@deep.toml", "@bin.dat",
                      "@fifo", "x"]), ("--sweep", ["samples=1"]), ("--no-progress", None)],
               {"--sweep": SWEEPS, "--json": None, "--threads": ["1", "0", "x"],
+               # only malformed addresses: a well-formed one would wait for its scheduler
+               "--scheduler": ["tcp://localhost:99999", "ftp://h:1", "tcp://:1", "h:x", ""],
+               "--tls-cert": ["@acc.txt", "@dir", "@fifo"],
                "--out": ["@out", "@dir"], "--list": None}),
     "identify": ([("--model", ["bingham", "bouc-wen", "x"]),
                   ("--data", ["@test.csv", "@bin.dat", "@fifo", "@dir", "/dev/zero", "x"]),

@@ -108,7 +108,7 @@ def test_flipped_bytes(name, flips):
     _load(bytes(data))
 
 
-@fuzz(ds=rewritten())
+@fuzz(ds=rewritten(), cost=3)
 def test_rewritten_file(ds):
     fd, path = tempfile.mkstemp(suffix=".nc")
     os.close(fd)

@@ -61,7 +61,7 @@ def folder(tmp_path_factory) -> Path:
 
 @pytest.mark.skipif(not Path("/dev/zero").exists(), reason="no /dev/zero")
 def test_record_dev_zero_and_fifo(folder):
-    assert_error(run("records", "inspect", "/dev/zero", "--units", "g", "--dt", "0.01"), 2,
+    assert_error(run("records", "inspect", "/dev/zero", "--units", "g", "--dt-record", "0.01"), 2,
                  "character device")
     if (folder / "fifo").exists():
         assert_error(run("simulate", "--structure", "three-story", "--controller", "passive-on",

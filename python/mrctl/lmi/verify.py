@@ -27,7 +27,9 @@ import numpy as np
 import scipy.linalg as sla
 from numpy.typing import ArrayLike, NDArray
 
-from ..exceptions import ConvergenceError, DesignVerificationError, ParameterError
+from .._validate import finite_array
+from ..exceptions import (ConvergenceError, DesignVerificationError, ParameterError,
+                          ShapeError)
 from .problem import LMIData, Plant, Variables, h2_normalizer, lmi_h2, lmi_hinf, plant_data
 from .scaling import Scaling, congruence_h2, congruence_hinf, scale, unscale_variables
 
@@ -128,7 +130,17 @@ def hinf_norm(A: ArrayLike, B: ArrayLike, C: ArrayLike, D: ArrayLike,
     >>> round(float(norm * 2 * zeta * wn ** 2 * np.sqrt(1 - zeta ** 2)), 9), round(w, 4)
     (1.0, 9.9999)
     """
-    A, B, C, D = (np.atleast_2d(np.asarray(a, dtype=np.float64)) for a in (A, B, C, D))
+    A, B, C, D = _realization(A, B, C, D)
+    try:
+        return _hinf_norm(A, B, C, D, rtol, max_iter)
+    except np.linalg.LinAlgError as e:  # entries near the float range (1e200 ...)
+        raise ParameterError(f"arguments `A`, `B`, `C`, `D`: the frequency response "
+                             f"cannot be computed in double precision ({e}; check the "
+                             "units)", argument="A") from None
+
+
+def _hinf_norm(A: Array, B: Array, C: Array, D: Array, rtol: float,
+               max_iter: int) -> tuple[float, float]:
     poles = np.linalg.eigvals(A)
     if poles.size and poles.real.max() >= 0:
         return float("inf"), float("nan")
@@ -136,6 +148,9 @@ def hinf_norm(A: ArrayLike, B: ArrayLike, C: ArrayLike, D: ArrayLike,
     gains = [_sigma_max(A, B, C, D, w) for w in candidates]
     k = int(np.argmax(gains))
     lb, w_peak = max(gains[k], float(np.linalg.norm(D, 2))), candidates[k]
+    if not np.isfinite(lb):
+        raise ParameterError("arguments `A`, `B`, `C`, `D`: the frequency response "
+                             "overflows double precision (check the units)", argument="A")
     if lb == 0.0:
         return 0.0, 0.0
     for _ in range(max_iter):
@@ -150,6 +165,28 @@ def hinf_norm(A: ArrayLike, B: ArrayLike, C: ArrayLike, D: ArrayLike,
         lb, w_peak = g[j], float(mids[j])
     raise ConvergenceError(f"Hinf norm iteration did not converge in {max_iter} steps",
                            argument="max_iter", best=lb)
+
+
+def _realization(*mats: ArrayLike) -> tuple[Array, ...]:
+    """``A, B, C, D`` as finite real 2-D arrays of agreeing shapes (n x n, n x m,
+    p x n, p x m), else a `ShapeError` / `NonFiniteError` naming the matrix."""
+    out = []
+    for name, a in zip("ABCD", mats):
+        arr = np.atleast_2d(finite_array(name, a))
+        if arr.ndim != 2:
+            raise ShapeError(f"argument `{name}` must be a matrix, got shape {arr.shape}",
+                             argument=name)
+        out.append(arr)
+    A, B, C, D = out
+    n = A.shape[0]
+    want = {"A": (n, n), "B": (n, B.shape[1]), "C": (C.shape[0], n),
+            "D": (C.shape[0], B.shape[1])}
+    for name, arr in zip("ABCD", out):
+        if arr.shape != want[name]:
+            raise ShapeError(f"argument `{name}` has shape {arr.shape}, expected "
+                             f"{want[name]} (A n x n, B n x m, C p x n, D p x m)",
+                             argument=name)
+    return A, B, C, D
 
 
 def closed_loop(plant: Plant, K: Array) -> tuple[Array, Array, Array, Array, Array]:

@@ -26,6 +26,7 @@ import scipy.linalg
 import scipy.signal
 from numpy.typing import ArrayLike, NDArray
 
+from .._validate import real
 from ..exceptions import NonFiniteError, ParameterError, SettingError, ShapeError
 
 __all__ = ["Compensator", "lead_lag"]
@@ -309,7 +310,9 @@ def lead_lag(phase_deg: float, omega: float, gain: float = 1.0) -> Compensator:
     ParameterError
         If ``|phase_deg| >= 90`` or ``phase_deg == 0`` or ``omega <= 0``.
     """
-    if not (0 < abs(phase_deg) < 90) or not (np.isfinite(omega) and omega > 0):
+    phase_deg, omega = real("phase_deg", phase_deg), real("omega", omega, positive=True)
+    real("gain", gain)
+    if not 0 < abs(phase_deg) < 90:
         raise ParameterError("lead/lag needs 0 < |phase_deg| < 90 and omega > 0",
                              argument="phase_deg")
     s = np.sin(np.radians(abs(phase_deg)))

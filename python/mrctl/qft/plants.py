@@ -24,6 +24,7 @@ from typing import Callable, Mapping, Sequence
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .._validate import is_integer, real
 from ..exceptions import NonFiniteError, ParameterError, ShapeError
 
 __all__ = ["UncertainPlant", "IntervalSamples", "interval", "percent", "values",
@@ -83,10 +84,10 @@ def interval(lo: float, hi: float, n: int = 5) -> NDArray[np.float64]:
     ParameterError
         If ``lo > hi`` or ``n < 1`` (``n == 1`` needs ``lo == hi``).
     """
-    lo_, hi_ = _finite_array([lo, hi], "interval")
+    lo_, hi_ = real("lo", lo), real("hi", hi)
     if lo_ > hi_:
         raise ParameterError(f"interval [{lo}, {hi}] is empty", argument="lo")
-    if int(n) != n or n < 1 or (n == 1 and lo_ != hi_):
+    if not is_integer(n) or n < 1 or (n == 1 and lo_ != hi_):
         raise ParameterError(f"argument `n` = {n!r} must be an integer >= 2 "
                              "(1 for a point)", argument="n")
     samples = np.linspace(lo_, hi_, int(n))
@@ -101,9 +102,10 @@ def percent(nominal: float, pct: float, n: int = 3) -> NDArray[np.float64]:
     ParameterError
         If ``pct`` is negative or not below 100.
     """
-    if not 0.0 <= pct < 100.0:
+    if not 0.0 <= real("pct", pct) < 100.0:
         raise ParameterError(f"argument `pct` = {pct!r} must be in [0, 100)",
                              argument="pct")
+    nominal = real("nominal", nominal)
     if pct == 0.0:
         return _finite_array([nominal], "nominal")
     lo, hi = sorted((nominal * (1 - pct / 100), nominal * (1 + pct / 100)))
