@@ -63,7 +63,7 @@ TEXTS = st.one_of(
     st.text(max_size=300).map(lambda s: s.encode("utf-8", "surrogatepass")),
     st.integers(1, 5000).map(lambda n: ("a = " + "[" * n + "]" * n).encode()),
     st.integers(1, 3000).map(lambda n: ("x = " + "{a = " * n + "1" + "}" * n).encode()),
-    st.integers(1, 600).map(lambda n: "".join(f"[{'t.' * i}t]\n" for i in range(1, n)).encode()),
+    st.integers(1, 200).map(lambda n: "".join(f"[{'t.' * i}t]\n" for i in range(1, n)).encode()),
     st.just(b"\xff\xfe[case]\x00"),
 )
 

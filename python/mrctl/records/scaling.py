@@ -17,6 +17,8 @@ a period range, and the ASCE 7 design spectrum.
 
 from __future__ import annotations
 
+import numbers
+
 from dataclasses import dataclass
 from typing import Any, Callable, Sequence
 
@@ -44,11 +46,13 @@ def _records(records: Any) -> list[Record]:
 
 
 def _positive(name: str, value: Any) -> float:
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        x = float("nan")
-    if isinstance(value, bool) or not (np.isfinite(x) and x > 0):
+    x = float("nan")
+    if isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_)):
+        try:
+            x = float(value)
+        except OverflowError:  # an integer beyond the float range
+            pass
+    if not (np.isfinite(x) and x > 0):
         raise ParameterError(f"argument `{name}` = {value!r}: must be a finite number > 0",
                              argument=name, value=value)
     return x

@@ -22,10 +22,11 @@ from dataclasses import dataclass
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
-from typing import TYPE_CHECKING, Iterator, Sequence
+from typing import TYPE_CHECKING, Any, Iterator, Sequence
 
 import numpy as np
 
+from .._files import read_file
 from ..exceptions import ParameterError, RecordFormatError
 from .loader import load
 from .record import Record
@@ -220,13 +221,24 @@ def load_folder(path: str | os.PathLike[str], pattern: str = "*.AT2",
     """
     import pandas as pd
 
-    folder = Path(path)
+    try:
+        folder = Path(path)
+    except TypeError:
+        raise ParameterError(f"argument `path` = {path!r}: a folder path must be a string "
+                             "or path-like", argument="path") from None
     if not folder.is_dir():
         raise ParameterError(f"argument `path` = {str(path)!r} is not a folder",
                              argument="path")
+    if not isinstance(pattern, str) or not pattern.strip():
+        raise ParameterError(f"argument `pattern` = {pattern!r}: a glob of file names such "
+                             "as '*.AT2'", argument="pattern")
     low = pattern.lower()
-    files = sorted(p for p in folder.iterdir()
-                   if p.is_file() and Path(p.name.lower()).match(low))
+    try:
+        files = sorted(p for p in folder.iterdir()
+                       if p.is_file() and Path(p.name.lower()).match(low))
+    except ValueError as e:  # a pattern pathlib refuses
+        raise ParameterError(f"argument `pattern` = {pattern!r}: {e}",
+                             argument="pattern") from None
     if not files:
         raise ParameterError(f"no file matching {pattern!r} in {folder}", argument="path")
     recs, heads = [], []
@@ -236,7 +248,7 @@ def load_folder(path: str | os.PathLike[str], pattern: str = "*.AT2",
         heads.append(rec.provenance.splitlines()[0] if rec.provenance else "")
     table = pd.DataFrame({"file": [f.name for f in files], "header": heads})
     if metadata is not None:
-        given = metadata if isinstance(metadata, pd.DataFrame) else pd.read_csv(metadata)
+        given = metadata if isinstance(metadata, pd.DataFrame) else _read_metadata(metadata)
         if "file" not in given.columns:
             raise RecordFormatError("argument `metadata` needs a column `file`",
                                     argument="metadata")
@@ -247,3 +259,17 @@ def load_folder(path: str | os.PathLike[str], pattern: str = "*.AT2",
         table = table[["file"]].merge(given, on="file", how="left")
     table.insert(1, "name", [r.name for r in recs])
     return RecordSet(str(folder), tuple(recs), table)
+
+
+def _read_metadata(path: Any) -> "pd.DataFrame":
+    """The CSV at ``path``, read as the record files are (a regular file, size cap)."""
+    import io
+
+    import pandas as pd
+
+    data = read_file(path, argument="metadata", what="metadata file")
+    try:
+        return pd.read_csv(io.BytesIO(data))
+    except (ValueError, UnicodeDecodeError, pd.errors.ParserError) as e:
+        raise RecordFormatError(f"argument `metadata`: {path} is not a CSV table "
+                                f"({type(e).__name__})", argument="metadata") from None
