@@ -42,6 +42,7 @@ import numpy as np
 
 from .._files import check_within, read_file
 from .._validate import show
+from ..closed_loop import Settings
 from ..exceptions import (CaseFileError, FileAccessError, FileMissingError, MrctlError,
                           NotARegularFileError)
 from .schema import (ARRAY_TABLES, CHANNEL_DIMENSIONS, DIMENSIONS, REQUIRED_TABLES, SCHEMA,
@@ -254,10 +255,14 @@ def _check(path: str, data: dict[str, Any]) -> None:
     """Rules between keys."""
     s = data["structure"]
     if "preset" in s:
-        for k in ("M", "C", "K", "dampers", "floor_names"):
+        for k in ("M", "C", "K", "floor_names"):
             if k in s:
                 raise _err(path, f"structure.{k}", "give either structure.preset or the "
                                                    "matrices M, C, K, not both")
+        if "dampers" in s and s["preset"] == "three-story":
+            raise _err(path, "structure.dampers", "the three-story preset has its damper at "
+                                                  "the first floor (4.19); give the matrices "
+                                                  "to move it")
     else:
         for k in ("M", "C", "K", "dampers"):
             if k not in s:
@@ -275,7 +280,7 @@ def _check(path: str, data: dict[str, Any]) -> None:
     if "parameters" in dm and "model" not in dm:
         raise _err(path, "dampers.model", "required with dampers.parameters")
     integ = data.get("integration", {})
-    method = integ.get("method", "rk4")
+    method = integ.get("method", Settings.method)
     if "substeps" in integ:
         if integ["substeps"] < 1:
             raise _err(path, "integration.substeps", "must be >= 1")

@@ -17,7 +17,7 @@ from typing import Any, Sequence
 import numpy as np
 
 from .. import controllers as _controllers
-from ..closed_loop import simulate_batch
+from ..closed_loop import Settings, simulate_batch
 from ..exceptions import DivergenceError, MrctlError
 from ..records import Record
 from ..structures import Structure
@@ -66,10 +66,10 @@ def _controller(chunk: Chunk, dampers: list) -> Any:
     c = chunk.controller
     if not isinstance(c, str):
         return c
-    s = chunk.settings
-    context = {"s_l": s.get("s_l", 1.0), "s_f": s.get("s_f", 1.0), "dt": s.get("dt", 5e-4)}
-    return _controllers.make(c, chunk.structure, dampers,
-                             v_max=float(np.max(s.get("v_max", 5.0))), context=context)
+    s = Settings().replace(**chunk.settings)  # the defaults of the settings not given
+    context = {"s_l": s.s_l, "s_f": s.s_f, "dt": s.dt}
+    return _controllers.make(c, chunk.structure, dampers, v_max=float(np.max(s.v_max)),
+                             context=context)
 
 
 def _row(chunk: Chunk, run: tuple[str, Record, float, float], res: dict | None,

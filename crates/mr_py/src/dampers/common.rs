@@ -81,21 +81,7 @@ pub fn finite_output<T: AsRef<[f64]>>(py: Python<'_>, what: &str, values: T) -> 
     Ok(values)
 }
 
-/// A contiguous view of a 1-D float64 array, or a `ShapeError` naming it.
-pub fn slice<'a>(
-    py: Python<'_>,
-    name: &str,
-    a: &'a PyReadonlyArray1<'_, f64>,
-) -> PyResult<&'a [f64]> {
-    a.as_slice().map_err(|_| {
-        binding_error(
-            py,
-            "ShapeError",
-            name,
-            format!("argument `{name}` must be a contiguous 1-D float64 array"),
-        )
-    })
-}
+pub use crate::convert::slice;
 
 /// The state passed from Python, checked against the model's state length.
 pub fn state_from<M: DamperModel>(py: Python<'_>, model: &M, state: &[f64]) -> PyResult<M::State> {
