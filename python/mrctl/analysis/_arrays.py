@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..exceptions import NonFiniteError, ShapeError, TimeVectorError
+from .._validate import float_array
+from ..exceptions import NonFiniteError, ParameterError, ShapeError, TimeVectorError
 
 
 def history(name: str, a: ArrayLike, n: int | None = None) -> NDArray[np.float64]:
@@ -13,11 +14,7 @@ def history(name: str, a: ArrayLike, n: int | None = None) -> NDArray[np.float64
 
     ``n``, when given, is the required number of samples N.
     """
-    try:
-        arr = np.asarray(a, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise ShapeError(f"argument `{name}` is not a numeric array: {exc}",
-                         argument=name) from None
+    arr = float_array(name, a)
     if arr.ndim == 1:
         arr = arr[:, None]
     if arr.ndim != 2 or arr.shape[0] < 2:
@@ -33,11 +30,7 @@ def history(name: str, a: ArrayLike, n: int | None = None) -> NDArray[np.float64
 
 def time_vector(name: str, t: ArrayLike) -> NDArray[np.float64]:
     """``t`` as a finite, strictly increasing 1-D float array of at least two samples."""
-    try:
-        arr = np.asarray(t, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise ShapeError(f"argument `{name}` is not a numeric array: {exc}",
-                         argument=name) from None
+    arr = float_array(name, t)
     if arr.ndim != 1 or arr.size < 2:
         raise ShapeError(f"argument `{name}` must be 1-D with at least 2 samples, got shape "
                          f"{arr.shape}", argument=name)
@@ -48,7 +41,18 @@ def time_vector(name: str, t: ArrayLike) -> NDArray[np.float64]:
     return arr
 
 
-def energy(t: NDArray[np.float64], y: NDArray[np.float64]) -> float:
+def energy(t: NDArray[np.float64], y: NDArray[np.float64], name: str = "y") -> float:
     """int y^T y dt over ``t``, trapezoidal; ``y`` of shape (N, m)."""
-    s = np.sum(y * y, axis=1)
-    return float(np.sum(0.5 * (s[1:] + s[:-1]) * np.diff(t)))
+    with np.errstate(over="ignore", invalid="ignore"):
+        s = np.sum(y * y, axis=1)
+        e = float(np.sum(0.5 * (s[1:] + s[:-1]) * np.diff(t)))
+    return finite_result(name, e)
+
+
+def finite_result(name: str, value: float) -> float:
+    """``value`` if finite, else a `ParameterError`: the input ``name`` is so large that
+    the result overflows double precision."""
+    if not np.isfinite(value):
+        raise ParameterError(f"argument `{name}`: the result overflows (values beyond double "
+                             "precision); check the units", argument=name)
+    return value

@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-import math
-import numbers
 from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .._validate import float_array, real
 from ..exceptions import NonFiniteError, ParameterError, ShapeError, TimeVectorError, UnitsError
 from .baseline import GroundMotion, baseline_correct
 from .resample import resample
@@ -21,12 +20,7 @@ UNIFORM_TOLERANCE = 1e-3
 
 
 def _real(name: str, value: Any, positive: bool = False) -> float:
-    ok = isinstance(value, numbers.Real) and not isinstance(value, bool) and math.isfinite(value)
-    if ok and (not positive or value > 0):
-        return float(value)
-    want = "a finite number > 0" if positive else "a finite number"
-    raise ParameterError(f"argument `{name}` = {value!r}: must be {want}", argument=name,
-                         value=value)
+    return real(name, value, positive=positive)
 
 
 def _finite(name: str, a: NDArray[np.float64]) -> None:
@@ -41,16 +35,22 @@ def _finite(name: str, a: NDArray[np.float64]) -> None:
 
 
 def _vector(name: str, a: ArrayLike) -> NDArray[np.float64]:
-    try:
-        arr = np.array(a, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise ShapeError(f"argument `{name}` is not a numeric array: {exc}",
-                         argument=name) from None
+    arr = float_array(name, a, copy=True)
     if arr.ndim != 1 or arr.size < 2:
         raise ShapeError(f"argument `{name}` must be 1-D with at least 2 samples, got shape "
                          f"{arr.shape}", argument=name)
     _finite(name, arr)
     return arr
+
+
+def _times(name: str, a: NDArray[np.float64], factor: float) -> NDArray[np.float64]:
+    """``a * factor`` if finite; else a `ParameterError`: ``name`` made it overflow."""
+    with np.errstate(over="ignore"):
+        acc_si = a * factor
+    if not np.all(np.isfinite(acc_si)):
+        raise ParameterError(f"argument `{name}`: the acceleration overflows double precision "
+                             "(in m/s2)", argument=name)
+    return acc_si
 
 
 def uniform_step(t: NDArray[np.float64]) -> tuple[float, float]:
@@ -156,7 +156,8 @@ class Record:
             t0, step = uniform_step(tv)
         else:
             t0, step = 0.0, _real("dt", dt, positive=True)
-        self._set(a * to_si(u), step, t0, str(name), u, str(provenance))
+        self._set(_times("acc", a, to_si(u)), step, t0, str(name), u,
+                  str(provenance))
 
     def _set(self, acc_si: NDArray[np.float64], dt: float, t0: float, name: str, units: str,
              provenance: str) -> None:
@@ -248,7 +249,13 @@ class Record:
         >>> Record([0.0, 9.80665], dt=0.01, units="m/s2").in_units("g")
         array([0., 1.])
         """
-        return self._acc / to_si(units)
+        factor = to_si(units)
+        with np.errstate(over="ignore"):
+            out = self._acc / factor
+        if not np.all(np.isfinite(out)):
+            raise ParameterError(f"argument `units` = {units!r}: the acceleration overflows "
+                                 "double precision in these units", argument="units")
+        return out
 
     # --- transformations ------------------------------------------------------------
     def scaled(self, factor: float) -> Record:
@@ -264,7 +271,8 @@ class Record:
         0.4
         """
         f = _real("factor", factor)
-        return self._derived(self._acc * f, self._dt, f"scaled by {f:g}")
+        return self._derived(_times("factor", self._acc, f), self._dt,
+                             f"scaled by {f:g}")
 
     def time_scaled(self, factor: float) -> Record:
         """The record on a stretched time axis, ``t -> t0 + factor (t - t0)``, same acceleration.
@@ -302,6 +310,15 @@ class Record:
         (``scipy.signal.resample_poly``) that keeps the content below the old Nyquist
         frequency and anti-aliases on a coarser step. See `mrctl.records.resample`.
 
+        Raises
+        ------
+        ParameterError
+            ``dt`` not a finite step > 0.
+        SizeLimitError
+            The new record would hold more than `mrctl.limits.max_samples` samples.
+        SettingError
+            Unknown ``method``, or a step ratio ``"bandlimited"`` cannot take.
+
         Examples
         --------
         >>> rec = Record([0.0, 1.0, 0.0], dt=0.02, units="m/s2")
@@ -309,7 +326,8 @@ class Record:
         array([0.  , 0.25, 0.5 , 0.75, 1.  , 0.75, 0.5 , 0.25, 0.  ])
         """
         a = resample(self._acc, self._dt, dt, method)
-        return self._derived(a, float(dt), f"resampled to dt = {float(dt):g} s ({method})")
+        h = float(dt)
+        return self._derived(a, h, f"resampled to dt = {h:g} s ({method})")
 
     def ground_motion(self, order: int = 3, rest_at_end: bool = True) -> GroundMotion:
         """Ground acceleration, velocity and displacement, baseline-corrected.

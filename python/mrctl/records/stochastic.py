@@ -24,7 +24,8 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..exceptions import ShapeError
+from .._validate import float_array, seed as _seed
+from ..exceptions import ParameterError, ShapeError
 from .record import Record, _finite, _real
 from .synthetic import n_samples
 
@@ -35,8 +36,9 @@ def kanai_tajimi_transfer(omega: ArrayLike, omega_g: float, zeta_g: float
                           ) -> NDArray[np.complex128]:
     """Frequency response from the white noise to the ground acceleration, ``|H|^2 = S/S0``."""
     w = np.asarray(omega, dtype=np.float64)
-    num = omega_g**2 + 2j * zeta_g * omega_g * w
-    return num / (omega_g**2 - w**2 + 2j * zeta_g * omega_g * w)
+    wg, zg = np.float64(omega_g), np.float64(zeta_g)  # overflow gives inf, not OverflowError
+    num = wg**2 + 2j * zg * wg * w
+    return num / (wg**2 - w**2 + 2j * zg * wg * w)
 
 
 def kanai_tajimi_psd(omega: ArrayLike, S0: float, omega_g: float, zeta_g: float
@@ -50,12 +52,25 @@ def kanai_tajimi_psd(omega: ArrayLike, S0: float, omega_g: float, zeta_g: float
     >>> round(float(kanai_tajimi_psd(15.6, S0=1.0, omega_g=15.6, zeta_g=0.5)), 12)  # 1 + 1/(4 z^2)
     2.0
     """
-    s0 = _real("S0", S0, positive=True)
-    wg = _real("omega_g", omega_g, positive=True)
-    zg = _real("zeta_g", zeta_g, positive=True)
-    w = np.asarray(omega, dtype=np.float64)
-    c = 4 * zg**2 * wg**2 * w**2
-    return s0 * (wg**4 + c) / ((wg**2 - w**2) ** 2 + c)
+    # numpy scalars: an overflow gives inf (refused below), not OverflowError
+    s0 = np.float64(_real("S0", S0, positive=True))
+    wg = np.float64(_real("omega_g", omega_g, positive=True))
+    zg = np.float64(_real("zeta_g", zeta_g, positive=True))
+    w = float_array("omega", omega)
+    _finite("omega", np.atleast_1d(w))
+    with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
+        c = 4 * zg**2 * wg**2 * w**2
+        low = s0 * (wg**4 + c) / ((wg**2 - w**2) ** 2 + c)
+        # above omega_g, the same ratio divided through by omega^2 (no inf/inf at large omega)
+        k = 4 * zg**2 * wg**2
+        wa = np.where(np.abs(w) > wg, w, 1.0)
+        high = s0 * (wg**4 / wa**2 + k) / ((wg**2 / wa - wa) ** 2 + k)
+        out = np.where(np.abs(w) > wg, high, low)
+    if not np.all(np.isfinite(out)):
+        raise ParameterError(f"arguments `S0` = {S0!r}, `omega_g` = {omega_g!r}, `zeta_g` = "
+                             f"{zeta_g!r}: the PSD overflows double precision", argument="S0",
+                             value=S0)
+    return out
 
 
 def kanai_tajimi(
@@ -105,24 +120,29 @@ def kanai_tajimi(
     ...                               envelope=env).acc).all())
     True
     """
-    n = n_samples(duration, dt)
+    n = n_samples(duration, dt, "kanai_tajimi")
     s0 = _real("S0", S0, positive=True)
     wg = _real("omega_g", omega_g, positive=True)
     zg = _real("zeta_g", zeta_g, positive=True)
+    seed = _seed("seed", seed)
     rng = np.random.default_rng(seed)
-    w = rng.standard_normal(n) * np.sqrt(2 * np.pi * s0 / dt)
-    omega = 2 * np.pi * np.fft.rfftfreq(n, dt)
-    a = np.fft.irfft(kanai_tajimi_transfer(omega, wg, zg) * np.fft.rfft(w), n)
+    with np.errstate(all="ignore"):  # an overflow is refused below, naming S0
+        w = rng.standard_normal(n) * np.sqrt(2 * np.pi * np.float64(s0) / dt)
+        omega = 2 * np.pi * np.fft.rfftfreq(n, dt)
+        a = np.fft.irfft(kanai_tajimi_transfer(omega, wg, zg) * np.fft.rfft(w), n)
     env_text = "none"
     if envelope is not None:
         t = np.arange(n) * dt
-        e = np.asarray(envelope(t) if callable(envelope) else envelope, dtype=np.float64)
+        e = float_array("envelope", envelope(t) if callable(envelope) else envelope)
         if e.shape != (n,):
             raise ShapeError(f"argument `envelope` gives shape {e.shape}, need ({n},)",
                              argument="envelope")
         _finite("envelope", e)
         a = a * e
         env_text = getattr(envelope, "__name__", "samples")
+    if not np.all(np.isfinite(a)):
+        raise ParameterError(f"argument `S0` = {S0!r}: the realization overflows (non-finite "
+                             "samples); use a smaller S0 or a larger dt", argument="S0", value=S0)
     return Record(a, dt=dt, units="m/s2", name=f"Kanai-Tajimi seed {seed}",
                   provenance=f"synthetic Kanai-Tajimi: S0 = {s0:g} (m/s2)^2 s/rad, omega_g = "
                              f"{wg:g} rad/s, zeta_g = {zg:g}, seed {seed}, envelope {env_text}")

@@ -29,8 +29,9 @@ import re
 
 import numpy as np
 
+from .._validate import real
 from ..exceptions import ParameterError, RecordFormatError, TimeVectorError, UnitsError
-from ._numbers import check_finite
+from ._numbers import check_finite, token_hint
 from .record import Record, uniform_step
 from .units import canonical_units
 
@@ -45,6 +46,14 @@ TIME_FRACTION = 0.9
 
 def _float(tok: str) -> float:
     return float(tok.strip().replace("D", "E").replace("d", "e"))
+
+
+def _is_number(tok: str) -> bool:
+    try:
+        _float(tok)
+    except ValueError:
+        return False
+    return True
 
 
 def parse_text(lines: list[str], where: str, units: str | None = None, dt: float | None = None,
@@ -110,8 +119,10 @@ def parse_text(lines: list[str], where: str, units: str | None = None, dt: float
             if first_data and names is None:
                 names = [f.strip() for f in fields]
                 continue
-            raise RecordFormatError(f"{where}, line {i}: not a row of numbers: {ln!r}",
-                                    argument="path", line=i) from None
+            k = next(k for k, f in enumerate(fields) if not _is_number(f))
+            raise RecordFormatError(f"{where}, line {i}: field {k + 1} is not a number"
+                                    f"{token_hint(fields[k])}", argument="path", line=i,
+                                    field=k + 1) from None
         first_data = False
         if rows and len(vals) != len(rows[0]):
             raise RecordFormatError(f"{where}, line {i}: {len(vals)} fields where the first data "
@@ -211,7 +222,7 @@ def parse_text(lines: list[str], where: str, units: str | None = None, dt: float
             i = exc.index
             raise TimeVectorError(f"{where}, line {int(lines_arr[i])}: {exc}", argument="t",
                                   index=i, line=int(lines_arr[i])) from None
-        if dt is not None and abs(float(dt) - file_dt) > 1e-6 * file_dt:
+        if dt is not None and abs(real("dt", dt, positive=True) - file_dt) > 1e-6 * file_dt:
             raise TimeVectorError(f"{where}: argument `dt` = {dt!r} contradicts the file's time "
                                   f"column (dt = {file_dt:.6g} s)", argument="dt", value=dt)
         return Record(acc, t=t, units=stated, name=label, provenance="\n".join(prov))
