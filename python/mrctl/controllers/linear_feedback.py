@@ -163,6 +163,48 @@ class LinearFeedback(Controller):
                                         else set())
                                      | ({"q", "qd"} if law == "bouc-wen-inverse" else set())))
 
+    @classmethod
+    def from_lti(cls, sys: Any, period: float, method: str = "tustin", *,
+                 law: str, outputs: Sequence[tuple[str, int]] | None = None,
+                 prewarp: float | None = None, **kwargs: Any) -> "LinearFeedback":
+        """From a python-control or scipy.signal linear system ``sys`` (inputs the
+        measured ``outputs``, outputs one desired force or command per damper).
+
+        A continuous ``sys`` is discretized at ``period`` (``method`` ``"tustin"``,
+        optionally prewarped at ``prewarp`` rad/s, or ``"zoh"``); a discrete one must
+        have been sampled at ``period`` (see `mrctl.controllers.lti_interop`).
+        ``outputs`` defaults to the input names of a python-control ``sys`` when they
+        are measured-output names (``"drift[0]"``, ``"acc[2]"``, ``"ag"``...: the
+        output names of `mrctl.structures.Structure.to_control`). Other keywords
+        (``f_max``, ``models``, ``eps``, ``name``) as the constructor.
+
+        Raises
+        ------
+        SettingError
+            Bad ``period`` or ``method``, or a discrete ``sys`` sampled at another
+            period (argument ``period``).
+        ShapeError
+            If ``sys`` does not have one input per output (``D``).
+
+        Examples
+        --------
+        A velocity feedback through a first-order lag, ``-2e4 / (0.005 s + 1)``:
+
+        >>> import scipy.signal
+        >>> from mrctl.controllers import LinearFeedback
+        >>> sys = scipy.signal.lti([-2.0e4], [0.005, 1.0])
+        >>> c = LinearFeedback.from_lti(sys, 1e-3, "tustin", outputs=[("qd", 0)],
+        ...                             law="clipped")
+        >>> c.A.shape, c.period
+        ((1, 1), 0.001)
+        """
+        from .lti_interop import discrete_matrices, input_signals
+
+        A, B, C, D = discrete_matrices(sys, period, method, prewarp)
+        if outputs is None:
+            outputs = input_signals(sys, OUTPUT_NAMES)
+        return cls(outputs, A, B, C, D, law=law, period=period, **kwargs)
+
     @property
     def n_dampers(self) -> int:
         """Dampers commanded (rows of ``D``)."""

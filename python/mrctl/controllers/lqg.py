@@ -17,7 +17,11 @@ velocity, ``G_s = -D_s^T``). The measurements are the absolute floor acceleratio
 damper forces ``f`` (a known input of the estimator).
 
 - Regulator: the continuous LQR gain ``K`` minimizing
-  ``int (z^T Q z + f^T R f) dt`` (``solve_continuous_are``), ``f_c = -K zhat``.
+  ``int (z^T Q z + 2 z^T N f + f^T R f) dt`` (``solve_continuous_are``, ``N = 0`` by
+  default), ``K = R^-1 (B^T P + N^T)``, ``f_c = -K zhat``; or, with
+  ``regulator="discrete"``, the sampled-data regulator of the same cost over the
+  zero-order-hold model (the cost integrated exactly over each period, Van Loan 1978,
+  and the discrete Riccati equation).
   Defaults: ``Q = q_drift D_r^T diag(k_s)^2 D_r`` (the squared story shears
   ``k_s,i d_i``, ``D_r`` the drift matrix, ``k_s`` the story stiffnesses) plus
   ``q_disp diag(k_s)^2`` on the displacements, ``R = r I``: the ratio
@@ -27,7 +31,11 @@ damper forces ``f`` (a known input of the estimator).
   spectral density and acceleration noise of density ``1 / gamma``, Dyke et al.'s
   ``gamma = S_ag / R_v = 25`` (``solve_discrete_are``), in current-estimate form:
   ``zhat_k = zbar_k + L (y_k - C_y zbar_k - D_y f_k)``,
-  ``zbar_{k+1} = Phi zhat_k + Gamma f_k``.
+  ``zbar_{k+1} = Phi zhat_k + Gamma f_k``. Any other set of sensors (floor
+  accelerations, drifts, damper strokes...) with per-channel noise intensities is
+  `mrctl.controllers.kalman.kalman_design`'s, chosen by ``sensors`` and ``noise``;
+  ``force="commanded"`` estimates with the controller's own forces (an ideal actuator)
+  instead of measured ones.
 
 The compensator from ``[acc; force]`` to ``f_c`` is returned as a discrete
 ``(A, B, C, D)`` for `mrctl.controllers.LinearFeedback`.
@@ -41,11 +49,16 @@ import numpy as np
 import scipy.linalg as sla
 from numpy.typing import NDArray
 
-from ..exceptions import InfeasibleDesign, ParameterError, ShapeError
+from ..exceptions import InfeasibleDesign, NonFiniteError, ParameterError, SettingError, \
+    ShapeError
 from ..structures import Structure
+from .kalman import KalmanDesign, estimator_matrices, kalman_design
 
-__all__ = ["StructureModel", "structure_model", "story_stiffness", "lqr_gain",
-           "kalman_gain", "LqgDesign", "lqg_design"]
+__all__ = ["StructureModel", "structure_model", "story_stiffness", "lqr_gain", "LqrDesign",
+           "lqr_design", "kalman_gain", "LqgDesign", "lqg_design", "REGULATORS"]
+
+#: Regulator designs of `lqr_design`.
+REGULATORS = ("continuous", "discrete")
 
 
 @dataclass(frozen=True)
@@ -100,32 +113,9 @@ def story_stiffness(structure: Structure) -> NDArray[np.float64]:
     return np.abs(np.diag(Dinv.T @ structure.K @ Dinv))
 
 
-def lqr_gain(structure: Structure, *, q_drift: float = 1.0, q_disp: float = 0.0,
-             r: float = 1.0, Q: NDArray | None = None,
-             R: NDArray | None = None) -> tuple[NDArray[np.float64], NDArray[np.float64],
-                                                NDArray[np.float64]]:
-    """The continuous LQR gain ``K`` (``f_c = -K z``) and its weights ``(K, Q, R)``.
-
-    Parameters
-    ----------
-    structure : mrctl.structures.Structure
-    q_drift, q_disp : float
-        Weights (>= 0, not both 0) on the squared story shears ``k_s,i d_i`` and on
-        ``k_s,i q_i`` (N^2); ignored when ``Q`` is given.
-    r : float
-        Weight (> 0) on the squared damper forces (N^2); ignored when ``R`` is given.
-    Q, R : ndarray, optional
-        Full weights: ``Q (2n, 2n)`` symmetric positive semidefinite, ``R (n_d, n_d)``
-        symmetric positive definite.
-
-    Examples
-    --------
-    >>> from mrctl.structures import presets
-    >>> K, Q, R = lqr_gain(presets.three_story())
-    >>> K.shape
-    (1, 6)
-    """
-    model = structure_model(structure)
+def _weights(structure: Structure, q_drift: float, q_disp: float, r: float, Q: NDArray | None,
+             R: NDArray | None, N: NDArray | None):
+    """The validated ``(Q, R, N)`` (``N`` None when not given)."""
     n, n_d = structure.n_dof, structure.n_dampers
     if Q is None:
         for name, w in (("q_drift", q_drift), ("q_disp", q_disp)):
@@ -144,6 +134,8 @@ def lqr_gain(structure: Structure, *, q_drift: float = 1.0, q_disp: float = 0.0,
         if Q.shape != (2 * n, 2 * n):
             raise ShapeError(f"argument `Q` has shape {Q.shape}, expected {(2 * n, 2 * n)}",
                              argument="Q")
+        if not np.all(np.isfinite(Q)):
+            raise NonFiniteError("argument `Q` holds NaN or infinity", argument="Q")
         if not np.allclose(Q, Q.T) or np.linalg.eigvalsh(0.5 * (Q + Q.T)).min() < -1e-12 * (
                 np.abs(Q).max() or 1.0):
             raise ParameterError("argument `Q` must be symmetric positive semidefinite",
@@ -158,16 +150,169 @@ def lqr_gain(structure: Structure, *, q_drift: float = 1.0, q_disp: float = 0.0,
         if R.shape != (n_d, n_d):
             raise ShapeError(f"argument `R` has shape {R.shape}, expected {(n_d, n_d)}",
                              argument="R")
+        if not np.all(np.isfinite(R)):
+            raise NonFiniteError("argument `R` holds NaN or infinity", argument="R")
         if not np.allclose(R, R.T) or np.linalg.eigvalsh(0.5 * (R + R.T)).min() <= 0:
             raise ParameterError("argument `R` must be symmetric positive definite",
                                  argument="R")
+    if N is not None:
+        N = np.asarray(N, float)
+        if N.ndim == 1 and n_d == 1:
+            N = N[:, None]
+        if N.shape != (2 * n, n_d):
+            raise ShapeError(f"argument `N` has shape {N.shape}, expected {(2 * n, n_d)}",
+                             argument="N")
+        if not np.all(np.isfinite(N)):
+            raise NonFiniteError("argument `N` holds NaN or infinity", argument="N")
+        # z'Qz + 2z'Nf + f'Rf >= 0 for all (z, f): the Schur complement Q - N R^-1 N^T.
+        schur = Q - N @ np.linalg.solve(R, N.T)
+        if np.linalg.eigvalsh(0.5 * (schur + schur.T)).min() < -1e-9 * (np.abs(Q).max() or 1.0):
+            raise ParameterError("argument `N`: the cost z'Qz + 2z'Nf + f'Rf must be "
+                                 "nonnegative (Q - N R^-1 N^T positive semidefinite)",
+                                 argument="N")
+    return Q, R, N
+
+
+def lqr_gain(structure: Structure, *, q_drift: float = 1.0, q_disp: float = 0.0,
+             r: float = 1.0, Q: NDArray | None = None, R: NDArray | None = None,
+             N: NDArray | None = None) -> tuple[NDArray[np.float64], NDArray[np.float64],
+                                                NDArray[np.float64]]:
+    """The continuous LQR gain ``K`` (``f_c = -K z``) and its weights ``(K, Q, R)``.
+
+    Parameters
+    ----------
+    structure : mrctl.structures.Structure
+    q_drift, q_disp : float
+        Weights (>= 0, not both 0) on the squared story shears ``k_s,i d_i`` and on
+        ``k_s,i q_i`` (N^2); ignored when ``Q`` is given.
+    r : float
+        Weight (> 0) on the squared damper forces (N^2); ignored when ``R`` is given.
+    Q, R : ndarray, optional
+        Full weights: ``Q (2n, 2n)`` symmetric positive semidefinite, ``R (n_d, n_d)``
+        symmetric positive definite.
+    N : ndarray, optional
+        Cross weight ``(2n, n_d)`` of ``2 z^T N f`` (``Q - N R^-1 N^T`` positive
+        semidefinite); none by default.
+
+    Examples
+    --------
+    >>> from mrctl.structures import presets
+    >>> K, Q, R = lqr_gain(presets.three_story())
+    >>> K.shape
+    (1, 6)
+    """
+    d = lqr_design(structure, q_drift=q_drift, q_disp=q_disp, r=r, Q=Q, R=R, N=N)
+    return d.K, d.Q, d.R
+
+
+@dataclass(frozen=True, eq=False)
+class LqrDesign:
+    """A linear-quadratic regulator ``f = -K z`` of the structure.
+
+    Attributes
+    ----------
+    K : ndarray, shape (n_d, 2n)
+        The gain.
+    P : ndarray, shape (2n, 2n)
+        The Riccati solution (continuous, or discrete for ``regulator="discrete"``).
+    Q, R, N : ndarray
+        The weights of ``z'Qz + 2z'Nf + f'Rf`` (``N`` zero when not given).
+    Q_d, R_d, N_d : ndarray or None
+        The cost integrated over one period (discrete regulator only).
+    Phi, Gamma : ndarray or None
+        The zero-order-hold model (discrete regulator only).
+    regulator : str
+        ``"continuous"`` or ``"discrete"``.
+    period : float or None
+        Sampling period of the discrete regulator (s).
+    poles : ndarray
+        Closed-loop poles: eigenvalues of ``A - B K`` (continuous, rad/s) or of
+        ``Phi - Gamma K`` (discrete, inside the unit circle).
+    """
+
+    K: NDArray[np.float64]
+    P: NDArray[np.float64]
+    Q: NDArray[np.float64]
+    R: NDArray[np.float64]
+    N: NDArray[np.float64]
+    regulator: str = "continuous"
+    period: float | None = None
+    Q_d: NDArray[np.float64] | None = None
+    R_d: NDArray[np.float64] | None = None
+    N_d: NDArray[np.float64] | None = None
+    Phi: NDArray[np.float64] | None = None
+    Gamma: NDArray[np.float64] | None = None
+    poles: NDArray[np.complex128] | None = None
+
+
+def _sampled_cost(model: StructureModel, W: NDArray, period: float):
+    """``(Phi, Gamma, W_d)``: the ZOH model and ``W_d = int_0^T e^{F^T t} W e^{F t} dt``
+    with ``F = [[A, B], [0, 0]]`` (Van Loan 1978, Theorem 1)."""
+    nz, n_d = model.B.shape
+    m = nz + n_d
+    F = np.zeros((m, m))
+    F[:nz, :nz], F[:nz, nz:] = model.A, model.B
+    big = np.zeros((2 * m, 2 * m))
+    big[:m, :m], big[:m, m:], big[m:, m:] = -F.T, W, F
+    e = sla.expm(big * period)
+    G22, G12 = e[m:, m:], e[:m, m:]
+    Wd = G22.T @ G12
+    return G22[:nz, :nz], G22[:nz, nz:], 0.5 * (Wd + Wd.T)
+
+
+def lqr_design(structure: Structure, *, q_drift: float = 1.0, q_disp: float = 0.0,
+               r: float = 1.0, Q: NDArray | None = None, R: NDArray | None = None,
+               N: NDArray | None = None, regulator: str = "continuous",
+               period: float | None = None) -> LqrDesign:
+    """The LQR of ``structure`` with its Riccati solution and poles.
+
+    Weights as `lqr_gain`. ``regulator="discrete"`` designs the sampled-data regulator
+    at ``period`` (s): the continuous cost integrated exactly over each period with the
+    forces held, ``sum_k [z_k; f_k]^T W_d [z_k; f_k]``, minimized on the ZOH model by
+    the discrete Riccati equation; it tends to the continuous one as ``period -> 0``.
+
+    Examples
+    --------
+    >>> from mrctl.structures import presets
+    >>> s = presets.three_story()
+    >>> c, d = lqr_design(s), lqr_design(s, regulator="discrete", period=1e-3)
+    >>> bool(np.abs(d.poles).max() < 1), bool(c.poles.real.max() < 0)
+    (True, True)
+    """
+    if regulator not in REGULATORS:
+        raise SettingError(f"argument `regulator` = {regulator!r}: expected one of "
+                           f"{', '.join(REGULATORS)}", argument="regulator")
+    model = structure_model(structure)
+    Q, R, N_given = _weights(structure, q_drift, q_disp, r, Q, R, N)
+    N = np.zeros(model.B.shape) if N_given is None else N_given
+    if regulator == "continuous":
+        try:
+            P = sla.solve_continuous_are(model.A, model.B, Q, R,
+                                         s=None if N_given is None else N)
+        except (np.linalg.LinAlgError, ValueError) as e:
+            raise InfeasibleDesign(f"LQR Riccati equation has no stabilizing solution: {e}",
+                                   argument="Q") from None
+        if N_given is None:
+            K = np.linalg.solve(R, model.B.T @ P)
+        else:
+            K = np.linalg.solve(R, model.B.T @ P + N.T)
+        return LqrDesign(K=K, P=P, Q=Q, R=R, N=N, poles=np.linalg.eigvals(model.A - model.B @ K))
+    if period is None or not (np.isfinite(period) and period > 0):
+        raise SettingError(f"argument `period` = {period!r}: the discrete regulator needs a "
+                           "finite period > 0", argument="period")
+    nz = model.A.shape[0]
+    W = np.block([[Q, N], [N.T, R]])
+    Phi, Gamma, Wd = _sampled_cost(model, W, period)
+    Qd, Nd, Rd = Wd[:nz, :nz], Wd[:nz, nz:], Wd[nz:, nz:]
     try:
-        P = sla.solve_continuous_are(model.A, model.B, Q, R)
+        P = sla.solve_discrete_are(Phi, Gamma, Qd, Rd, s=Nd)
     except (np.linalg.LinAlgError, ValueError) as e:
-        raise InfeasibleDesign(f"LQR Riccati equation has no stabilizing solution: {e}",
-                               argument="Q") from None
-    K = np.linalg.solve(R, model.B.T @ P)
-    return K, Q, R
+        raise InfeasibleDesign(f"discrete LQR Riccati equation has no stabilizing solution: "
+                               f"{e}", argument="Q") from None
+    K = np.linalg.solve(Rd + Gamma.T @ P @ Gamma, Gamma.T @ P @ Phi + Nd.T)
+    return LqrDesign(K=K, P=P, Q=Q, R=R, N=N, regulator="discrete", period=float(period),
+                     Q_d=Qd, R_d=Rd, N_d=Nd, Phi=Phi, Gamma=Gamma,
+                     poles=np.linalg.eigvals(Phi - Gamma @ K))
 
 
 def _zoh(model: StructureModel, period: float):
@@ -193,7 +338,8 @@ def kalman_gain(structure: Structure, period: float, *,
     accelerations, with ``Phi, Gamma`` of the sampled model: ``(L, Phi, Gamma)``.
 
     ``gamma`` (> 0) is the ratio of the ground-acceleration spectral density to the
-    acceleration-noise one (Dyke et al. 1996: 25).
+    acceleration-noise one (Dyke et al. 1996: 25). Any other sensor set:
+    `mrctl.controllers.kalman.kalman_design`.
 
     Examples
     --------
@@ -202,31 +348,21 @@ def kalman_gain(structure: Structure, period: float, *,
     >>> L.shape
     (6, 3)
     """
-    if not (np.isfinite(gamma) and gamma > 0):
-        raise ParameterError(f"argument `gamma` = {gamma!r}: must be finite and > 0",
-                             argument="gamma")
-    model = structure_model(structure)
-    Phi, Gamma, Qd = _zoh(model, period)
-    n = structure.n_dof
-    Rd = np.eye(n) / (gamma * period)
-    Cy = model.C_y
-    try:
-        P = sla.solve_discrete_are(Phi.T, Cy.T, Qd, Rd)
-    except (np.linalg.LinAlgError, ValueError) as e:
-        raise InfeasibleDesign(f"Kalman Riccati equation has no solution: {e}",
-                               argument="gamma") from None
-    L = P @ Cy.T @ np.linalg.inv(Cy @ P @ Cy.T + Rd)
-    return L, Phi, Gamma
+    if not (np.isfinite(period) and period > 0):
+        raise ParameterError(f"argument `period` = {period!r}: must be finite and > 0",
+                             argument="period")
+    kf = kalman_design(structure, period, gamma=gamma)
+    return kf.L, kf.Phi, kf.Gamma
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class LqgDesign:
-    """A discrete LQG compensator ``[acc; force] -> f_c`` and its parts.
+    """A discrete LQG compensator ``y -> f_c`` and its parts.
 
     Attributes
     ----------
     A, B, C, D : ndarray
-        ``zbar_{k+1} = A zbar_k + B y_k``, ``f_c = C zbar_k + D y_k`` with
+        ``zbar_{k+1} = A zbar_k + B y_k``, ``f_c = C zbar_k + D y_k``; by default
         ``y = [acc_1 .. acc_n, f_1 .. f_nd]``.
     outputs : list of (str, int)
         The measured outputs in the order of ``y``.
@@ -238,6 +374,14 @@ class LqgDesign:
         LQR weights.
     period : float
         Sampling period (s).
+    N : ndarray
+        LQR cross weight (zero unless given).
+    P : ndarray
+        The regulator's Riccati solution.
+    lqr : mrctl.controllers.lqg.LqrDesign
+        The regulator (gain, Riccati solution, poles).
+    kalman : mrctl.controllers.kalman.KalmanDesign
+        The filter (sensors, gain, error covariances, noise covariances, poles).
     """
 
     A: NDArray[np.float64]
@@ -250,12 +394,49 @@ class LqgDesign:
     Q: NDArray[np.float64]
     R: NDArray[np.float64]
     period: float
+    N: NDArray[np.float64] | None = None
+    P: NDArray[np.float64] | None = None
+    lqr: LqrDesign | None = None
+    kalman: KalmanDesign | None = None
+
+    @property
+    def regulator_poles(self) -> NDArray[np.complex128]:
+        """Poles of the regulated state feedback (see `LqrDesign.poles`)."""
+        return self.lqr.poles
+
+    @property
+    def estimator_poles(self) -> NDArray[np.complex128]:
+        """Poles of the estimation error, ``eig(Phi (I - L C_m))``."""
+        return self.kalman.poles
+
+    @property
+    def compensator_poles(self) -> NDArray[np.complex128]:
+        """Poles of the discrete compensator, ``eig(A)``."""
+        return np.linalg.eigvals(self.A)
 
 
 def lqg_design(structure: Structure, period: float = 1e-3, *, q_drift: float = 1.0,
                q_disp: float = 0.0, r: float = 1.0, Q: NDArray | None = None,
-               R: NDArray | None = None, gamma: float = 25.0) -> LqgDesign:
+               R: NDArray | None = None, gamma: float = 25.0, N: NDArray | None = None,
+               regulator: str = "continuous", sensors=None, noise=None, S_ag: float = 1.0,
+               force: str = "measured") -> LqgDesign:
     """The LQG compensator of ``structure`` at ``period`` (see the module docstring).
+
+    Parameters
+    ----------
+    structure : mrctl.structures.Structure
+        Relative coordinates.
+    period : float
+        Controller period (s).
+    q_drift, q_disp, r, Q, R, N
+        Regulator weights of ``z'Qz + 2z'Nf + f'Rf`` (see `lqr_gain`).
+    regulator : {"continuous", "discrete"}
+        The continuous LQR gain, or the sampled-data one at ``period``
+        (`lqr_design`).
+    sensors, noise, S_ag, gamma, force
+        The Kalman filter (`mrctl.controllers.kalman.kalman_design`): default every
+        floor's absolute acceleration with noise ``S_ag / gamma`` and the measured
+        damper forces as known input (Dyke et al. 1996).
 
     Examples
     --------
@@ -265,23 +446,28 @@ def lqg_design(structure: Structure, period: float = 1e-3, *, q_drift: float = 1
     ((6, 6), (6, 4), (1, 6), (1, 4))
     >>> bool(np.abs(np.linalg.eigvals(d.A)).max() < 1)
     True
+
+    Over the first-floor acceleration and the damper's stroke, with the cross weight of
+    the damper force against the first-story velocity:
+
+    >>> s = presets.three_story()
+    >>> N = np.zeros((6, 1)); N[3, 0] = 10.0
+    >>> d = lqg_design(s, sensors=[("acc", 0), ("stroke", 0)],
+    ...                noise={"acc": 0.04, "stroke": 1e-9}, N=N)
+    >>> d.outputs
+    [('acc', 0), ('q', 0), ('force', 0)]
+    >>> bool(np.abs(d.estimator_poles).max() < 1)
+    True
     """
     if not (np.isfinite(period) and period > 0):
         raise ParameterError(f"argument `period` = {period!r}: must be finite and > 0",
                              argument="period")
-    K, Q, R = lqr_gain(structure, q_drift=q_drift, q_disp=q_disp, r=r, Q=Q, R=R)
-    L, Phi, Gamma = kalman_gain(structure, period, gamma=gamma)
-    model = structure_model(structure)
-    n, n_d = structure.n_dof, structure.n_dampers
-    Cy, Dy = model.C_y, model.D_y
-    nz = 2 * n
-    ImLC = np.eye(nz) - L @ Cy
-    # zhat = ImLC zbar + L acc - L Dy f
-    Hy = np.hstack([L, -L @ Dy])
-    A = Phi @ ImLC
-    B = Phi @ Hy + np.hstack([np.zeros((nz, n)), Gamma])
-    C = -K @ ImLC
-    D = -K @ Hy
-    outputs = [("acc", i) for i in range(n)] + [("force", j) for j in range(n_d)]
-    return LqgDesign(A=A, B=B, C=C, D=D, outputs=outputs, K=K, L=L, Q=Q, R=R,
-                     period=float(period))
+    lqr = lqr_design(structure, q_drift=q_drift, q_disp=q_disp, r=r, Q=Q, R=R, N=N,
+                     regulator=regulator, period=period)
+    kf = kalman_design(structure, period, sensors=sensors, noise=noise, S_ag=S_ag,
+                       gamma=gamma, force=force)
+    K = lqr.K
+    Ae, Be, Ce, De, outputs = estimator_matrices(kf, K)
+    return LqgDesign(A=Ae, B=Be, C=-K @ Ce, D=-K @ De, outputs=outputs, K=K, L=kf.L,
+                     Q=lqr.Q, R=lqr.R, period=float(period), N=lqr.N, P=lqr.P, lqr=lqr,
+                     kalman=kf)

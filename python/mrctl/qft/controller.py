@@ -108,6 +108,24 @@ class Compensator:
         return cls(np.asarray(num, float), np.asarray(den, float), **kw)
 
     @classmethod
+    def from_lti(cls, sys, **kw) -> "Compensator":
+        """From a continuous SISO python-control ``TransferFunction``/``StateSpace`` or
+        scipy ``lti`` (its coefficients, or ``ss2tf`` of a state space; see
+        `mrctl.controllers.lti_interop.siso_polynomials`).
+
+        Examples
+        --------
+        >>> import scipy.signal
+        >>> G = Compensator.from_lti(scipy.signal.lti([0.002, 1.0], [0.02, 1.0]))
+        >>> G.order, G.dc_gain()
+        (1, 1.0)
+        """
+        from ..controllers.lti_interop import siso_polynomials
+
+        num, den = siso_polynomials(sys)
+        return cls(num, den, **kw)
+
+    @classmethod
     def from_factors(cls, gain: float, real_zeros: Sequence[float] = (),
                      real_poles: Sequence[float] = (), complex_zeros: Sequence[Sequence[float]] = (),
                      complex_poles: Sequence[Sequence[float]] = (), integrators: int = 0,

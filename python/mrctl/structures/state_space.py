@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Iterator, Sequence
+from typing import TYPE_CHECKING, Any, Iterator, Sequence
 
 import numpy as np
 import scipy.linalg as sla
+import scipy.signal
 from numpy.typing import NDArray
 
 from ..exceptions import ParameterError
@@ -14,13 +15,18 @@ from ..exceptions import ParameterError
 if TYPE_CHECKING:
     from .structure import Structure
 
-__all__ = ["StateSpace", "state_space", "OUTPUTS", "DEFAULT_OUTPUTS"]
+__all__ = ["StateSpace", "state_space", "OUTPUTS", "DEFAULT_OUTPUTS", "SIGNALS"]
 
 #: Output blocks `state_space` can produce, each one row per floor (per damper for
 #: the ``damper_*`` blocks).
 OUTPUTS = ("displacement", "velocity", "drift", "acceleration",
            "damper_displacement", "damper_velocity")
 DEFAULT_OUTPUTS = ("displacement", "velocity", "drift", "acceleration")
+
+#: Signal names of each output block in `StateSpace.to_control` (``name[i]``, 0-based:
+#: the measured-output names of `mrctl.controllers.LinearFeedback` where it has them).
+SIGNALS = {"displacement": "q", "velocity": "qd", "drift": "drift", "acceleration": "acc",
+           "damper_displacement": "stroke", "damper_velocity": "stroke_velocity"}
 
 
 @dataclass(frozen=True, eq=False)
@@ -57,6 +63,60 @@ class StateSpace:
 
     def __iter__(self) -> Iterator[NDArray[np.float64]]:
         return iter((self.A, self.B, self.C, self.D))
+
+    def signal_names(self) -> tuple[tuple[str, ...], tuple[str, ...], tuple[str, ...]]:
+        """``(states, inputs, outputs)`` as python-control signal names ``name[i]``
+        (0-based): states ``q[i]``, ``qd[i]`` (``qa``, ``qad`` in absolute coordinates),
+        inputs ``ag`` (or ``xg``, ``vg``) and ``f[j]``, outputs by `SIGNALS`."""
+        n = self.A.shape[0] // 2
+        q = "qa" if self.coordinates == "absolute" else "q"
+        states = tuple(f"{q}[{i}]" for i in range(n)) + tuple(f"{q}d[{i}]" for i in range(n))
+        ground = ("xg", "vg") if self.coordinates == "absolute" else ("ag",)
+        inputs = ground + tuple(f"f[{j}]" for j in range(self.B.shape[1] - len(ground)))
+        outputs, count = [], {}
+        for name in self.output_names:
+            key = SIGNALS[name.split("[", 1)[0]]
+            outputs.append(f"{key}[{count.get(key, 0)}]")
+            count[key] = count.get(key, 0) + 1
+        return states, inputs, tuple(outputs)
+
+    def to_control(self) -> Any:
+        """This model as a python-control ``StateSpace`` (continuous), with the signal
+        names of `signal_names`.
+
+        Raises
+        ------
+        ImportError
+            If python-control is not installed.
+
+        Examples
+        --------
+        >>> from mrctl.structures import presets
+        >>> sys = presets.three_story().to_state_space(["drift"]).to_control()
+        >>> sys.input_labels, sys.output_labels
+        (['ag', 'f[0]'], ['drift[0]', 'drift[1]', 'drift[2]'])
+        """
+        try:
+            import control  # noqa: PLC0415 (optional dependency)
+        except ImportError:  # pragma: no cover - python-control is a test dependency
+            raise ImportError("StateSpace.to_control needs python-control "
+                              "(pip install control)") from None
+        states, inputs, outputs = self.signal_names()
+        return control.ss(self.A, self.B, self.C, self.D, states=list(states),
+                          inputs=list(inputs), outputs=list(outputs))
+
+    def to_scipy(self) -> scipy.signal.StateSpace:
+        """This model as a continuous ``scipy.signal.StateSpace`` (``lti``); the signal
+        order is that of `signal_names`.
+
+        Examples
+        --------
+        >>> from mrctl.structures import presets
+        >>> sys = presets.three_story().to_state_space(["acceleration"]).to_scipy()
+        >>> sys.A.shape, sys.B.shape, sys.C.shape
+        ((6, 6), (6, 2), (3, 6))
+        """
+        return scipy.signal.StateSpace(self.A, self.B, self.C, self.D)
 
     def output_slice(self, block: str) -> slice:
         """Rows of the output block ``block`` (e.g. ``"drift"``) in ``C`` and ``D``.

@@ -260,6 +260,38 @@ class Structure:
         """
         return state_space(self, outputs, coordinates)
 
+    def to_control(self, outputs: Sequence[str] = DEFAULT_OUTPUTS,
+                   coordinates: str | None = None) -> Any:
+        """The state space of `to_state_space` as a python-control ``StateSpace``.
+
+        Inputs ``ag`` (ground acceleration, m/s^2; ``xg``, ``vg`` in absolute
+        coordinates) and ``f[j]`` (damper forces, N, resisting); outputs named by block,
+        0-based: ``q[i]``, ``qd[i]`` (relative displacement, velocity), ``drift[i]``,
+        ``acc[i]`` (absolute acceleration), ``stroke[j]``, ``stroke_velocity[j]``
+        (see `mrctl.structures.state_space.SIGNALS`).
+
+        Examples
+        --------
+        >>> from mrctl.structures import presets
+        >>> sys = presets.three_story().to_control(["drift", "acceleration"])
+        >>> sys.output_labels[:4]
+        ['drift[0]', 'drift[1]', 'drift[2]', 'acc[0]']
+        """
+        return state_space(self, outputs, coordinates).to_control()
+
+    def to_scipy(self, outputs: Sequence[str] = DEFAULT_OUTPUTS,
+                 coordinates: str | None = None) -> Any:
+        """The state space of `to_state_space` as a ``scipy.signal.StateSpace``
+        (inputs and outputs in the order of `to_control`).
+
+        Examples
+        --------
+        >>> from mrctl.structures import presets
+        >>> presets.three_story().to_scipy(["drift"]).C.shape
+        (3, 6)
+        """
+        return state_space(self, outputs, coordinates).to_scipy()
+
     def with_dampers(self, dampers: Sequence[tuple[int, int]]) -> "Structure":
         """The same structure with other dampers (e.g. ``[]`` for none).
 

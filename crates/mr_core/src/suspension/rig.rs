@@ -327,6 +327,17 @@ impl SuspensionRig {
         (free, d2, l_f - self.l_f_eq, d1 * w1 + d2 * w2)
     }
 
+    /// The damper line at `(alpha_1, alpha_2)`: `(x_p, dL_f/dalpha_1, dL_f/dalpha_2)`,
+    /// its elongation from the equilibrium (m) and arms (m), so that
+    /// `xdot_p = dL_f/dalpha_1 omega_1 + dL_f/dalpha_2 omega_2` and the damper's torque
+    /// on lever `j` is `-f_mr dL_f/dalpha_j`.
+    #[inline]
+    pub fn damper_arms(&self, a1: f64, a2: f64) -> (f64, f64, f64) {
+        let p = &self.params;
+        let (l_f, d1, d2) = line(p.b, p.r_1f, a1 + p.alpha_1f, p.r_2f, a2 + p.alpha_2f);
+        (l_f - self.l_f_eq, d1, d2)
+    }
+
     /// `dy/dt` at `(y, e, edot, i)` (4.36, 4.37 and the damper's own state).
     #[inline(always)]
     pub fn derivative(&self, y: &[f64; 5], e: f64, edot: f64, i: f64, dy: &mut [f64; 5]) {
