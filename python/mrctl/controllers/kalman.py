@@ -178,7 +178,7 @@ def sensor_model(structure: Structure, sensors: Sequence[tuple[str, int]]):
             base = "q" if kind == "stroke" else "qd"
             row = D_s[i]
             rows_c.append(np.concatenate([row, Z] if base == "q" else [Z, row]))
-            combos.append({(base, k): float(row[k]) for k in np.flatnonzero(row)})
+            combos.append({(base, int(k)): float(row[k]) for k in np.flatnonzero(row)})
     channels: list[tuple[str, int]] = []
     for c in combos:
         channels += [key for key in c if key not in channels]

@@ -247,17 +247,20 @@ class LqrDesign:
 
 def _sampled_cost(model: StructureModel, W: NDArray, period: float):
     """``(Phi, Gamma, W_d)``: the ZOH model and ``W_d = int_0^T e^{F^T t} W e^{F t} dt``
-    with ``F = [[A, B], [0, 0]]`` (Van Loan 1978, Theorem 1)."""
+    with ``F = [[A, B], [0, 0]]`` (Van Loan 1978, Theorem 1). ``W_d`` is linear in
+    ``W``: it is computed for ``W / max|W|`` (so the weights' scale does not drive the
+    matrix exponential's squarings) and scaled back."""
     nz, n_d = model.B.shape
     m = nz + n_d
     F = np.zeros((m, m))
     F[:nz, :nz], F[:nz, nz:] = model.A, model.B
+    scale = float(np.abs(W).max()) or 1.0
     big = np.zeros((2 * m, 2 * m))
-    big[:m, :m], big[:m, m:], big[m:, m:] = -F.T, W, F
+    big[:m, :m], big[:m, m:], big[m:, m:] = -F.T, W / scale, F
     e = sla.expm(big * period)
-    G22, G12 = e[m:, m:], e[:m, m:]
-    Wd = G22.T @ G12
-    return G22[:nz, :nz], G22[:nz, nz:], 0.5 * (Wd + Wd.T)
+    Wd = scale * (e[m:, m:].T @ e[:m, m:])
+    Phi, Gamma, _ = _zoh(model, period)
+    return Phi, Gamma, 0.5 * (Wd + Wd.T)
 
 
 def lqr_design(structure: Structure, *, q_drift: float = 1.0, q_disp: float = 0.0,
