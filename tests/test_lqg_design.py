@@ -163,26 +163,29 @@ def test_estimate_converges_with_exact_measurements():
 
 
 def test_lqg_compensator_and_separation():
-    """The compensator of the commanded-force LQG on the sampled plant: closed-loop poles
-    are the regulator's and the estimator's (separation principle)."""
+    """The commanded-force LQG on the sampled plant, whose sensors at t_k see the force
+    held since t_{k-1}: the closed-loop poles are the regulator's, the estimator's and
+    the held force's (at 0): the separation principle."""
     s = structures.presets.three_story()
     d = lqg_design(s, T, regulator="discrete", force="commanded",
                    sensors=[("acc", 0), ("acc", 1), ("acc", 2)])
     assert d.outputs == [("acc", 0), ("acc", 1), ("acc", 2)]
     kf = d.kalman
     Cy, Dy = kf.C_m, kf.D_m
-    # Plant z' = Phi z + Gamma f, y = Cy z + Dy f; controller x' = A x + B y, f = C x + D y.
-    # f = C x + D (Cy z + Dy f)  ->  (I - D Dy) f = C x + D Cy z.
-    nz, nx = 6, d.A.shape[0]
-    G = np.linalg.inv(np.eye(1) - d.D @ Dy)
-    Fz, Fx = G @ d.D @ Cy, G @ d.C
-    top = np.hstack([kf.Phi + kf.Gamma @ Fz, kf.Gamma @ Fx])
-    bottom = np.hstack([d.B @ (Cy + Dy @ Fz), d.A + d.B @ Dy @ Fx])
-    closed = np.linalg.eigvals(np.vstack([top, bottom]))
-    want = np.concatenate([d.regulator_poles, d.estimator_poles])
-    assert closed.size == nz + nx
+    nz, nd, nx = 6, 1, d.A.shape[0]
+    assert nx == nz + nd
+    # y = Cy z + Dy fp;  f = C x + D y;  z' = Phi z + Gamma f;  fp' = f;  x' = A x + B y.
+    Y = np.hstack([Cy, Dy, np.zeros((3, nx))])
+    Sx = np.hstack([np.zeros((nx, nz + nd)), np.eye(nx)])
+    F = d.C @ Sx + d.D @ Y
+    Z = np.hstack([kf.Phi, np.zeros((nz, nd + nx))]) + kf.Gamma @ F
+    X = d.A @ Sx + d.B @ Y
+    closed = np.linalg.eigvals(np.vstack([Z, F, X]))
+    # Two memories of the held force (the plant's and the controller's): poles at 0.
+    want = np.concatenate([d.regulator_poles, d.estimator_poles, np.zeros(2 * nd)])
+    assert closed.size == want.size
     dist = np.abs(closed[:, None] - want[None, :]).min(axis=1)
-    assert dist.max() < 1e-7, dist
+    assert dist.max() < 1e-6, dist
     assert np.abs(closed).max() < 1
 
 

@@ -24,7 +24,8 @@ noise seen through a sampler; the clipped-optimal design of Dyke et al. 1996 has
 
 The damper forces ``f`` are a known input: measured (``force="measured"``, the
 semiactive case: the loop's force sensors) or the controller's own command
-(``force="commanded"``, an ideal actuator; then there is no force sensor).
+(``force="commanded"``, an ideal actuator; then there is no force sensor and the force
+acting at a sample is the command held since the previous one).
 
 The filter is in current-estimate form (``L`` from the discrete Riccati equation,
 ``P`` the a-priori error covariance):
@@ -47,7 +48,8 @@ import numpy as np
 import scipy.linalg as sla
 from numpy.typing import NDArray
 
-from ..exceptions import InfeasibleDesign, NonFiniteError, ParameterError, SettingError
+from ..exceptions import InfeasibleDesign, NonFiniteError, ParameterError, SettingError, \
+    ShapeError
 from ..structures import Structure
 
 __all__ = ["SENSORS", "FORCE_INPUTS", "KalmanDesign", "kalman_design", "estimator_matrices",
@@ -315,12 +317,15 @@ def kalman_design(structure: Structure, period: float, *,
 
 def estimator_matrices(kf: KalmanDesign, K: NDArray | None = None):
     """The filter as a discrete system from the loop's measured outputs to the state
-    estimate: ``(A, B, C, D, outputs)`` with ``x = zbar``, output ``zhat`` and inputs
-    ``outputs`` (``kf.channels``, then the damper forces if measured).
+    estimate: ``(A, B, C, D, outputs)`` with output ``zhat`` and inputs ``outputs``
+    (``kf.channels``, then the damper forces if measured).
 
-    With ``force="commanded"`` the forces are ``f = -K zhat`` (``K`` required): the
-    estimate solves ``(I - L D_m K) zhat = (I - L C_m) zbar + L y`` and
-    ``zbar_{k+1} = (Phi - Gamma K) zhat``.
+    Measured forces: state ``zbar``. Commanded forces (``f_k = -K zhat_k``, ``K``
+    required): the forces acting when the sensors are read at ``t_k`` are the previous
+    command ``f_{k-1}``, held since ``t_{k-1}``; the state is ``[zbar; f_prev]`` and
+    ``zhat_k = zbar_k + L (y_k - C_m zbar_k - D_m f_{k-1})``,
+    ``zbar_{k+1} = (Phi - Gamma K) zhat_k``, ``f_prev <- -K zhat_k`` (the measured-force
+    filter with the force sensor replaced by the controller's memory of its command).
 
     Examples
     --------
@@ -333,8 +338,9 @@ def estimator_matrices(kf: KalmanDesign, K: NDArray | None = None):
     nz, n_d = kf.Gamma.shape
     ImLC = np.eye(nz) - kf.L @ kf.C_m
     LS = kf.L @ kf.S
+    LD = kf.L @ kf.D_m
     if kf.force == "measured":
-        Hy = np.hstack([LS, -kf.L @ kf.D_m])
+        Hy = np.hstack([LS, -LD])
         A = kf.Phi @ ImLC
         B = kf.Phi @ Hy + np.hstack([np.zeros((nz, LS.shape[1])), kf.Gamma])
         outs = list(kf.channels) + [("force", j) for j in range(n_d)]
@@ -343,7 +349,11 @@ def estimator_matrices(kf: KalmanDesign, K: NDArray | None = None):
         raise ParameterError("a filter of the commanded forces needs the gain `K`",
                              argument="K")
     K = np.atleast_2d(np.asarray(K, dtype=float))
-    Minv = np.linalg.inv(np.eye(nz) - kf.L @ kf.D_m @ K)
-    Cz, Dz = Minv @ ImLC, Minv @ LS
+    if K.shape != (n_d, nz):
+        raise ShapeError(f"argument `K` has shape {K.shape}, expected {(n_d, nz)}",
+                         argument="K")
+    Cz = np.hstack([ImLC, -LD])
     closed = kf.Phi - kf.Gamma @ K
-    return closed @ Cz, closed @ Dz, Cz, Dz, list(kf.channels)
+    A = np.vstack([closed @ Cz, -K @ Cz])
+    B = np.vstack([closed @ LS, -K @ LS])
+    return A, B, Cz, LS, list(kf.channels)
