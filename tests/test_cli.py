@@ -20,8 +20,7 @@ from mrctl.cli.main import cli
 from mrctl.dampers import presets
 from mrctl.exceptions import DivergenceError
 
-CLASSIC = (Path(__file__).resolve().parents[1] / ".." / "shared" / "data" / "ground_motions"
-           / "reference" / "elcentro1940_NS_classic_dt0.02_mps2.txt")
+CLASSIC = ("ground_motions", "reference", "elcentro1940_NS_classic_dt0.02_mps2.txt")
 AT2 = resources.files("mrctl.records").joinpath("data", "RSN6_IMPVALL.I_I-ELC180-hor1.AT2")
 SIM = ["simulate", "--structure", "three-story", "--controller", "passive-on"]
 EL_CENTRO_04 = [*SIM, "--record", "el-centro", "--scale", "0.4", "--json"]
@@ -78,10 +77,10 @@ def test_simulate_json_three_story_passive_on():
         assert out[k] == api.indices[k]
 
 
-@pytest.mark.skipif(not CLASSIC.exists(), reason="classic El Centro reference not found")
-def test_simulate_file_record_reproduces_spec_notes_drift():
+def test_simulate_file_record_reproduces_spec_notes_drift(shared_file):
     # SPEC-NOTES: passive-on, classic El Centro NS x 0.4, peak 1st-floor drift 1.09 cm.
-    r = run(*SIM, "--record", str(CLASSIC), "--units", "m/s2", "--dt-record", "0.02",
+    r = run(*SIM, "--record", str(shared_file(*CLASSIC)), "--units", "m/s2",
+            "--dt-record", "0.02",
             "--scale", "0.4", "--json")
     assert r.exit_code == 0, r.stderr
     out = json.loads(r.stdout)
@@ -182,7 +181,8 @@ def test_records_list_and_inspect(text_record):
     assert info["duration"] == pytest.approx(53.71, rel=1e-12)
     assert info["pga_g"] == pytest.approx(0.281, abs=5e-4)  # tabulated PGA (BUNDLED)
     assert info["pga_m_s2"] == pytest.approx(info["pga_g"] * 9.80665, rel=1e-12)
-    r = run("records", "inspect", str(text_record), "--units", "gal", "--dt", "0.01", "--json")
+    r = run("records", "inspect", str(text_record), "--units", "gal", "--dt-record", "0.01",
+            "--json")
     info = json.loads(r.stdout)
     assert (info["npts"], info["units"], info["dt"]) == (4, "cm/s2", 0.01)
     assert info["pga_m_s2"] == pytest.approx(0.30, rel=1e-12)  # 30 gal
@@ -192,10 +192,10 @@ def test_records_list_and_inspect(text_record):
 
 def test_records_errors(text_record, tmp_path):
     assert_one_line_error(run("records", "inspect", "nope"), 2, "no bundled record")
-    assert_one_line_error(run("records", "inspect", str(text_record), "--dt", "0.01"), 2,
-                          "option --units is required")
-    assert_one_line_error(run("records", "inspect", "el-centro", "--dt", "0.02"), 2,
-                          "--dt applies to record files")
+    assert_one_line_error(run("records", "inspect", str(text_record), "--dt-record", "0.01"),
+                          2, "option --units is required")
+    assert_one_line_error(run("records", "inspect", "el-centro", "--dt-record", "0.02"), 2,
+                          "--dt-record applies to record files")
     assert_one_line_error(run("records", "plot", "el-centro"), 2, "Missing option '--out'")
     assert_one_line_error(run("records", "plot", "el-centro", "--out", str(tmp_path / "a.xyz")),
                           2, "not an image format")
