@@ -11,7 +11,7 @@ pub mod rig;
 pub mod simulate;
 pub mod skyhook;
 
-pub use backstepping::{RigController, RigMeasurements, SuspensionBackstepping};
+pub use backstepping::SuspensionBackstepping;
 pub use eccentric::eccentric_input;
 pub use groundhook::Groundhook;
 pub use rig::{RigOutputs, RigParameters, SuspensionRig};
