@@ -17,24 +17,25 @@
 
 use super::lti::DiscreteLti;
 use super::outputs::{Output, Outputs};
-use crate::closed_loop::{Controller, Measurements};
+use crate::closed_loop::{Controller, Measurements, RunContext};
 use crate::error::{positive, MrError, MrResult};
 
 /// Relative tolerance between the filter's period and the inner law's.
 const PERIOD_RTOL: f64 = 1e-9;
 
 /// `inner` sampled on `q`, `q'` estimated by `filter` from `outputs`.
-pub struct Estimated {
+#[derive(Clone)]
+pub struct Estimated<C> {
     outputs: Outputs,
     filter: DiscreteLti,
-    inner: Box<dyn Controller + Send>,
+    inner: C,
     period: f64,
     n: usize,
     y: Vec<f64>,
     zhat: Vec<f64>,
 }
 
-impl std::fmt::Debug for Estimated {
+impl<C> std::fmt::Debug for Estimated<C> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("Estimated")
             .field("outputs", &self.outputs)
@@ -45,20 +46,19 @@ impl std::fmt::Debug for Estimated {
     }
 }
 
-impl Estimated {
+impl<C: Controller> Estimated<C> {
     /// The law `inner` on the estimate of `filter` (inputs `outputs`, in order; `2 n`
     /// outputs `zhat = [q; q']`), sampled every `period` seconds (the period the filter
-    /// was designed at, and the inner law's), for `n` floors and `n_d` dampers.
+    /// was designed at, and the inner law's once bound), for `n` floors. The run's
+    /// sizes are checked at [`Controller::bind`].
     pub fn new(
         outputs: Outputs,
         filter: DiscreteLti,
-        inner: Box<dyn Controller + Send>,
+        inner: C,
         period: f64,
         n: usize,
-        n_d: usize,
     ) -> MrResult<Self> {
         positive("period", period)?;
-        outputs.validate(n, n_d)?;
         if filter.n_inputs() != outputs.len() {
             return Err(MrError::Shape {
                 name: "outputs",
@@ -71,13 +71,6 @@ impl Estimated {
                 name: "estimator outputs",
                 got: filter.n_outputs(),
                 expected: 2 * n,
-            });
-        }
-        if (inner.period() - period).abs() > PERIOD_RTOL * period {
-            return Err(MrError::Setting {
-                name: "period",
-                value: inner.period(),
-                reason: "the inner law must be sampled at the estimator's period",
             });
         }
         Ok(Self {
@@ -97,9 +90,24 @@ impl Estimated {
     }
 }
 
-impl Controller for Estimated {
+impl<C: Controller> Controller for Estimated<C> {
     fn period(&self) -> f64 {
         self.period
+    }
+
+    fn bind(&mut self, ctx: &RunContext) -> MrResult<()> {
+        ctx.check_floors("estimated", self.n)?;
+        self.outputs.validate(ctx.n, ctx.n_d)?;
+        self.inner.bind(ctx)?;
+        let p = self.inner.period();
+        if !((p - self.period).abs() <= PERIOD_RTOL * self.period) {
+            return Err(MrError::Setting {
+                name: "period",
+                value: p,
+                reason: "the inner law must be sampled at the estimator's period",
+            });
+        }
+        Ok(())
     }
 
     fn reset(&mut self) {
@@ -263,7 +271,8 @@ mod tests {
             seen: seen.clone(),
         };
         let outputs = Outputs(vec![Output::Acc(0), Output::Force(0)]);
-        let mut est = Estimated::new(outputs, filter, Box::new(probe), h, 1, 1).unwrap();
+        let mut est = Estimated::new(outputs, filter, probe, h, 1).unwrap();
+        est.bind(&RunContext::test(1, &[1.0])).unwrap();
         est.reset();
         let mut z = [0.01, -0.05];
         let mut v = [0.0];
@@ -301,11 +310,9 @@ mod tests {
 
     #[test]
     fn rejects_mismatched_parts() {
-        let probe = |period| {
-            Box::new(Probe {
-                period,
-                seen: Default::default(),
-            }) as Box<dyn Controller + Send>
+        let probe = |period| Probe {
+            period,
+            seen: Default::default(),
         };
         let lti = |ny, nu| {
             DiscreteLti::new(
@@ -321,33 +328,37 @@ mod tests {
             .unwrap()
         };
         let outs = || Outputs(vec![Output::Acc(0)]);
-        assert!(Estimated::new(outs(), lti(1, 2), probe(1e-3), 1e-3, 1, 1).is_ok());
+        let run = RunContext::test(1, &[1.0]);
+        let mut ok = Estimated::new(outs(), lti(1, 2), probe(1e-3), 1e-3, 1).unwrap();
+        assert!(ok.bind(&run).is_ok());
         assert!(matches!(
-            Estimated::new(outs(), lti(2, 2), probe(1e-3), 1e-3, 1, 1),
+            Estimated::new(outs(), lti(2, 2), probe(1e-3), 1e-3, 1),
             Err(MrError::Shape {
                 name: "outputs",
                 ..
             })
         ));
         assert!(matches!(
-            Estimated::new(outs(), lti(1, 3), probe(1e-3), 1e-3, 1, 1),
+            Estimated::new(outs(), lti(1, 3), probe(1e-3), 1e-3, 1),
             Err(MrError::Shape {
                 name: "estimator outputs",
                 ..
             })
         ));
+        let mut slow = Estimated::new(outs(), lti(1, 2), probe(2e-3), 1e-3, 1).unwrap();
         assert!(matches!(
-            Estimated::new(outs(), lti(1, 2), probe(2e-3), 1e-3, 1, 1),
+            slow.bind(&run),
             Err(MrError::Setting { name: "period", .. })
         ));
-        assert!(Estimated::new(
+        let mut far = Estimated::new(
             Outputs(vec![Output::Acc(3)]),
             lti(1, 2),
             probe(1e-3),
             1e-3,
             1,
-            1
         )
-        .is_err());
+        .unwrap();
+        assert!(far.bind(&run).is_err());
+        assert!(ok.bind(&RunContext::test(2, &[1.0])).is_err());
     }
 }

@@ -19,7 +19,7 @@
 //! `g = D_s L_s`). This type is that law with `g = 0`.
 
 use super::bang_bang::BangBang;
-use crate::closed_loop::{Controller, Measurements};
+use crate::closed_loop::{Controller, Measurements, RunContext};
 use crate::error::MrResult;
 
 /// `v_i = V_max H(xdot_i f_i)`, `xdot_i = d_i . q'`.
@@ -27,17 +27,21 @@ use crate::error::MrResult;
 pub struct MaximumEnergyDissipation(BangBang);
 
 impl MaximumEnergyDissipation {
-    /// From the damper rows `d` (`D_s`, row-major `n_d x n`, `n_d = v_max.len()`), the
-    /// bounds `v_max` (> 0), the `period` (s) and `n` floors.
-    pub fn new(d: Vec<f64>, v_max: Vec<f64>, period: f64, n: usize) -> MrResult<Self> {
-        let g = vec![0.0; v_max.len()];
-        Ok(Self(BangBang::new(d, g, v_max, period, n)?))
+    /// From the damper rows `d` (`D_s`, row-major `n_d x n`), `n_d` dampers, `n` floors,
+    /// sampled every `period` s (`None`: every integration step); the bounds `V_max`
+    /// come from the run.
+    pub fn new(d: Vec<f64>, n_d: usize, n: usize, period: Option<f64>) -> MrResult<Self> {
+        Ok(Self(BangBang::new(d, vec![0.0; n_d], n, period)?))
     }
 }
 
 impl Controller for MaximumEnergyDissipation {
     fn period(&self) -> f64 {
         self.0.period()
+    }
+
+    fn bind(&mut self, ctx: &RunContext) -> MrResult<()> {
+        self.0.bind(ctx)
     }
 
     fn reset(&mut self) {
@@ -61,8 +65,8 @@ mod tests {
     fn on_when_the_damper_dissipates_and_ignores_the_ground() {
         // Dampers ground-floor 1 and floor 1-2.
         let mut c =
-            MaximumEnergyDissipation::new(vec![1.0, 0.0, -1.0, 1.0], vec![5.0, 2.0], 1e-3, 2)
-                .unwrap();
+            MaximumEnergyDissipation::new(vec![1.0, 0.0, -1.0, 1.0], 2, 2, Some(1e-3)).unwrap();
+        c.bind(&RunContext::test(2, &[5.0, 2.0])).unwrap();
         let mut v = [0.0; 2];
         for vg in [0.0, 7.0, -7.0] {
             let m = Measurements {
@@ -80,7 +84,8 @@ mod tests {
             assert_eq!(v, [5.0, 0.0]);
         }
         assert!(!c.reads_ground_motion());
-        assert!(MaximumEnergyDissipation::new(vec![1.0], vec![-1.0], 1e-3, 1).is_err());
-        assert!(MaximumEnergyDissipation::new(vec![1.0, 2.0], vec![5.0], 1e-3, 1).is_err());
+        let mut c = MaximumEnergyDissipation::new(vec![1.0], 1, 1, Some(1e-3)).unwrap();
+        assert!(c.bind(&RunContext::test(1, &[-1.0])).is_err());
+        assert!(MaximumEnergyDissipation::new(vec![1.0, 2.0], 2, 2, Some(1e-3)).is_err());
     }
 }

@@ -21,7 +21,7 @@
 //! `P` from sample `k` on. A sample with `Delta'_k = 0` is an extreme itself
 //! (`P = Delta_k`). Before any extreme, `P = 0` (the structure starts at rest).
 
-use crate::closed_loop::{Controller, Measurements};
+use crate::closed_loop::{check_period, Controller, Measurements, RunContext};
 use crate::error::{matrix, positive, MrError, MrResult};
 
 /// `v_i = V_max H(g_n,i |P[D_s,i q]| - |f_i|)`.
@@ -32,6 +32,7 @@ pub struct ModulatedHomogeneousFriction {
     /// `g_n` per damper (N/m).
     g_n: Vec<f64>,
     v_max: Vec<f64>,
+    design_period: Option<f64>,
     period: f64,
     n: usize,
     /// Deformation at the last extreme, per damper (m).
@@ -41,37 +42,22 @@ pub struct ModulatedHomogeneousFriction {
 }
 
 impl ModulatedHomogeneousFriction {
-    /// From the damper rows `d` (`D_s`, row-major `n_d x n`, `n_d = v_max.len()`), the
-    /// gains `g_n` (N/m, > 0, one per damper), the bounds `v_max` (> 0), the `period`
-    /// (s) and `n` floors.
-    pub fn new(
-        d: Vec<f64>,
-        g_n: Vec<f64>,
-        v_max: Vec<f64>,
-        period: f64,
-        n: usize,
-    ) -> MrResult<Self> {
-        positive("period", period)?;
-        for &v in &v_max {
-            positive("v_max", v)?;
-        }
-        let n_d = v_max.len();
+    /// From the damper rows `d` (`D_s`, row-major `n_d x n`, `n_d = g_n.len()`), the
+    /// gains `g_n` (N/m, > 0, one per damper), `n` floors, sampled every `period` s
+    /// (`None`: every integration step); the bounds `V_max` come from the run.
+    pub fn new(d: Vec<f64>, g_n: Vec<f64>, n: usize, period: Option<f64>) -> MrResult<Self> {
+        let design_period = check_period(period)?;
+        let n_d = g_n.len();
         matrix("D_s", &d, n_d, n)?;
-        if g_n.len() != n_d {
-            return Err(MrError::Shape {
-                name: "g_n",
-                got: g_n.len(),
-                expected: n_d,
-            });
-        }
         for &g in &g_n {
             positive("g_n", g)?;
         }
         Ok(Self {
             d,
             g_n,
-            v_max,
-            period,
+            v_max: vec![0.0; n_d],
+            design_period,
+            period: design_period.unwrap_or(f64::NAN),
             n,
             peak: vec![0.0; n_d],
             prev: vec![None; n_d],
@@ -95,6 +81,14 @@ fn extreme(x0: f64, xd0: f64, xd1: f64, h: f64) -> f64 {
 impl Controller for ModulatedHomogeneousFriction {
     fn period(&self) -> f64 {
         self.period
+    }
+
+    fn bind(&mut self, ctx: &RunContext) -> MrResult<()> {
+        ctx.check_devices("modulated-homogeneous-friction", self.g_n.len())?;
+        ctx.check_floors("modulated-homogeneous-friction", self.n)?;
+        self.v_max = ctx.positive_v_max()?;
+        self.period = ctx.period(self.design_period);
+        Ok(())
     }
 
     fn reset(&mut self) {
@@ -160,8 +154,8 @@ mod tests {
         // Delta = A sin(w t), h = 1 ms: the peaks are +-A at w t = pi/2 + k pi; the
         // sampled extreme is within O((w h)^2) of it.
         let (a, w, h) = (0.02, 2.0 * std::f64::consts::PI, 1e-3);
-        let mut c =
-            ModulatedHomogeneousFriction::new(vec![1.0], vec![1e4], vec![5.0], h, 1).unwrap();
+        let mut c = ModulatedHomogeneousFriction::new(vec![1.0], vec![1e4], 1, Some(h)).unwrap();
+        c.bind(&RunContext::test(1, &[5.0])).unwrap();
         let mut v = [0.0];
         for k in 0..1600 {
             let t = k as f64 * h;
@@ -191,13 +185,14 @@ mod tests {
 
     #[test]
     fn rejects_bad_settings() {
-        let ok = |g: Vec<f64>| ModulatedHomogeneousFriction::new(vec![1.0], g, vec![5.0], 1e-3, 1);
+        let ok = |g: Vec<f64>| ModulatedHomogeneousFriction::new(vec![1.0], g, 1, Some(1e-3));
         assert!(ok(vec![1.0]).is_ok());
         assert!(ok(vec![0.0]).is_err());
         assert!(ok(vec![f64::NAN]).is_err());
         assert!(ok(vec![1.0, 1.0]).is_err());
-        assert!(
-            ModulatedHomogeneousFriction::new(vec![1.0], vec![1.0], vec![5.0], -1.0, 1).is_err()
-        );
+        assert!(ModulatedHomogeneousFriction::new(vec![1.0], vec![1.0], 1, Some(-1.0)).is_err());
+        let mut c = ok(vec![1.0]).unwrap();
+        assert!(c.bind(&RunContext::test(1, &[0.0])).is_err());
+        assert!(c.bind(&RunContext::test(1, &[1.0, 1.0])).is_err());
     }
 }

@@ -17,83 +17,47 @@
 //! `v_w = dL_f/dalpha_1 omega_1`, the part of `xdot_p` the wheel makes; the damper takes
 //! power from the wheel (`f_mr v_w > 0`) exactly when `v_w xdot_p > 0`.
 
-use super::backstepping::{RigController, RigMeasurements};
 use super::rig::SuspensionRig;
-use super::skyhook::{hook_current, HookLaw};
-use crate::error::{positive, MrResult};
+use super::skyhook::{hook_controller, Hook, HookLaw, Hooked};
+use crate::closed_loop::{Controller, Measurements, RunContext};
+use crate::error::MrResult;
 
 /// Groundhook on the rig's lower lever (the wheel).
 #[derive(Debug, Clone, PartialEq)]
-pub struct Groundhook {
-    rig: SuspensionRig,
-    law: HookLaw,
-    i_max: f64,
-    period: f64,
-}
+pub struct Groundhook(Hook);
 
 impl Groundhook {
-    /// For the rig model `rig`, the `law`, the current limit `i_max` (A, > 0) and the
-    /// period (s, > 0).
-    pub fn new(rig: SuspensionRig, law: HookLaw, i_max: f64, period: f64) -> MrResult<Self> {
-        if let HookLaw::Continuous { c } = law {
-            positive("c", c)?;
-        }
-        positive("i_max", i_max)?;
-        positive("period", period)?;
-        Ok(Self {
-            rig,
-            law,
-            i_max,
-            period,
-        })
-    }
-
-    /// `(v_w, x_p, xdot_p)` at `m`: the wheel's velocity along the damper line and the
-    /// damper's motion.
-    pub fn velocities(&self, m: &RigMeasurements) -> (f64, f64, f64) {
-        let (x_p, d1, d2) = self.rig.damper_arms(m.alpha_1, m.alpha_2);
-        (d1 * m.omega_1, x_p, d1 * m.omega_1 + d2 * m.omega_2)
+    /// The `law` sampled every `period` (s, > 0); the rig model and the current limit
+    /// come at [`Groundhook::for_rig`].
+    pub fn new(law: HookLaw, period: f64) -> MrResult<Self> {
+        Hook::new("groundhook", Hooked::Wheel, law, period).map(Self)
     }
 }
 
-impl RigController for Groundhook {
-    fn period(&self) -> f64 {
-        self.period
-    }
-
-    fn reset(&mut self) {}
-
-    fn sample(&mut self, _t: f64, m: &RigMeasurements) -> MrResult<f64> {
-        let (v_w, x_p, xdot_p) = self.velocities(m);
-        hook_current(&self.rig, self.law, v_w, x_p, xdot_p, self.i_max)
-    }
-}
+hook_controller!(Groundhook);
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::dampers::SuspensionTanh;
-    use crate::suspension::RigParameters;
+    use crate::suspension::skyhook::tests::{command, rig};
 
     #[test]
     fn on_exactly_when_the_damper_takes_power_from_the_wheel() {
-        let d = SuspensionTanh::new(62.0, 1.5, 48.0, 14.0, 130.0, 1.0, None).unwrap();
-        let r = SuspensionRig::new(RigParameters::assumed(), d, 0.0).unwrap();
+        let r = rig();
         let [a1, a2] = r.equilibrium();
-        let mut c = Groundhook::new(r, HookLaw::OnOff, 0.8, 1e-3).unwrap();
+        let mut c = Groundhook::new(HookLaw::OnOff, 1e-3).unwrap();
+        c.for_rig(&r, 0.8).unwrap();
         for (w1, w2) in [(0.3, 0.1), (0.3, -0.5), (-0.3, 0.1), (0.0, 0.2), (0.1, 0.0)] {
-            let m = RigMeasurements {
-                alpha_1: a1 - 0.01,
-                omega_1: w1,
-                alpha_2: a2 + 0.02,
-                omega_2: w2,
-            };
-            let (_, d1, d2) = r.damper_arms(m.alpha_1, m.alpha_2);
+            let (a1, a2) = (a1 - 0.01, a2 + 0.02);
+            let (_, d1, d2) = r.damper_arms(a1, a2);
             let xdot = d1 * w1 + d2 * w2;
             // A dissipative force f (sign of xdot) puts power -f d1 w1 into the wheel.
             let takes = -xdot.signum() * d1 * w1 < 0.0;
-            assert_eq!(c.sample(0.0, &m).unwrap(), if takes { 0.8 } else { 0.0 });
+            assert_eq!(
+                command(&mut c, a1, w1, a2, w2),
+                if takes { 0.8 } else { 0.0 }
+            );
         }
-        assert!(Groundhook::new(r, HookLaw::Continuous { c: 0.0 }, 1.0, 1e-3).is_err());
+        assert!(Groundhook::new(HookLaw::Continuous { c: 0.0 }, 1e-3).is_err());
     }
 }

@@ -21,11 +21,15 @@
 //! dissipative force (`f_mr xdot_p > 0`). The continuous law's current is the inverse
 //! of 4.52-4.54 ([`SuspensionTanh::current_for`], clipped to `[0, i_max]`).
 //!
+//! As the backstepping law, a hook law is a [`Controller`] of the rig's loop
+//! ([`super::simulate_controlled`]): `q = [alpha_1, alpha_2]`, `q' = [omega_1, omega_2]`;
+//! the rig model and the current limit come at [`Skyhook::for_rig`].
+//!
 //! [`SuspensionTanh::current_for`]: crate::dampers::SuspensionTanh::current_for
 
-use super::backstepping::{RigController, RigMeasurements};
 use super::rig::SuspensionRig;
-use crate::error::{positive, MrResult};
+use crate::closed_loop::{Controller, Measurements, RunContext};
+use crate::error::{positive, MrError, MrResult};
 
 /// How a hook law turns the switching condition into a current.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -37,109 +41,231 @@ pub enum HookLaw {
     Continuous { c: f64 },
 }
 
-impl HookLaw {
-    fn validate(&self) -> MrResult<()> {
-        if let HookLaw::Continuous { c } = *self {
+/// Which lever a hook law hooks: the body (skyhook) or the wheel (groundhook).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Hooked {
+    Body,
+    Wheel,
+}
+
+/// What the skyhook and the groundhook share: the law, the period, and the rig model
+/// and current limit given at `for_rig`.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Hook {
+    name: &'static str,
+    hooked: Hooked,
+    law: HookLaw,
+    pub(crate) period: f64,
+    rig: Option<SuspensionRig>,
+    i_max: f64,
+}
+
+impl Hook {
+    pub(crate) fn new(
+        name: &'static str,
+        hooked: Hooked,
+        law: HookLaw,
+        period: f64,
+    ) -> MrResult<Self> {
+        if let HookLaw::Continuous { c } = law {
             positive("c", c)?;
         }
+        positive("period", period)?;
+        Ok(Self {
+            name,
+            hooked,
+            law,
+            period,
+            rig: None,
+            i_max: f64::NAN,
+        })
+    }
+
+    pub(crate) fn for_rig(&mut self, rig: &SuspensionRig, i_max: f64) -> MrResult<()> {
+        positive("i_max", i_max)?;
+        self.rig = Some(*rig);
+        self.i_max = i_max;
+        Ok(())
+    }
+
+    fn rig(&self) -> MrResult<&SuspensionRig> {
+        self.rig.as_ref().ok_or(MrError::Setting {
+            name: "controller",
+            value: f64::NAN,
+            reason: "a hook law has no rig model (Skyhook/Groundhook::for_rig)",
+        })
+    }
+
+    /// `(v, x_p, xdot_p)` at the levers' state: the hooked lever's velocity along the
+    /// damper line and the damper's elongation and rate.
+    pub(crate) fn velocities(
+        &self,
+        a1: f64,
+        w1: f64,
+        a2: f64,
+        w2: f64,
+    ) -> MrResult<(f64, f64, f64)> {
+        let (x_p, d1, d2) = self.rig()?.damper_arms(a1, a2);
+        let v = match self.hooked {
+            Hooked::Body => d2 * w2,
+            Hooked::Wheel => d1 * w1,
+        };
+        Ok((v, x_p, d1 * w1 + d2 * w2))
+    }
+
+    /// The desired force (N) at the levers' state: `c v` (continuous) or NaN (on-off,
+    /// which commands a current) while the condition holds, else 0.
+    pub(crate) fn desired_force(&self, a1: f64, w1: f64, a2: f64, w2: f64) -> MrResult<f64> {
+        let (v, _, xdot_p) = self.velocities(a1, w1, a2, w2)?;
+        if !(v * xdot_p > 0.0) {
+            return Ok(0.0);
+        }
+        Ok(match self.law {
+            HookLaw::OnOff => f64::NAN,
+            HookLaw::Continuous { c } => c * v,
+        })
+    }
+
+    /// The current at the levers' state (A).
+    pub(crate) fn current(&self, a1: f64, w1: f64, a2: f64, w2: f64) -> MrResult<f64> {
+        let (v, x_p, xdot_p) = self.velocities(a1, w1, a2, w2)?;
+        // NaN products fall through to "off" too.
+        if !(v * xdot_p > 0.0) {
+            return Ok(0.0);
+        }
+        match self.law {
+            HookLaw::OnOff => Ok(self.i_max),
+            HookLaw::Continuous { c } => {
+                self.rig()?
+                    .damper
+                    .current_for(c * v, x_p, xdot_p, self.i_max)
+            }
+        }
+    }
+
+    pub(crate) fn bind(&self, ctx: &RunContext) -> MrResult<()> {
+        ctx.check_floors(self.name, 2)?;
+        ctx.check_devices(self.name, 1)?;
+        self.rig().map(|_| ())
+    }
+
+    pub(crate) fn sample(&self, m: &Measurements, v_out: &mut [f64]) -> MrResult<()> {
+        v_out[0] = self.current(m.q[0], m.qd[0], m.q[1], m.qd[1])?;
         Ok(())
     }
 }
 
-/// The current of a hook law: the hooked lever's velocity `v` along the damper line,
-/// the damper's elongation `x_p` and rate `xdot_p` (shared with the groundhook).
-pub(crate) fn hook_current(
-    rig: &SuspensionRig,
-    law: HookLaw,
-    v: f64,
-    x_p: f64,
-    xdot_p: f64,
-    i_max: f64,
-) -> MrResult<f64> {
-    // NaN products fall through to "off" too.
-    if v * xdot_p <= 0.0 || (v * xdot_p).is_nan() {
-        return Ok(0.0);
-    }
-    match law {
-        HookLaw::OnOff => Ok(i_max),
-        HookLaw::Continuous { c } => rig.damper.current_for(c * v, x_p, xdot_p, i_max),
-    }
+/// Implement [`Controller`] and the rig-facing methods for a hook type `$t` holding a
+/// [`Hook`] in `.0`.
+macro_rules! hook_controller {
+    ($t:ty) => {
+        impl $t {
+            /// Invert the model `rig` (its geometry and damper), commanding at most
+            /// `i_max` (A, > 0).
+            pub fn for_rig(&mut self, rig: &SuspensionRig, i_max: f64) -> MrResult<()> {
+                self.0.for_rig(rig, i_max)
+            }
+
+            /// `(v, x_p, xdot_p)`: the hooked lever's velocity along the damper line
+            /// (m/s) and the damper's elongation (m) and rate (m/s) at the levers'
+            /// state (after [`Self::for_rig`]).
+            pub fn velocities(
+                &self,
+                a1: f64,
+                w1: f64,
+                a2: f64,
+                w2: f64,
+            ) -> MrResult<(f64, f64, f64)> {
+                self.0.velocities(a1, w1, a2, w2)
+            }
+
+            /// The desired force (N): `c v` while the condition holds (NaN for the
+            /// on-off law, which commands `i_max`), else 0.
+            pub fn desired_force(&self, a1: f64, w1: f64, a2: f64, w2: f64) -> MrResult<f64> {
+                self.0.desired_force(a1, w1, a2, w2)
+            }
+        }
+
+        impl Controller for $t {
+            fn period(&self) -> f64 {
+                self.0.period
+            }
+
+            fn bind(&mut self, ctx: &RunContext) -> MrResult<()> {
+                self.0.bind(ctx)
+            }
+
+            fn reads_ground_motion(&self) -> bool {
+                false
+            }
+
+            fn reset(&mut self) {}
+
+            fn sample(&mut self, _t: f64, m: &Measurements, v_out: &mut [f64]) -> MrResult<()> {
+                self.0.sample(m, v_out)
+            }
+        }
+    };
 }
+pub(crate) use hook_controller;
 
 /// Skyhook on the rig's upper lever (the body).
 #[derive(Debug, Clone, PartialEq)]
-pub struct Skyhook {
-    rig: SuspensionRig,
-    law: HookLaw,
-    i_max: f64,
-    period: f64,
-}
+pub struct Skyhook(Hook);
 
 impl Skyhook {
-    /// For the rig model `rig`, the `law`, the current limit `i_max` (A, > 0) and the
-    /// period (s, > 0).
-    pub fn new(rig: SuspensionRig, law: HookLaw, i_max: f64, period: f64) -> MrResult<Self> {
-        law.validate()?;
-        positive("i_max", i_max)?;
-        positive("period", period)?;
-        Ok(Self {
-            rig,
-            law,
-            i_max,
-            period,
-        })
-    }
-
-    /// `(v_b, x_p, xdot_p)` at `m`: the body's velocity along the damper line and the
-    /// damper's motion.
-    pub fn velocities(&self, m: &RigMeasurements) -> (f64, f64, f64) {
-        let (x_p, d1, d2) = self.rig.damper_arms(m.alpha_1, m.alpha_2);
-        (d2 * m.omega_2, x_p, d1 * m.omega_1 + d2 * m.omega_2)
+    /// The `law` sampled every `period` (s, > 0); the rig model and the current limit
+    /// come at [`Skyhook::for_rig`].
+    pub fn new(law: HookLaw, period: f64) -> MrResult<Self> {
+        Hook::new("skyhook", Hooked::Body, law, period).map(Self)
     }
 }
 
-impl RigController for Skyhook {
-    fn period(&self) -> f64 {
-        self.period
-    }
-
-    fn reset(&mut self) {}
-
-    fn sample(&mut self, _t: f64, m: &RigMeasurements) -> MrResult<f64> {
-        let (v_b, x_p, xdot_p) = self.velocities(m);
-        hook_current(&self.rig, self.law, v_b, x_p, xdot_p, self.i_max)
-    }
-}
+hook_controller!(Skyhook);
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::dampers::{DamperModel, SuspensionTanh};
     use crate::suspension::RigParameters;
 
-    fn rig() -> SuspensionRig {
+    pub(crate) fn rig() -> SuspensionRig {
         let d = SuspensionTanh::new(62.0, 1.5, 48.0, 14.0, 130.0, 1.0, None).unwrap();
         SuspensionRig::new(RigParameters::assumed(), d, 0.0).unwrap()
+    }
+
+    /// The command of `c` (bound to the rig) at one state.
+    pub(crate) fn command(c: &mut dyn Controller, a1: f64, w1: f64, a2: f64, w2: f64) -> f64 {
+        let m = Measurements {
+            q: &[a1, a2],
+            qd: &[w1, w2],
+            acc: &[0.0, 0.0],
+            ag: 0.0,
+            vg: 0.0,
+            xg: 0.0,
+            force: &[0.0],
+            force_physical: &[0.0],
+        };
+        let mut v = [0.0];
+        c.sample(0.0, &m, &mut v).unwrap();
+        v[0]
     }
 
     #[test]
     fn on_exactly_when_the_damper_takes_power_from_the_body() {
         let r = rig();
         let [a1, a2] = r.equilibrium();
-        let mut c = Skyhook::new(r, HookLaw::OnOff, 0.8, 1e-3).unwrap();
+        let mut c = Skyhook::new(HookLaw::OnOff, 1e-3).unwrap();
+        c.for_rig(&r, 0.8).unwrap();
+        c.bind(&RunContext::test(2, &[0.8])).unwrap();
         for (w1, w2) in [(0.3, 0.1), (0.3, -0.1), (-0.3, 0.1), (0.0, 0.2), (0.1, 0.0)] {
-            let m = RigMeasurements {
-                alpha_1: a1 + 0.01,
-                omega_1: w1,
-                alpha_2: a2 - 0.02,
-                omega_2: w2,
-            };
-            let (_, d1, d2) = r.damper_arms(m.alpha_1, m.alpha_2);
+            let (a1, a2) = (a1 + 0.01, a2 - 0.02);
+            let (_, d1, d2) = r.damper_arms(a1, a2);
             let xdot = d1 * w1 + d2 * w2;
             // A dissipative force f (sign of xdot) puts power -f d2 w2 into the body.
             let f = xdot.signum();
             let takes = -f * d2 * w2 < 0.0;
-            let i = c.sample(0.0, &m).unwrap();
+            let i = command(&mut c, a1, w1, a2, w2);
             assert_eq!(i, if takes { 0.8 } else { 0.0 }, "{w1} {w2}");
         }
     }
@@ -149,16 +275,11 @@ mod tests {
         let r = rig();
         let [a1, a2] = r.equilibrium();
         let c_sky = 300.0;
-        let mut c = Skyhook::new(r, HookLaw::Continuous { c: c_sky }, 2.0, 1e-3).unwrap();
-        let m = RigMeasurements {
-            alpha_1: a1,
-            omega_1: 0.05,
-            alpha_2: a2,
-            omega_2: 0.2,
-        };
-        let (v_b, x_p, xdot) = c.velocities(&m);
+        let mut c = Skyhook::new(HookLaw::Continuous { c: c_sky }, 1e-3).unwrap();
+        c.for_rig(&r, 2.0).unwrap();
+        let (v_b, x_p, xdot) = c.velocities(a1, 0.05, a2, 0.2).unwrap();
         assert!(v_b * xdot > 0.0);
-        let i = c.sample(0.0, &m).unwrap();
+        let i = command(&mut c, a1, 0.05, a2, 0.2);
         assert!(i > 0.0 && i < 2.0, "{i}");
         // The damper at that current gives c_sky v_b.
         let f = r.damper.force(
@@ -170,7 +291,11 @@ mod tests {
             "{f} {}",
             c_sky * v_b
         );
-        assert!(Skyhook::new(r, HookLaw::Continuous { c: -1.0 }, 2.0, 1e-3).is_err());
-        assert!(Skyhook::new(r, HookLaw::OnOff, 0.0, 1e-3).is_err());
+        assert!(Skyhook::new(HookLaw::Continuous { c: -1.0 }, 1e-3).is_err());
+        assert!(Skyhook::new(HookLaw::OnOff, 0.0).is_err());
+        assert!(c.for_rig(&r, 0.0).is_err());
+        // Without a rig model the law cannot be bound.
+        let mut c = Skyhook::new(HookLaw::OnOff, 1e-3).unwrap();
+        assert!(c.bind(&RunContext::test(2, &[1.0])).is_err());
     }
 }
