@@ -208,6 +208,40 @@ class SuspensionBackstepping(_ControllerCore):
         self, *, h_1: float, h_2: float, period: float, eps: float, alpha_eq: float | None
     ) -> None: ...
 
+class MaximumEnergyDissipation(_ControllerCore):
+    """``v_i = V_max H(xdot_i f_i)``, ``xdot_i = D_s,i q'`` (Jansen & Dyke 2000)."""
+
+    def __init__(self, d_s: NDArray[np.float64], *, period: float | None) -> None: ...
+
+class ModulatedHomogeneousFriction(_ControllerCore):
+    """``v_i = V_max H(g_n,i |P[D_s,i q]| - |f_i|)`` (Inaudi 1997)."""
+
+    def __init__(
+        self, d_s: NDArray[np.float64], g_n: Sequence[float], *, period: float | None
+    ) -> None: ...
+    @property
+    def n_dampers(self) -> int: ...
+
+class Estimated(_ControllerCore):
+    """A state law ``inner`` on the estimate ``zhat = [q; q']`` of the discrete filter
+    ``(a, b, c, d)`` from the measured ``outputs``."""
+
+    def __init__(
+        self, outputs: Sequence[tuple[str, int]], a: NDArray[np.float64],
+        b: NDArray[np.float64], c: NDArray[np.float64], d: NDArray[np.float64], inner: Any,
+        *, period: float,
+    ) -> None: ...
+
+class Skyhook(_ControllerCore):
+    """Skyhook of the suspension rig: on-off (``c`` None) or continuous (N s/m)."""
+
+    def __init__(self, *, c: float | None, period: float) -> None: ...
+
+class Groundhook(_ControllerCore):
+    """Groundhook of the suspension rig: on-off (``c`` None) or continuous (N s/m)."""
+
+    def __init__(self, *, c: float | None, period: float) -> None: ...
+
 class Callback(_ControllerCore):
     """A Python callable ``fn(t, y) -> v`` as the controller (GIL taken per call)."""
 
@@ -328,8 +362,8 @@ class SuspensionRig:
         state0: Sequence[float] | None,
     ) -> dict[str, NDArray[np.float64]]:
         """`simulate` with the current from ``controller`` (a compiled
-        ``SuspensionBackstepping`` or a design holding one), sampled (ZOH), clipped to
-        [0, i_max]."""
+        ``SuspensionBackstepping``, ``Skyhook`` or ``Groundhook``, or a design holding
+        one), sampled (ZOH), clipped to [0, i_max]."""
         ...
     def controller_samples(
         self, controller: Any, states: NDArray[np.float64], *, i_max: float

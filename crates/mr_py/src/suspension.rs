@@ -1,13 +1,14 @@
 //! `mrctl._core.SuspensionRig` and `mrctl._core.eccentric_input`: the semiactive
 //! suspension rig of the seed's 4.4 (4.36-4.51) with its RD-1097-01 damper.
 
-use crate::controllers::SuspensionBacksteppingPy;
+use crate::controllers::{GroundhookPy, SkyhookPy, SuspensionBacksteppingPy};
 use crate::convert::slice;
 use crate::errors::{binding_error, IntoPyResult};
 use mr_core::closed_loop::{Controller, Measurements, RunContext};
 use mr_core::dampers::SuspensionTanh;
+use mr_core::error::MrResult;
 use mr_core::suspension::{
-    self, RigHistories, RigParameters, SuspensionBackstepping, SuspensionRig,
+    self, Groundhook, RigHistories, RigParameters, Skyhook, SuspensionBackstepping, SuspensionRig,
 };
 use numpy::{IntoPyArray, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
@@ -224,8 +225,8 @@ impl SuspensionRigPy {
         histories_dict(py, h)
     }
 
-    /// Simulate with the current from `controller` (a `mrctl._core.SuspensionBackstepping`
-    /// or a design whose `_law` is one), sampled at its period on the sample times
+    /// Simulate with the current from `controller` (a `mrctl._core.SuspensionBackstepping`,
+    /// `Skyhook` or `Groundhook`, or a design whose `_law` is one), sampled at its period on the sample times
     /// (ZOH) and clipped to `[0, i_max]` (A).
     #[pyo3(signature = (t, e, edot, controller, *, i_max, substeps, state0))]
     #[allow(clippy::too_many_arguments)]
@@ -309,37 +310,95 @@ impl SuspensionRigPy {
             };
             ctl.sample(k as f64 * ctl.period(), &m, &mut v).py_err(py)?;
             i.push(v[0]);
-            f.push(ctl.desired_force());
+            f.push(
+                ctl.desired_force(row[0], row[1], row[2], row[3])
+                    .py_err(py)?,
+            );
         }
         PyTuple::new(py, [f.into_pyarray(py), i.into_pyarray(py)])
     }
 }
 
-/// The rig controller of `obj` (a `SuspensionBackstepping` law, or a design whose
-/// `_law` is one) set up for `rig` with the current limit `i_max`.
+/// The controllers of the rig's loop.
+#[derive(Debug, Clone)]
+enum RigLaw {
+    Backstepping(SuspensionBackstepping),
+    Skyhook(Skyhook),
+    Groundhook(Groundhook),
+}
+
+macro_rules! each_rig_law {
+    ($self:ident, $c:ident => $e:expr) => {
+        match $self {
+            RigLaw::Backstepping($c) => $e,
+            RigLaw::Skyhook($c) => $e,
+            RigLaw::Groundhook($c) => $e,
+        }
+    };
+}
+
+impl RigLaw {
+    fn for_rig(&mut self, rig: &SuspensionRig, i_max: f64) -> MrResult<()> {
+        each_rig_law!(self, c => c.for_rig(rig, i_max))
+    }
+
+    /// The desired force (N) of the sample just taken at the levers' state.
+    fn desired_force(&self, a1: f64, w1: f64, a2: f64, w2: f64) -> MrResult<f64> {
+        match self {
+            RigLaw::Backstepping(c) => Ok(c.desired_force()),
+            RigLaw::Skyhook(c) => c.desired_force(a1, w1, a2, w2),
+            RigLaw::Groundhook(c) => c.desired_force(a1, w1, a2, w2),
+        }
+    }
+}
+
+impl Controller for RigLaw {
+    fn period(&self) -> f64 {
+        each_rig_law!(self, c => c.period())
+    }
+    fn bind(&mut self, ctx: &RunContext) -> MrResult<()> {
+        each_rig_law!(self, c => c.bind(ctx))
+    }
+    fn reset(&mut self) {
+        each_rig_law!(self, c => c.reset())
+    }
+    fn sample(&mut self, t: f64, m: &Measurements, v_out: &mut [f64]) -> MrResult<()> {
+        each_rig_law!(self, c => c.sample(t, m, v_out))
+    }
+    fn reads_ground_motion(&self) -> bool {
+        false
+    }
+}
+
+/// The rig law of a `mrctl._core` rig controller instance.
+fn rig_law(obj: &Bound<'_, PyAny>) -> Option<RigLaw> {
+    if let Ok(c) = obj.cast::<SuspensionBacksteppingPy>() {
+        return Some(RigLaw::Backstepping(c.get().inner.clone()));
+    }
+    if let Ok(c) = obj.cast::<SkyhookPy>() {
+        return Some(RigLaw::Skyhook(c.get().inner.clone()));
+    }
+    if let Ok(c) = obj.cast::<GroundhookPy>() {
+        return Some(RigLaw::Groundhook(c.get().inner.clone()));
+    }
+    None
+}
+
+/// The rig controller of `obj` (a rig law, or a design whose `_law` is one) set up for
+/// `rig` with the current limit `i_max`.
 fn rig_controller(
     py: Python<'_>,
     rig: &SuspensionRig,
     obj: &Bound<'_, PyAny>,
     i_max: f64,
-) -> PyResult<SuspensionBackstepping> {
-    let law = obj
-        .cast::<SuspensionBacksteppingPy>()
-        .ok()
-        .map(|c| c.get().inner.clone())
-        .or_else(|| {
-            obj.getattr("_law").ok().and_then(|l| {
-                l.cast::<SuspensionBacksteppingPy>()
-                    .ok()
-                    .map(|c| c.get().inner.clone())
-            })
-        });
+) -> PyResult<RigLaw> {
+    let law = rig_law(obj).or_else(|| obj.getattr("_law").ok().and_then(|l| rig_law(&l)));
     let Some(mut law) = law else {
         return Err(binding_error(
             py,
             "ParameterError",
             "controller",
-            "argument `controller` must be a rig controller (mrctl.suspension.SuspensionBackstepping)"
+            "argument `controller` must be a rig controller (mrctl.suspension.SuspensionBackstepping, Skyhook, Groundhook)"
                 .into(),
         ));
     };

@@ -23,10 +23,16 @@ from .bang_bang import BangBang
 from .clipped_optimal import ClippedOptimal
 from .h2hinf import H2Hinf
 from .lyapunov import Lyapunov
+from .lqg_active import LqgActive
+from .maximum_energy_dissipation import MaximumEnergyDissipation
+from .modulated_homogeneous_friction import ModulatedHomogeneousFriction
 from .qft import QftController
 from .sliding_mode import SlidingMode
+from .estimated import Estimated  # after the state laws it registers over
 
 __all__ = ["Controller", "Uncontrolled", "Passive", "Scheduled", "Callback",
            "AdaptiveBackstepping", "Backstepping", "LinearFeedback", "BangBang",
-           "ClippedOptimal", "Lyapunov", "SlidingMode", "H2Hinf", "QftController", "make",
+           "ClippedOptimal", "Lyapunov", "SlidingMode", "H2Hinf", "QftController",
+           "MaximumEnergyDissipation", "ModulatedHomogeneousFriction", "Estimated",
+           "LqgActive", "make",
            "names", "register", "baselines"]

@@ -15,6 +15,7 @@ from __future__ import annotations
 from typing import Any, Sequence
 
 from ..structures import Structure
+from ._registry import register
 from .linear_feedback import LinearFeedback
 from .lqg import LqgDesign, lqg_design
 
@@ -62,3 +63,15 @@ class LqgActive(LinearFeedback):
         super().__init__(design.outputs, design.A, design.B, design.C, design.D,
                          law="direct", period=period, name="lqg-active")
         self.design: LqgDesign = design
+
+
+@register("lqg-active")
+def _lqg_active(structure, dampers, *, v_max=5.0, period=None, sensors=None, noise=None,
+                S_ag=1.0, gamma=25.0, q_drift=1.0, q_disp=0.0, r=1.0, Q=None, R=None, N=None,
+                regulator="continuous"):
+    """The ideal active LQG (for `mrctl.devices.IdealActuator` devices; the command is
+    the force, N). Options as `LqgActive`; the weights default to clipped-optimal's, the
+    period to 1 ms."""
+    return LqgActive(structure, period=DEFAULT_PERIOD if period is None else period,
+                     sensors=sensors, noise=noise, S_ag=S_ag, gamma=gamma, q_drift=q_drift,
+                     q_disp=q_disp, r=r, Q=Q, R=R, N=N, regulator=regulator)

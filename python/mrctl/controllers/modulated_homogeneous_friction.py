@@ -24,13 +24,19 @@ damper's capacity bounds the force it can follow.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 from numpy.typing import NDArray
 
-from ..exceptions import ParameterError
+from .. import _core
+from ..exceptions import ParameterError, ShapeError
 from ..structures import Structure
+from ._checks import period_or_none
+from ._registry import register
+from .base import Controller
 
-__all__ = ["friction_gain", "DEFAULT_ZETA"]
+__all__ = ["ModulatedHomogeneousFriction", "friction_gain", "DEFAULT_ZETA"]
 
 #: Default equivalent damping ratio behind ``g_n`` (see the module docstring).
 DEFAULT_ZETA = 0.1
@@ -66,3 +72,62 @@ def friction_gain(structure: Structure, zeta: float = DEFAULT_ZETA) -> NDArray[n
     D = np.asarray(structure.D_s, float)
     flex = np.einsum("ij,ji->i", D, np.linalg.solve(structure.K, D.T))
     return np.pi * zeta / (2.0 * flex)
+
+
+class ModulatedHomogeneousFriction(Controller):
+    """``v_i = V_max H(g_n,i |P[Delta_i]| - |f_i|)``, run in Rust
+    (``control/modulated_homogeneous_friction.rs``).
+
+    Parameters
+    ----------
+    structure : mrctl.structures.Structure
+        The building: its ``D_s`` (and ``K`` for the default gain).
+    g_n : float or array_like, optional
+        Friction gain per damper (N/m, > 0); default `friction_gain` at ``zeta``.
+    zeta : float
+        Equivalent damping ratio of the default gain (see the module docstring).
+    period : float, optional
+        Controller period (s); None samples every integration step. The prior-peak
+        operator is sampled: the extreme is placed between the two samples where the
+        deformation rate changes sign (``control/modulated_homogeneous_friction.rs``).
+
+    Examples
+    --------
+    >>> from mrctl.structures import presets
+    >>> c = ModulatedHomogeneousFriction(presets.three_story(), period=1e-3)
+    >>> c.name, c.requires, c.g_n.shape
+    ('modulated-homogeneous-friction', ('force', 'q', 'qd'), (1,))
+    """
+
+    name = "modulated-homogeneous-friction"
+    requires = ("force", "q", "qd")
+
+    def __init__(self, structure: Structure, *, g_n: Any = None, zeta: float = DEFAULT_ZETA,
+                 period: float | None = None) -> None:
+        self.D_s = np.asarray(structure.D_s, float)
+        n_d = self.D_s.shape[0]
+        if g_n is None:
+            g = friction_gain(structure, zeta)
+        else:
+            g = np.atleast_1d(np.asarray(g_n, dtype=float))
+            if g.size == 1:
+                g = np.full(n_d, float(g[0]))
+            if g.shape != (n_d,):
+                raise ShapeError(f"argument `g_n` has shape {g.shape}, expected ({n_d},)",
+                                 argument="g_n")
+            if not (np.all(np.isfinite(g)) and np.all(g > 0)):
+                raise ParameterError(f"argument `g_n` = {g.tolist()}: must be finite and "
+                                     "> 0 (N/m)", argument="g_n")
+        self.g_n = g
+        self.period = period_or_none(period)
+        self._law = _core.ModulatedHomogeneousFriction(self.D_s, self.g_n.tolist(),
+                                                       period=self.period)
+
+
+@register("modulated-homogeneous-friction")
+def _modulated_homogeneous_friction(structure, dampers, *, v_max=5.0, period=None,
+                                    g_n=None, zeta=DEFAULT_ZETA):
+    """Modulated homogeneous friction (Inaudi 1997; Jansen & Dyke 2000). Options:
+    ``g_n`` (N/m per damper) or ``zeta`` (default 0.1: ``g_n = pi zeta k_i / 2``, k_i
+    the stiffness across damper i; a design choice of mrctl)."""
+    return ModulatedHomogeneousFriction(structure, g_n=g_n, zeta=zeta, period=period)

@@ -8,14 +8,21 @@ mod backstepping;
 mod bang_bang;
 mod baseline;
 mod callback;
+mod estimated;
+mod groundhook;
 mod linear_feedback;
 mod lyapunov;
+mod maximum_energy_dissipation;
+mod modulated_homogeneous_friction;
 pub(crate) mod samples;
+mod skyhook;
 mod sliding_mode;
 mod suspension_backstepping;
 mod voltage_law;
 
 pub(crate) use callback::ErrorSlot;
+pub(crate) use groundhook::GroundhookPy;
+pub(crate) use skyhook::SkyhookPy;
 pub(crate) use suspension_backstepping::SuspensionBacksteppingPy;
 
 use crate::errors::binding_error;
@@ -110,6 +117,11 @@ fn direct(py: Python<'_>, obj: &Bound<'_, PyAny>) -> Option<Extracted> {
         backstepping::BacksteppingPy,
         adaptive_backstepping::AdaptiveBacksteppingPy,
         suspension_backstepping::SuspensionBacksteppingPy,
+        maximum_energy_dissipation::MaximumEnergyDissipationPy,
+        modulated_homogeneous_friction::ModulatedHomogeneousFrictionPy,
+        estimated::EstimatedPy,
+        skyhook::SkyhookPy,
+        groundhook::GroundhookPy,
     );
     if let Ok(c) = obj.cast::<callback::CallbackPy>() {
         let (law, errors) = c.get().law(py);
@@ -132,6 +144,11 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<backstepping::BacksteppingPy>()?;
     m.add_class::<adaptive_backstepping::AdaptiveBacksteppingPy>()?;
     m.add_class::<suspension_backstepping::SuspensionBacksteppingPy>()?;
+    m.add_class::<maximum_energy_dissipation::MaximumEnergyDissipationPy>()?;
+    m.add_class::<modulated_homogeneous_friction::ModulatedHomogeneousFrictionPy>()?;
+    m.add_class::<estimated::EstimatedPy>()?;
+    m.add_class::<skyhook::SkyhookPy>()?;
+    m.add_class::<groundhook::GroundhookPy>()?;
     m.add_class::<callback::CallbackPy>()?;
     m.add_function(wrap_pyfunction!(samples::controller_samples, m)?)?;
     Ok(())
