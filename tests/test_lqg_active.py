@@ -13,6 +13,7 @@ import mrctl
 from mrctl import controllers, records, structures
 from mrctl.controllers import LqgActive
 from mrctl.devices import IdealActuator
+from mrctl.exceptions import SettingError
 from reference import lqg_closed_loop as ref
 from reference.ctl_clipped_optimal import model
 
@@ -61,5 +62,7 @@ def test_lqg_active_design_and_registry():
     # The regulator is clipped-optimal's: the same K on the same weights.
     co = controllers.make("clipped-optimal", b, [mrctl.dampers.presets.rd1005()])
     np.testing.assert_allclose(c.design.K, co.design.K, rtol=1e-12)
+    with pytest.raises(SettingError):
+        controllers.make("lqg-active", b, [mrctl.dampers.presets.rd1005()])
     assert np.abs(c.design.estimator_poles).max() < 1
     assert np.abs(c.design.compensator_poles).max() < 1

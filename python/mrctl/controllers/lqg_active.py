@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from typing import Any, Sequence
 
+from ..exceptions import SettingError
 from ..structures import Structure
 from ._registry import register
 from .linear_feedback import LinearFeedback
@@ -71,7 +72,18 @@ def _lqg_active(structure, dampers, *, v_max=5.0, period=None, sensors=None, noi
                 regulator="continuous"):
     """The ideal active LQG (for `mrctl.devices.IdealActuator` devices; the command is
     the force, N). Options as `LqgActive`; the weights default to clipped-optimal's, the
-    period to 1 ms."""
+    period to 1 ms.
+
+    Raises
+    ------
+    SettingError
+        If a device is not an `mrctl.devices.IdealActuator` (the command is a force).
+    """
+    from ..devices import IdealActuator  # the devices module imports the dampers
+
+    if dampers is not None and not all(isinstance(d, IdealActuator) for d in dampers):
+        raise SettingError("controller 'lqg-active' commands forces: its devices must be "
+                           "mrctl.devices.IdealActuator", argument="dampers")
     return LqgActive(structure, period=DEFAULT_PERIOD if period is None else period,
                      sensors=sensors, noise=noise, S_ag=S_ag, gamma=gamma, q_drift=q_drift,
                      q_disp=q_disp, r=r, Q=Q, R=R, N=N, regulator=regulator)
