@@ -23,8 +23,10 @@ Buildings: ``three``, the seed's 3-story RTHT building with the RD-1005 damper
 (`mrctl.devices.IdealActuator`, no force limit) in each damper's place at full scale
 (S_L = S_F = 1, since its force is designed in the building's own units), with
 clipped-optimal's regulator and Kalman filter (the commanded forces as the filter's
-input). RK4 at 5e-4 s, V_max = 5 V. Controllers that cannot run on the building are
-listed as skipped with the reason.
+input). J6 is the RMS physical device force (the MR damper's laboratory force before
+S_F on the RTHT building, the actuator's full-scale force), so compare J5 (the peak
+force applied, over the weight) between the two. RK4 at 5e-4 s, V_max = 5 V.
+Controllers that cannot run on the building are listed as skipped with the reason.
 """
 
 from __future__ import annotations
@@ -49,6 +51,10 @@ OTHERS = ("modified-clipped-optimal", "sliding-mode", "clipped-backstepping",
           "model-backstepping", "adaptive-backstepping", "qft-clipped", "qft-model",
           "h2hinf-clipped", "h2hinf-model", "estimated")
 ACTIVE = "lqg-active"
+#: Design options: the decentralized bang-bang with McClamroch & Gavin's absolute
+#: kinetic energy, so that it differs from maximum energy dissipation (the relative
+#: energy; with ``energy="relative"`` the two laws are the same law).
+OPTIONS = {"bang-bang": {"energy": "absolute"}}
 #: Laws of the registry that are not building laws here.
 NOT_HERE = {"uncontrolled", "suspension-backstepping", ACTIVE}
 
@@ -58,9 +64,9 @@ def building(name: str):
     if name == "three":
         rtht = dict(s_l=7.25, s_f=60.0)
         return (structures.presets.three_story(), [presets.rd1005()], rtht,
-                {"modified-clipped-optimal": {"s_f": rtht["s_f"]}})
+                {**OPTIONS, "modified-clipped-optimal": {"s_f": rtht["s_f"]}})
     b = structures.presets.six_story()
-    return b, [presets.six_story_damper() for _ in range(b.n_dampers)], {}, {}
+    return b, [presets.six_story_damper() for _ in range(b.n_dampers)], {}, OPTIONS
 
 
 def first(rec: records.Record, duration: float) -> records.Record:
@@ -108,7 +114,10 @@ def main() -> None:
             except MrctlError as e:
                 skipped[name] = f"{type(e).__name__}: {e}"
                 continue
-            rows.append((getattr(c, "name", name), r.indices))
+            # The registry's name, or the law's own where it says more
+            # ("estimated-lyapunov" for "estimated").
+            own = getattr(c, "name", "")
+            rows.append((own if own.startswith(name + "-") else name, r.indices))
         c = controllers.make(ACTIVE, b, active)
         r = mrctl.simulate(b, active, c, rec, dt=DT)
         rows.append(("ideal active LQG", r.indices))

@@ -100,7 +100,11 @@ def test_a_name_reaches_its_law_through_four_files(monkeypatch):
         if c._law is None:  # the uncontrolled structure has no law
             continue
         traced_names += 1
-        (law_name, [files]), = stacks.items()
+        # A composite (the estimator-fed law) builds its inner law first: trace the
+        # outer one, the law the loop receives.
+        law_name = type(c._law).__name__
+        [files] = stacks[law_name]
+        assert len(stacks) == 1 or name == "estimated", (name, sorted(stacks))
         rust = ROOT / "crates" / "mr_py" / "src" / "controllers"
         pyclass = [p for p in rust.glob("*.rs") if f'"{law_name}"' in p.read_text()]
         assert len(pyclass) == 1, law_name

@@ -100,7 +100,8 @@ impl<C: Controller> Controller for Estimated<C> {
         self.outputs.validate(ctx.n, ctx.n_d)?;
         self.inner.bind(ctx)?;
         let p = self.inner.period();
-        if !((p - self.period).abs() <= PERIOD_RTOL * self.period) {
+        let off = (p - self.period).abs();
+        if off.is_nan() || off > PERIOD_RTOL * self.period {
             return Err(MrError::Setting {
                 name: "period",
                 value: p,

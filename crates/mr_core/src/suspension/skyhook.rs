@@ -48,6 +48,12 @@ pub(crate) enum Hooked {
     Wheel,
 }
 
+/// The switching condition `v xdot_p > 0` (a NaN product is "off").
+#[inline]
+fn on(v: f64, xdot_p: f64) -> bool {
+    (v * xdot_p).partial_cmp(&0.0) == Some(std::cmp::Ordering::Greater)
+}
+
 /// What the skyhook and the groundhook share: the law, the period, and the rig model
 /// and current limit given at `for_rig`.
 #[derive(Debug, Clone, PartialEq)]
@@ -117,7 +123,7 @@ impl Hook {
     /// which commands a current) while the condition holds, else 0.
     pub(crate) fn desired_force(&self, a1: f64, w1: f64, a2: f64, w2: f64) -> MrResult<f64> {
         let (v, _, xdot_p) = self.velocities(a1, w1, a2, w2)?;
-        if !(v * xdot_p > 0.0) {
+        if !on(v, xdot_p) {
             return Ok(0.0);
         }
         Ok(match self.law {
@@ -129,8 +135,7 @@ impl Hook {
     /// The current at the levers' state (A).
     pub(crate) fn current(&self, a1: f64, w1: f64, a2: f64, w2: f64) -> MrResult<f64> {
         let (v, x_p, xdot_p) = self.velocities(a1, w1, a2, w2)?;
-        // NaN products fall through to "off" too.
-        if !(v * xdot_p > 0.0) {
+        if !on(v, xdot_p) {
             return Ok(0.0);
         }
         match self.law {

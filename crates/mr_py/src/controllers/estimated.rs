@@ -21,16 +21,17 @@ use mr_core::control::{
 use mr_core::error::MrResult;
 use pyo3::prelude::*;
 
-/// The state laws an estimator can feed (each cloned with the composite).
+/// The state laws an estimator can feed (each cloned with the composite; boxed, as the
+/// laws differ much in size).
 #[derive(Debug, Clone)]
 pub enum StateLaw {
-    Lyapunov(Lyapunov),
-    BangBang(BangBang),
-    MaximumEnergyDissipation(MaximumEnergyDissipation),
-    ModulatedHomogeneousFriction(ModulatedHomogeneousFriction),
-    SlidingMode(SlidingMode),
-    Backstepping(Backstepping),
-    AdaptiveBackstepping(AdaptiveBackstepping),
+    Lyapunov(Box<Lyapunov>),
+    BangBang(Box<BangBang>),
+    MaximumEnergyDissipation(Box<MaximumEnergyDissipation>),
+    ModulatedHomogeneousFriction(Box<ModulatedHomogeneousFriction>),
+    SlidingMode(Box<SlidingMode>),
+    Backstepping(Box<Backstepping>),
+    AdaptiveBackstepping(Box<AdaptiveBackstepping>),
 }
 
 macro_rules! each_law {
@@ -73,7 +74,7 @@ fn state_law(py: Python<'_>, obj: &Bound<'_, PyAny>) -> PyResult<StateLaw> {
             ($($py:ty => $v:ident),* $(,)?) => {
                 $(
                     if let Ok(c) = o.cast::<$py>() {
-                        return Some(StateLaw::$v(c.get().inner.clone()));
+                        return Some(StateLaw::$v(Box::new(c.get().inner.clone())));
                     }
                 )*
             };
