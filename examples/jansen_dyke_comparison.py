@@ -66,7 +66,10 @@ def building(name: str):
         return (structures.presets.three_story(), [presets.rd1005()], rtht,
                 {**OPTIONS, "modified-clipped-optimal": {"s_f": rtht["s_f"]}})
     b = structures.presets.six_story()
-    return b, [presets.six_story_damper() for _ in range(b.n_dampers)], {}, OPTIONS
+    # The stiff Bouc-Wen z of the 6-story dampers: 2.5e-4 s steps of 4 RK4 substeps, as
+    # the shipped 6-story cases (mrctl/cases/data/six-story-*.toml).
+    return (b, [presets.six_story_damper() for _ in range(b.n_dampers)],
+            dict(dt=2.5e-4, substeps=4), OPTIONS)
 
 
 def first(rec: records.Record, duration: float) -> records.Record:
@@ -93,8 +96,10 @@ def main() -> None:
                     help="first seconds of each record (0: the whole record)")
     args = ap.parse_args()
     b, d, settings, options = building(args.building)
+    settings = {"dt": DT, **settings}
     active = [IdealActuator() for _ in d]
-    print(f"{args.building}-story building, records x {args.scale}, RK4 at {DT:g} s, "
+    print(f"{args.building}-story building, records x {args.scale}, RK4 at "
+          f"{settings['dt']:g} s ({settings.get('substeps', 1)} substeps), "
           f"V_max = {V_MAX:g} V; J1..J6 of the seed's Table 5.1 (J3 in cm, J4 in m/s^2, "
           "J6 in N)")
     head = f"{'record':12s} {'controller':32s} " + " ".join(
@@ -102,6 +107,7 @@ def main() -> None:
     print(head)
     print("-" * len(head))
     skipped: dict[str, str] = {}
+    failed: list[str] = []
     for rec_name in RECORDS:
         rec = first(records.bundled(rec_name).scaled(args.scale), args.duration)
         rows = []
@@ -110,16 +116,20 @@ def main() -> None:
                 continue
             try:
                 c = controllers.make(name, b, d, v_max=V_MAX, **options.get(name, {}))
-                r = mrctl.simulate(b, d, c, rec, v_max=V_MAX, dt=DT, **settings)
-            except MrctlError as e:
+            except MrctlError as e:  # not a law of this building
                 skipped[name] = f"{type(e).__name__}: {e}"
+                continue
+            try:
+                r = mrctl.simulate(b, d, c, rec, v_max=V_MAX, **settings)
+            except MrctlError as e:  # a run that stops (e.g. diverges) on this record
+                failed.append(f"{rec_name} {name}: {type(e).__name__}: {e}")
                 continue
             # The registry's name, or the law's own where it says more
             # ("estimated-lyapunov" for "estimated").
             own = getattr(c, "name", "")
             rows.append((own if own.startswith(name + "-") else name, r.indices))
         c = controllers.make(ACTIVE, b, active)
-        r = mrctl.simulate(b, active, c, rec, dt=DT)
+        r = mrctl.simulate(b, active, c, rec, **settings)
         rows.append(("ideal active LQG", r.indices))
         for label, J in rows:
             print(f"{rec_name:12s} {label:32s} {J['J1']:8.3f} {J['J2']:8.3f} "
@@ -127,6 +137,8 @@ def main() -> None:
         print()
     for name, why in skipped.items():
         print(f"skipped {name}: {why}")
+    for line in failed:
+        print(f"failed {line}")
 
 
 if __name__ == "__main__":

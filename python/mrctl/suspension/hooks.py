@@ -70,7 +70,7 @@ class Skyhook(_Hook):
     >>> rig = preset()
     >>> t = np.arange(0.0, 2.0, 1e-3)
     >>> out = rig.simulate_wheel(t, 2 * np.pi * 1.6, controller=Skyhook())
-    >>> sorted(set(np.round(out["i"], 12)))
+    >>> sorted(set(np.round(out["i"], 12).tolist()))
     [0.0, 1.0]
     """
 
