@@ -43,6 +43,7 @@ QUICK_ARGS: dict[str, list[str]] = {
     "qft_tables": ["--duration", "8"],
     "lmi_tables": ["--duration", "8"],
     "three_story_controllers": ["--duration", "8"],
+    "jansen_dyke_comparison": ["--duration", "8"],
     "qft_three_story": ["--maxiter", "20", "--out", "{out}/nichols.png"],
     "rd1005_switching_voltage": ["--out", "{out}"],
     "suspension_figs512_514": ["--plot", "{out}/suspension.png"],
