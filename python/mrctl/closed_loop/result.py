@@ -42,8 +42,8 @@ class SimulationResult:
         Further histories (the RTHT actuator's ``x_d, x_c, x_p``) and the uncontrolled
         run's peaks.
     settings : dict
-        The run's settings as plain values (kept by `save`); empty when the engine
-        did not fill it.
+        The run's settings (`mrctl.Settings.to_dict`: every field by name, kept by
+        `save`); empty for a result built by hand.
     """
 
     t: NDArray[np.float64]

@@ -164,8 +164,10 @@ def summary(out: dict) -> tuple[dict, dict]:
     return indices, peaks
 
 
-def result(out: dict, structure: Structure, wall: float) -> SimulationResult:
-    """The `SimulationResult` of a core result with histories."""
+def result(out: dict, structure: Structure, wall: float,
+           settings: Settings | None = None) -> SimulationResult:
+    """The `SimulationResult` of a core result with histories, keeping ``settings``
+    (as `Settings.to_dict`)."""
     extra: dict[str, Any] = {}
     if "uncontrolled" in out:
         extra["uncontrolled"] = dict(out["uncontrolled"])
@@ -177,7 +179,8 @@ def result(out: dict, structure: Structure, wall: float) -> SimulationResult:
     return SimulationResult(t=out["t"], q=out["q"], qd=out["qd"], acc=out["acc"], drift=drift,
                             force=out["force"], force_physical=out["force_physical"],
                             v=out["v"], indices=indices, peaks=peaks, steps=int(out["steps"]),
-                            wall_s=wall, extra=extra)
+                            wall_s=wall, extra=extra,
+                            settings={} if settings is None else settings.to_dict())
 
 
 def simulate(
@@ -241,5 +244,5 @@ def simulate(
         out = _core.simulate(run)
     except DivergenceError as e:
         raise named(e, names) from None
-    return result(out, structure, time.perf_counter() - t0)
+    return result(out, structure, time.perf_counter() - t0, s)
 

@@ -198,4 +198,4 @@ class ClosedLoop:
 
     def result(self) -> SimulationResult:
         """Histories (at ``settings.decimate``), peaks and J3-J6 so far."""
-        return result(self._cl.result(), self.structure, 0.0)
+        return result(self._cl.result(), self.structure, 0.0, self.settings)

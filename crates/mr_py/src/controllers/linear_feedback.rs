@@ -44,10 +44,11 @@ pub(crate) fn parse_output(name: &str, i: usize) -> Option<Output> {
 controller_pyclass!(
     /// `f_c = C x + D y`, `x <- A x + B y` on the measured `outputs` `y`, then a
     /// voltage law (`clipped`, `modified-clipped` with `f_max`, `bouc-wen-inverse`
-    /// with `models` and `eps`, or `direct`).
+    /// with `models` and `eps`, `magnitude` with or without `alpha_a`, `alpha_b`, or
+    /// `direct`).
     LinearFeedbackPy, "LinearFeedback", LinearFeedback, {
     #[new]
-    #[pyo3(signature = (outputs, a, b, c, d, *, law, period, f_max, models, eps, x0))]
+    #[pyo3(signature = (outputs, a, b, c, d, *, law, period, f_max, models, eps, alpha_a, alpha_b, x0))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -61,6 +62,8 @@ controller_pyclass!(
         f_max: Option<Vec<f64>>,
         models: Option<Vec<Bound<'_, PyAny>>>,
         eps: f64,
+        alpha_a: Option<Vec<f64>>,
+        alpha_b: Option<Vec<f64>>,
         x0: Option<Vec<f64>>,
     ) -> PyResult<Self> {
         let outs = Outputs(
@@ -78,7 +81,7 @@ controller_pyclass!(
         let nu = if nx > 0 { rc } else { rd };
         let x0 = x0.unwrap_or_else(|| vec![0.0; nx]);
         let lti = DiscreteLti::new(nx, ny, nu, a, b, c, dm, x0).py_err(py)?;
-        let law = voltage_law(py, law, f_max, models, eps)?;
+        let law = voltage_law(py, law, f_max, models, eps, (alpha_a, alpha_b))?;
         let inner = LinearFeedback::new(outs, lti, law, period).py_err(py)?;
         Ok(Self { inner, period })
     }
