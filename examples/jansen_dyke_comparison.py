@@ -56,7 +56,7 @@ ACTIVE = "lqg-active"
 #: energy; with ``energy="relative"`` the two laws are the same law).
 OPTIONS = {"bang-bang": {"energy": "absolute"}}
 #: Laws of the registry that are not building laws here.
-NOT_HERE = {"uncontrolled", "suspension-backstepping", ACTIVE}
+NOT_HERE = {"uncontrolled", "suspension-backstepping", "skyhook", "groundhook", ACTIVE}
 
 
 def building(name: str):
@@ -129,7 +129,9 @@ def main() -> None:
             own = getattr(c, "name", "")
             rows.append((own if own.startswith(name + "-") else name, r.indices))
         c = controllers.make(ACTIVE, b, active)
-        r = mrctl.simulate(b, active, c, rec, **settings)
+        # At full scale: the integration settings only, no RTHT scales.
+        r = mrctl.simulate(b, active, c, rec,
+                           **{k: v for k, v in settings.items() if k in ("dt", "substeps")})
         rows.append(("ideal active LQG", r.indices))
         for label, J in rows:
             print(f"{rec_name:12s} {label:32s} {J['J1']:8.3f} {J['J2']:8.3f} "

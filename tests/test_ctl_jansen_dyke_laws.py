@@ -165,3 +165,9 @@ def test_hooks_on_the_rig():
             Skyhook(c=bad)
     with pytest.raises(ParameterError):
         Groundhook(period=0.0)
+    # The registry's names.
+    c = controllers.make("skyhook", rig, None, c=300.0)
+    assert isinstance(c, Skyhook) and c.c == 300.0 and c.period == 1e-3
+    assert isinstance(controllers.make("groundhook", rig, None), Groundhook)
+    with pytest.raises(ParameterError):
+        controllers.make("skyhook", structures.presets.three_story(), None)

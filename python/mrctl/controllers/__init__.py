@@ -22,6 +22,7 @@ from .linear_feedback import LinearFeedback
 from .bang_bang import BangBang
 from .clipped_optimal import ClippedOptimal
 from .h2hinf import H2Hinf
+from . import hooks as _hooks  # noqa: F401  (registers skyhook, groundhook)
 from .lyapunov import Lyapunov
 from .lqg_active import LqgActive
 from .maximum_energy_dissipation import MaximumEnergyDissipation
