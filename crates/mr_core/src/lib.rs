@@ -12,6 +12,7 @@ pub mod control;
 pub mod dampers;
 pub mod error;
 pub mod ode;
+pub mod structures;
 pub mod suspension;
 
 pub use error::{MrError, MrResult};
