@@ -10,6 +10,7 @@ mod controllers;
 mod convert;
 mod dampers;
 mod errors;
+mod structures;
 mod suspension;
 
 #[pymodule]
@@ -17,6 +18,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     dampers::register(m)?;
     suspension::register(m)?;
+    structures::register(m)?;
     m.add_function(wrap_pyfunction!(closed_loop::simulate_closed_loop, m)?)?;
     m.add_function(wrap_pyfunction!(closed_loop::simulate_batch, m)?)?;
     m.add_function(wrap_pyfunction!(

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Sequence, Union
+from typing import Any, Sequence, Union
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -10,6 +10,7 @@ from numpy.typing import ArrayLike
 from ..exceptions import ParameterError, ShapeError
 from ._checks import as_vector
 from .damping import ModalDamping, Rayleigh, StoryDampers, chain_matrix
+from .stories import PDelta
 from .structure import Structure
 
 __all__ = ["shear_building", "from_matrices", "DampingSpec"]
@@ -20,7 +21,8 @@ DampingSpec = Union[Rayleigh, ModalDamping, StoryDampers, None]
 def shear_building(masses: ArrayLike, stiffnesses: ArrayLike, *, damping: DampingSpec,
                    dampers: Sequence[tuple[int, int]] = (), L_s: ArrayLike | None = None,
                    coordinates: str = "relative", floor_names: Sequence[str] | None = None,
-                   name: str = "") -> Structure:
+                   name: str = "", stories: Sequence[Any] | None = None,
+                   p_delta: PDelta | None = None) -> Structure:
     r"""A shear building: lumped floor masses joined by story springs (4.6-4.8).
 
     ``M = diag(m_i)`` (4.6) and ``K`` the tridiagonal 4.8, story ``i`` joining floor
@@ -40,6 +42,12 @@ def shear_building(masses: ArrayLike, stiffnesses: ArrayLike, *, damping: Dampin
         `Structure`).
     L_s, coordinates, floor_names, name
         As in `Structure`.
+    stories : sequence of BilinearStory, BoucWenStory or None, optional
+        Yielding story springs, one per story (see `Structure`); each takes over its
+        initial stiffness of ``stiffnesses``: give it ``k0 = stiffnesses[j]`` for a
+        story that is all spring.
+    p_delta : PDelta, optional
+        P-Delta geometric stiffness (see `Structure`).
 
     Returns
     -------
@@ -63,6 +71,15 @@ def shear_building(masses: ArrayLike, stiffnesses: ArrayLike, *, damping: Dampin
            [-1.e+08,  1.e+08]])
     >>> s.modes().damping_ratios.round(6)
     array([0.02, 0.02])
+
+    A yielding one (bilinear stories with 5 % hardening):
+
+    >>> from mrctl.structures import BilinearStory
+    >>> y = shear_building([1e5, 1e5], [2e8, 1e8], damping=ModalDamping(0.02),
+    ...                    stories=[BilinearStory(2e8, 4e5, 0.05),
+    ...                             BilinearStory(1e8, 2e5, 0.05)])
+    >>> y.yield_drifts
+    array([0.002, 0.002])
     """
     m = as_vector("masses", masses)
     k = as_vector("stiffnesses", stiffnesses)
@@ -85,7 +102,7 @@ def shear_building(masses: ArrayLike, stiffnesses: ArrayLike, *, damping: Dampin
             f"argument `damping` = {damping!r}: use Rayleigh, ModalDamping, StoryDampers "
             "or None", argument="damping")
     return Structure(M=M, C=C, K=K, dampers=dampers, L_s=L_s, coordinates=coordinates,
-                     floor_names=floor_names, name=name)
+                     floor_names=floor_names, name=name, stories=stories, p_delta=p_delta)
 
 
 def from_matrices(M: ArrayLike, C: ArrayLike, K: ArrayLike, *,

@@ -14,6 +14,7 @@ from ._checks import (as_matrix, as_vector, is_integer, positive_definite,
                       positive_semidefinite, symmetric)
 from .modal import ModalProperties, modal_analysis
 from .state_space import DEFAULT_OUTPUTS, StateSpace, state_space
+from .stories import PDelta, check_stories
 
 __all__ = ["Structure", "G"]
 
@@ -107,6 +108,14 @@ class Structure:
         A name per degree of freedom; ``"floor 1"`` ... by default.
     name : str
         A label.
+    stories : sequence of BilinearStory, BoucWenStory or None, optional
+        Yielding story springs, one item per story (``None``: linear), for a chain
+        of floors from the ground (story ``j`` between floors ``j - 1`` and ``j``);
+        each takes over its initial stiffness of ``K`` (see
+        `mrctl.structures.stories`). ``K`` stays the small-drift stiffness, so
+        ``modes()`` and ``to_state_space()`` describe the structure before it yields.
+    p_delta : PDelta, optional
+        P-Delta geometric stiffness per story (applied in time histories).
 
     Attributes
     ----------
@@ -125,8 +134,9 @@ class Structure:
     ParameterError
         If ``M`` has a non-positive mass, ``M`` or ``K`` is not symmetric
         positive-definite, ``C`` is not symmetric positive semidefinite, a damper is
-        attached to a floor that does not exist (``dampers``), or ``coordinates`` is
-        unknown.
+        attached to a floor that does not exist (``dampers``), ``coordinates`` is
+        unknown, a story item is not a story model or takes more stiffness than its
+        story has (``stories``), or ``p_delta`` is not a `PDelta`.
 
     Examples
     --------
@@ -151,6 +161,8 @@ class Structure:
     coordinates: str = "relative"
     floor_names: Sequence[str] | None = None
     name: str = ""
+    stories: Sequence[Any] | None = None
+    p_delta: PDelta | None = None
     G_s: NDArray[np.float64] = field(init=False)
     D_s: NDArray[np.float64] = field(init=False)
 
@@ -195,10 +207,64 @@ class Structure:
         set_(self, "dampers", pairs)
         set_(self, "floor_names", names)
         set_(self, "name", str(self.name))
+        if self.stories is not None:
+            set_(self, "stories", check_stories(self.stories, K))
+        if self.p_delta is not None:
+            if not isinstance(self.p_delta, PDelta):
+                raise ParameterError(f"argument `p_delta` = {self.p_delta!r} must be a "
+                                     "mrctl.structures.PDelta", argument="p_delta")
+            set_(self, "p_delta", self.p_delta.resolve(M))
 
     def __repr__(self) -> str:
+        extra = ", yielding" if self.is_yielding else ""
         return (f"Structure({self.name!r}, n_dof={self.n_dof}, dampers={self.dampers}, "
-                f"coordinates={self.coordinates!r})")
+                f"coordinates={self.coordinates!r}{extra})")
+
+    @property
+    def is_yielding(self) -> bool:
+        """Whether a story has a hysteretic spring or P-Delta is on."""
+        springs = self.stories is not None and any(s is not None for s in self.stories)
+        return springs or self.p_delta is not None
+
+    @property
+    def yield_drifts(self) -> NDArray[np.float64]:
+        """Yield drift of each story's spring (m; NaN for linear stories)."""
+        items = self.stories or (None,) * self.n_dof
+        return np.array([np.nan if s is None else s.yield_drift for s in items])
+
+    @property
+    def p_delta_theta(self) -> NDArray[np.float64]:
+        """P-Delta coefficients ``P_j / h_j`` per story (N/m; zeros without P-Delta)."""
+        return np.zeros(self.n_dof) if self.p_delta is None else self.p_delta.theta
+
+    def with_stories(self, stories: Sequence[Any] | None,
+                     p_delta: PDelta | None = None) -> "Structure":
+        """The same structure with yielding story springs (and P-Delta).
+
+        Each spring takes over its initial stiffness of its story (see
+        `mrctl.structures.stories`); ``with_stories(None)`` is the linear structure.
+
+        Examples
+        --------
+        >>> from mrctl.structures import BilinearStory, presets
+        >>> s = presets.three_story()
+        >>> k = [4271e3, 5661e3, 5661e3]  # story stiffnesses of 4.18 (kN/m as N/m)
+        >>> y = s.with_stories([BilinearStory(k0=ki, fy=50e3, b=0.05) for ki in k])
+        >>> y.is_yielding, y.yield_drifts.round(4)
+        (True, array([0.0117, 0.0088, 0.0088]))
+        """
+        return dataclasses.replace(self, stories=stories, p_delta=p_delta)
+
+    def linear(self) -> "Structure":
+        """The structure without story springs and P-Delta (its small-drift model)."""
+        return dataclasses.replace(self, stories=None, p_delta=None)
+
+    def respond(self, excitation: Any, **kwargs: Any) -> Any:
+        """Open-loop response to a record and prescribed forces; see
+        `mrctl.structures.respond`."""
+        from .response import respond
+
+        return respond(self, excitation, **kwargs)
 
     @property
     def n_dof(self) -> int:

@@ -10,7 +10,9 @@
 //! integrator from the start: with the regimes frozen, that is a smooth function of
 //! `theta`. The state is taken just past the crossing (where `G < 0`, so the switch
 //! is due), the regimes switched there, and the rest of the step integrated the same
-//! way. The crossing is located to `1e-10` of the step.
+//! way. The crossing is located to `1e-10` of the step. A function counts as crossed
+//! below `-SWITCH_TOL`, so that a branch just switched to, whose function starts at
+//! zero, is not switched back by rounding (chattering).
 
 use super::stories::Stories;
 use crate::error::{MrError, MrResult};
@@ -24,6 +26,12 @@ const MAX_ITER: usize = 60;
 
 /// Most events allowed within one step per story: more means chattering.
 const MAX_EVENTS_PER_STORY: usize = 64;
+
+/// A switching function counts as crossed below `-SWITCH_TOL` (the functions are
+/// normalized: a fraction of the elastic range, or `d' / d_y` in 1/s), so that a
+/// branch just switched to, whose function starts at zero, is not switched back
+/// by rounding.
+pub const SWITCH_TOL: f64 = 1e-12;
 
 /// Where the structure and the stories sit in the state vector: `q = y[..n]`,
 /// `q' = y[n..2n]`, the stories' block from `offset`.
@@ -57,17 +65,22 @@ impl EventStepper {
         }
     }
 
+    /// The smallest switching function plus `SWITCH_TOL`: negative once a story is due.
     fn g(stories: &Stories, at: Layout, y: &[f64]) -> f64 {
         let n = at.n;
         let s = &y[at.offset..at.offset + stories.state_len()];
-        stories.min_switching(&y[..n], &y[n..2 * n], s)
+        stories.min_switching(&y[..n], &y[n..2 * n], s) + SWITCH_TOL
     }
 
-    fn switch(stories: &Stories, at: Layout, y: &mut [f64]) -> usize {
+    /// Switch the stories below `-SWITCH_TOL`, and the smallest one if `min` (at a
+    /// located crossing); returns how many switched.
+    fn switch(stories: &Stories, at: Layout, y: &mut [f64], min: bool) -> usize {
         let n = at.n;
         let (head, tail) = y.split_at_mut(at.offset);
         let s = &mut tail[..stories.state_len()];
-        stories.switch_negative(&head[..n], &head[n..2 * n], s)
+        let (q, qd) = (&head[..n], &head[n..2 * n]);
+        let first = usize::from(min && stories.switch_min(q, qd, s));
+        first + stories.switch_below(q, qd, s, SWITCH_TOL)
     }
 
     /// Advance `y` from `t` to `t + h` with `step(t, y, h)` (one step of an
@@ -90,13 +103,11 @@ impl EventStepper {
         }
         let t_end = t + h;
         let mut t = t;
-        let mut events = 0;
+        let (mut events, mut rounds) = (0, 0);
         let limit = MAX_EVENTS_PER_STORY * stories.n();
         loop {
             // A regime already violated at the start (a tangent crossing) switches now.
-            if Self::g(stories, at, y) < 0.0 {
-                events += Self::switch(stories, at, y);
-            }
+            events += Self::switch(stories, at, y, false);
             let hh = t_end - t;
             self.y0.copy_from_slice(y);
             step(t, y, hh)?;
@@ -138,8 +149,9 @@ impl EventStepper {
                 }
             }
             y.copy_from_slice(&self.yc);
-            events += Self::switch(stories, at, y);
-            if events > limit {
+            events += Self::switch(stories, at, y, true);
+            rounds += 1;
+            if rounds > limit {
                 return Err(MrError::MaxStepsReached { t, n_steps: events });
             }
             if c >= 1.0 {

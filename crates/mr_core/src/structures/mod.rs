@@ -5,6 +5,7 @@
 
 pub mod bilinear;
 pub mod bouc_wen_story;
+pub mod drive;
 pub mod events;
 pub mod respond;
 pub mod stories;
@@ -12,6 +13,7 @@ pub mod story;
 
 pub use bilinear::Bilinear;
 pub use bouc_wen_story::BoucWenStory;
+pub use drive::drive;
 pub use events::{EventStepper, Layout};
 pub use respond::{respond, Response};
 pub use stories::Stories;

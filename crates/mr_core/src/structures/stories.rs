@@ -257,8 +257,8 @@ impl Stories {
         g
     }
 
-    /// Switch every story whose switching function is negative; returns how many.
-    pub fn switch_negative(&self, q: &[f64], qd: &[f64], s: &mut [f64]) -> usize {
+    /// Switch every story whose switching function is below `-tol`; returns how many.
+    pub fn switch_below(&self, q: &[f64], qd: &[f64], s: &mut [f64], tol: f64) -> usize {
         let mut count = 0;
         for (j, m) in self.models.iter().enumerate() {
             let Some(m) = m else { continue };
@@ -268,11 +268,31 @@ impl Stories {
             let o = self.offsets[j];
             let sj = &mut s[o..o + m.state_len()];
             let d = Self::drift(q, j);
-            if m.switching(sj, d, Self::drift(qd, j)) < 0.0 {
+            if m.switching(sj, d, Self::drift(qd, j)) < -tol {
                 m.switch(sj, d);
                 count += 1;
             }
         }
         count
+    }
+
+    /// Switch the story with the smallest switching function, if it is negative;
+    /// returns whether one was.
+    pub fn switch_min(&self, q: &[f64], qd: &[f64], s: &mut [f64]) -> bool {
+        let mut best: Option<(usize, f64)> = None;
+        for (j, m, sj) in self.springs(s) {
+            if m.has_events() {
+                let g = m.switching(sj, Self::drift(q, j), Self::drift(qd, j));
+                if g < 0.0 && best.is_none_or(|(_, b)| g < b) {
+                    best = Some((j, g));
+                }
+            }
+        }
+        let Some((j, _)) = best else { return false };
+        let (o, m) = (self.offsets[j], self.models[j].as_ref());
+        if let Some(m) = m {
+            m.switch(&mut s[o..o + m.state_len()], Self::drift(q, j));
+        }
+        true
     }
 }
