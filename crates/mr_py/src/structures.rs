@@ -26,7 +26,7 @@ fn drive_py<'py>(
 }
 
 /// Bilinear story spring with kinematic hardening (OpenSees Steel01, a1..a4 = 0):
-/// `k0` (N/m), `f_y` (N), `b` (post-yield stiffness ratio).
+/// `k0` (N/m), `fy` (N), `b` (post-yield stiffness ratio).
 #[pyclass(name = "BilinearStory", module = "mrctl._core", frozen)]
 pub struct BilinearStoryPy {
     pub inner: Bilinear,
@@ -35,10 +35,10 @@ pub struct BilinearStoryPy {
 #[pymethods]
 impl BilinearStoryPy {
     #[new]
-    #[pyo3(signature = (*, k0, f_y, b))]
-    fn new(py: Python<'_>, k0: f64, f_y: f64, b: f64) -> PyResult<Self> {
+    #[pyo3(signature = (*, k0, fy, b))]
+    fn new(py: Python<'_>, k0: f64, fy: f64, b: f64) -> PyResult<Self> {
         Ok(Self {
-            inner: Bilinear::new(k0, f_y, b).py_err(py)?,
+            inner: Bilinear::new(k0, fy, b).py_err(py)?,
         })
     }
 
@@ -46,12 +46,12 @@ impl BilinearStoryPy {
     fn params<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let d = PyDict::new(py);
         d.set_item("k0", self.inner.k0)?;
-        d.set_item("f_y", self.inner.f_y)?;
+        d.set_item("fy", self.inner.f_y)?;
         d.set_item("b", self.inner.b)?;
         Ok(d)
     }
 
-    /// Yield drift f_y / k0 (m).
+    /// Yield drift fy / k0 (m).
     fn yield_drift(&self) -> f64 {
         self.inner.yield_drift()
     }
@@ -140,7 +140,11 @@ impl BoucWenStoryPy {
 
 /// The core model of a story item: `None` (a linear story), a `_core` story class,
 /// or an object whose `_model` is one.
-pub(crate) fn story_model(py: Python<'_>, i: usize, obj: &Bound<'_, PyAny>) -> PyResult<Option<StoryModel>> {
+pub(crate) fn story_model(
+    py: Python<'_>,
+    i: usize,
+    obj: &Bound<'_, PyAny>,
+) -> PyResult<Option<StoryModel>> {
     if obj.is_none() {
         return Ok(None);
     }
@@ -158,7 +162,9 @@ pub(crate) fn story_model(py: Python<'_>, i: usize, obj: &Bound<'_, PyAny>) -> P
         py,
         "ParameterError",
         "stories",
-        format!("argument `stories`[{i}] is not a story model (BilinearStory, BoucWenStory or None)"),
+        format!(
+            "argument `stories`[{i}] is not a story model (BilinearStory, BoucWenStory or None)"
+        ),
     ))
 }
 

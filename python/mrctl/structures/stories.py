@@ -87,7 +87,7 @@ class BilinearStory:
     _model: Any = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
-        model = _build("BilinearStory", _core.BilinearStory, k0=self.k0, f_y=self.fy, b=self.b)
+        model = _build("BilinearStory", _core.BilinearStory, k0=self.k0, fy=self.fy, b=self.b)
         object.__setattr__(self, "_model", model)
 
     @property

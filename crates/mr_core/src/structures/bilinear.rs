@@ -46,7 +46,7 @@ impl Bilinear {
     /// Validate: `k0 > 0`, `F_y > 0`, `0 <= b < 1`, all finite.
     pub fn new(k0: f64, f_y: f64, b: f64) -> MrResult<Self> {
         positive("k0", k0)?;
-        positive("f_y", f_y)?;
+        positive("fy", f_y)?;
         if !(b.is_finite() && (0.0..1.0).contains(&b)) {
             return Err(MrError::Parameter {
                 name: "b",
