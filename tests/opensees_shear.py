@@ -11,7 +11,7 @@ damping ``alpha M + beta K_init`` on the story elements (``-doRayleigh 1``). The
 ground acceleration is a ``UniformExcitation`` of a ``Path`` series (relative
 displacements, ``-M 1 a_g``); damper forces are nodal loads of ``Path`` series with
 ``G_s`` as their pattern. Newmark average acceleration, Newton, displacement-increment
-test at 1e-12.
+test at 1e-10 m (1e-8 of the drifts; 1e-12 hits the rounding floor with P-Delta).
 
 Nothing here imports mrctl: story models are given as dicts (tests/reference).
 """
@@ -87,7 +87,7 @@ def run(masses, story_k, stories, t, a_g, dt, *, rayleigh=(0.0, 0.0), theta=None
     ops.constraints("Plain")
     ops.numberer("Plain")
     ops.system("FullGeneral")
-    ops.test("NormDispIncr", 1e-12, 100)
+    ops.test("NormDispIncr", 1e-10, 100)
     ops.algorithm("Newton")
     ops.integrator("Newmark", 0.5, 0.25)
     ops.analysis("Transient")
