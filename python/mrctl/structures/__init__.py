@@ -5,6 +5,7 @@ and the dampers' floor pairs, from which the location matrix ``G_s`` (4.12, 4.15
 and the elongation matrix ``D_s`` follow (``G_s = -D_s^T`` for the dampers'
 resisting forces of `mrctl.dampers`). Build one with `shear_building` or
 `from_matrices`; the seed's buildings are in `mrctl.structures.presets`.
+`from_opensees` extracts one from the openseespy model built in the process.
 Yielding stories (`BilinearStory`, `BoucWenStory`, `PDelta`) join a structure with
 `Structure.with_stories`; `respond` runs a structure open loop under a record and
 prescribed forces.
@@ -23,6 +24,7 @@ from . import presets
 from .damping import ModalDamping, Rayleigh, StoryDampers, chain_matrix
 from .friction_isolator import FrictionIsolator
 from .modal import ModalProperties, modal_analysis, undamped_modes
+from .opensees import from_opensees
 from .shear_building import from_matrices, shear_building
 from .state_space import StateSpace, state_space
 from .stories import BilinearStory, BoucWenStory, PDelta
@@ -33,5 +35,5 @@ __all__ = [
     "Structure", "shear_building", "from_matrices", "Rayleigh", "ModalDamping",
     "StoryDampers", "chain_matrix", "FrictionIsolator", "ModalProperties", "modal_analysis",
     "undamped_modes", "StateSpace", "state_space", "G", "presets", "BilinearStory",
-    "BoucWenStory", "PDelta", "respond", "Response",
+    "BoucWenStory", "PDelta", "respond", "Response", "from_opensees",
 ]
