@@ -3,7 +3,7 @@
 from typing import Any, Literal, Sequence
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 __version__: str
 
@@ -283,4 +283,35 @@ def eccentric_input(
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
     """``(e, edot, phi)`` of the eccentric wheel: ``phi`` the trapezoidal integral of
     ``omega``, ``e = eps (1 - cos phi)``, ``edot = eps omega sin phi``."""
+    ...
+
+# Yielding stories (mr_core::structures).
+
+class BilinearStory:
+    """Bilinear story spring, kinematic hardening (OpenSees Steel01, a1..a4 = 0)."""
+    def __init__(self, *, k0: float, fy: float, b: float) -> None: ...
+    def params(self) -> dict[str, float]: ...
+    def yield_drift(self) -> float: ...
+    def initial_stiffness(self) -> float: ...
+    def drive(self, drift: ArrayLike, substeps: int = 1) -> NDArray[np.float64]: ...
+
+class BoucWenStory:
+    """Bouc-Wen story spring: V = alpha k0 d + (1 - alpha) k0 z, z by the seed's 2.4."""
+    def __init__(
+        self, *, k0: float, alpha: float, phi: float, beta: float, kappa: float, n: float
+    ) -> None: ...
+    def params(self) -> dict[str, float]: ...
+    def yield_drift(self) -> float: ...
+    def initial_stiffness(self) -> float: ...
+    def drive(self, drift: ArrayLike, substeps: int = 1) -> NDArray[np.float64]: ...
+
+def structure_response(
+    m: ArrayLike, c: ArrayLike, k: ArrayLike, g_s: ArrayLike, l_s: ArrayLike, d_s: ArrayLike,
+    stories: Sequence[BilinearStory | BoucWenStory | None], p_delta: Sequence[float],
+    t_record: ArrayLike, ag: ArrayLike, *, forces: ArrayLike | None = None, dt: float,
+    decimate: int = 1,
+) -> dict[str, Any]:
+    """Open-loop response of a (yielding) structure to a record and prescribed forces:
+    ``t``, ``q``, ``qd``, ``acc``, ``shear``, ``peak_drift``, ``ductility``, ``energy``,
+    ``steps``, ``events``, ``state_names``."""
     ...

@@ -201,3 +201,9 @@ def get(name: str) -> Structure:
         raise ParameterError(f"unknown structure preset {name!r}; choose from "
                              f"{sorted(PRESETS)}", argument="name") from None
     return factory()
+
+
+# The yielding 6-story building of issue 14 (stated assumptions, structures/yielding.py).
+from .yielding import six_story_yielding  # noqa: E402
+
+__all__ += ["six_story_yielding"]

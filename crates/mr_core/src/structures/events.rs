@@ -112,7 +112,8 @@ impl EventStepper {
             self.y0.copy_from_slice(y);
             step(t, y, hh)?;
             let g_end = Self::g(stories, at, y);
-            if !(g_end < 0.0) {
+            // NaN (a diverged step) ends the search too: the caller reports it.
+            if g_end >= 0.0 || g_end.is_nan() {
                 break;
             }
             let (mut a, mut ga) = (0.0, Self::g(stories, at, &self.y0).max(0.0));
