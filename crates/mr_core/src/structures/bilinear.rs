@@ -19,10 +19,13 @@
 //! at the start of each step (`V = clip(V_c + k0 (d - d_c), lower(d), upper(d))`, what
 //! Steel01 does inside an implicit step), treats every drift increment as monotonic;
 //! inside an RK4 step it meets a kink in the right-hand side and a reversal it cannot
-//! see, and the error of the whole run drops to second order (measured on the yielding
-//! six-story building: 6e-4 relative at dt = 5 ms, 2e-5 at 0.625 ms, against 1.6e-4 and
-//! 4e-8 with event location). [`Bilinear::return_map`] is that update, for a
-//! drift-driven material test (as OpenSees' `testUniaxialMaterial`).
+//! see, and the error of the whole run drops to second order. Measured by
+//! `benches/bench_yielding.py` (the yielding 6-story building under El Centro, peak
+//! ductilities 2.6-6.4, drift error against an independent scipy reference): from
+//! dt = 5 ms to 0.625 ms the error falls from 1.1e-4 to 3.5e-8 with event location
+//! (order ~4) and from 7.3e-4 to 1.3e-5 with the per-step return map (order ~2).
+//! [`Bilinear::return_map`] is that update, for a drift-driven material test (as
+//! OpenSees' `testUniaxialMaterial`).
 
 use crate::error::{positive, MrError, MrResult};
 
