@@ -83,9 +83,11 @@ impl EventStepper {
         first + stories.switch_below(q, qd, s, SWITCH_TOL)
     }
 
-    /// Advance `y` from `t` to `t + h` with `step(t, y, h)` (one step of an
-    /// integrator, in place), cutting it at the stories' events. Without bilinear
-    /// stories this is `step(t, y, h)`.
+    /// Advance `y` from `t` to `t + h` with `step(t, y, h, fresh)` (one step of an
+    /// integrator, in place), cutting it at the stories' events. `fresh` says that
+    /// the step starts from the `(t, y)` given here, unchanged (so a first stage the
+    /// caller computed there holds). Without bilinear stories this is
+    /// `step(t, y, h, true)`.
     pub fn advance<F>(
         &mut self,
         stories: &Stories,
@@ -96,21 +98,24 @@ impl EventStepper {
         mut step: F,
     ) -> MrResult<()>
     where
-        F: FnMut(f64, &mut Vec<f64>, f64) -> MrResult<()>,
+        F: FnMut(f64, &mut Vec<f64>, f64, bool) -> MrResult<()>,
     {
         if !stories.has_events() {
-            return step(t, y, h);
+            return step(t, y, h, true);
         }
         let t_end = t + h;
         let mut t = t;
         let (mut events, mut rounds) = (0, 0);
         let limit = MAX_EVENTS_PER_STORY * stories.n();
+        let mut fresh = true;
         loop {
             // A regime already violated at the start (a tangent crossing) switches now.
-            events += Self::switch(stories, at, y, false);
+            let now = Self::switch(stories, at, y, false);
+            events += now;
+            fresh &= now == 0;
             let hh = t_end - t;
             self.y0.copy_from_slice(y);
-            step(t, y, hh)?;
+            step(t, y, hh, fresh)?;
             let g_end = Self::g(stories, at, y);
             // NaN (a diverged step) ends the search too: the caller reports it.
             if g_end >= 0.0 || g_end.is_nan() {
@@ -129,7 +134,7 @@ impl EventStepper {
                     th = 0.5 * (a + c);
                 }
                 self.trial.copy_from_slice(&self.y0);
-                step(t, &mut self.trial, th * hh)?;
+                step(t, &mut self.trial, th * hh, fresh)?;
                 self.n_search_steps += 1;
                 let g = Self::g(stories, at, &self.trial);
                 if g < 0.0 {
@@ -159,6 +164,7 @@ impl EventStepper {
                 break;
             }
             t += c * hh;
+            fresh = false;
         }
         self.n_events += events;
         Ok(())

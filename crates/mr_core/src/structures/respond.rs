@@ -199,7 +199,7 @@ pub fn respond(
             res.shear.extend_from_slice(&v);
         }
         if k < n_steps {
-            events.advance(stories, at, t, &mut y, (t + dt) - t, |t, y, h| {
+            events.advance(stories, at, t, &mut y, (t + dt) - t, |t, y, h, _| {
                 rk4.step(&sys, t, y, h);
                 Ok(())
             })?;
