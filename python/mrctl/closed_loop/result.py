@@ -38,6 +38,12 @@ class SimulationResult:
         RK4 steps taken.
     wall_s : float
         Wall-clock time of the simulation (s).
+    extra : dict
+        Further histories (the RTHT actuator's ``x_d, x_c, x_p``) and the uncontrolled
+        run's peaks.
+    settings : dict
+        The run's settings as plain values (kept by `save`); empty when the engine
+        did not fill it.
     """
 
     t: NDArray[np.float64]
@@ -53,6 +59,7 @@ class SimulationResult:
     steps: int
     wall_s: float
     extra: dict[str, Any] = field(default_factory=dict)
+    settings: dict[str, Any] = field(default_factory=dict)
 
     def summary(self) -> dict[str, Any]:
         """Indices, per-floor peaks, steps and wall time as plain Python values (JSON-able)."""
@@ -95,18 +102,28 @@ class SimulationResult:
         df.attrs["units"] = {"t": "s", **units}
         return df
 
-    def plot(self, ax=None):
-        """First-floor drift (cm) and damper force (N) against time; returns the axes."""
-        import matplotlib.pyplot as plt
+    def to_xarray(self):
+        """The result as an `xarray.Dataset`: histories over ``(t, floor)`` and
+        ``(t, damper)``, indices, peaks, units in each variable's ``attrs``
+        (layout in `mrctl.io.result_file`)."""
+        from ..io import result_to_xarray
 
-        if ax is None:
-            _, ax = plt.subplots(2, 1, sharex=True, figsize=(9, 5))
-        ax[0].plot(self.t, 100 * self.drift[:, 0])
-        ax[0].set_ylabel("1st-floor drift (cm)")
-        if self.force.shape[1]:
-            ax[1].plot(self.t, self.force_physical)
-        ax[1].set_ylabel("damper force (N)")
-        ax[1].set_xlabel("time t (s)")
-        for a in ax:
-            a.grid(True, alpha=0.3)
-        return ax
+        return result_to_xarray(self)
+
+    def save(self, path) -> None:
+        """Save to ``path`` (netCDF-4 with units, settings and the mrctl version);
+        `mrctl.load` reads it back, arrays bit for bit (`mrctl.io`)."""
+        from ..io import save
+
+        save(self, path)
+
+    def plot(self, ax=None, hysteresis: bool = False, structure=None, s_l=None):
+        """First-floor drift (cm) and damper force (N) against time; with
+        ``hysteresis`` also the loop of force against damper elongation (from
+        ``structure``'s D_s, or the RTHT piston). Returns the axes
+        (`mrctl.closed_loop.plot`; `~mrctl.closed_loop.plot.compare` draws several
+        results as small multiples)."""
+        from .plot import plot_result
+
+        return plot_result(self, ax=ax, hysteresis_loop=hysteresis, structure=structure,
+                           s_l=s_l)
