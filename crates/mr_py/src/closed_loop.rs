@@ -83,6 +83,12 @@ pub(crate) struct RunArgs<'py> {
     l_s: ArrayLike<'py>,
     #[pyo3(item)]
     d_s: ArrayLike<'py>,
+    /// Yielding stories: one story model or None per floor (None: a linear
+    /// structure), and the P-Delta coefficients `P / h` per story (N/m; None: none).
+    #[pyo3(item)]
+    stories: Option<Vec<Bound<'py, PyAny>>>,
+    #[pyo3(item)]
+    p_delta: Option<Vec<f64>>,
     #[pyo3(item)]
     devices: Vec<Bound<'py, PyAny>>,
     /// The record (None: the caller gives the ground acceleration, `ClosedLoop` only).
@@ -293,7 +299,16 @@ pub(crate) fn prepare(py: Python<'_>, a: RunArgs<'_>) -> PyResult<Prepared> {
             format!("argument `M` has shape ({n}, {n2}), expected a square matrix"),
         ));
     }
-    let plant = Plant::new(n, n_d, &m, &c, &k, &g, &l, &d).py_err(py)?;
+    let mut plant = Plant::new(n, n_d, &m, &c, &k, &g, &l, &d).py_err(py)?;
+    if a.stories.is_some() || a.p_delta.is_some() {
+        let items = match &a.stories {
+            Some(items) => items.clone(),
+            None => vec![py.None().into_bound(py); n],
+        };
+        let theta = a.p_delta.clone().unwrap_or_default();
+        let stories = crate::structures::stories(py, &m, &items, &theta)?;
+        plant = plant.with_stories(stories).py_err(py)?;
+    }
     if a.devices.len() != n_d {
         return Err(binding_error(
             py,
@@ -382,6 +397,10 @@ pub(crate) fn put_summary(
     out.set_item("peak_force", p.force.into_pyarray(py))?;
     out.set_item("peak_force_physical", p.force_physical.into_pyarray(py))?;
     out.set_item("force_physical_rms", p.force_physical_rms.into_pyarray(py))?;
+    if !p.ductility.is_empty() {
+        out.set_item("ductility", p.ductility.into_pyarray(py))?;
+        out.set_item("energy", p.energy.into_pyarray(py))?;
+    }
     out.set_item("steps", steps)?;
     out.set_item("weight", weight)?;
     Ok(())
@@ -404,6 +423,12 @@ pub(crate) fn put_histories(
     out.set_item("force_physical", array2(py, kept, n_d, r.force_physical)?)?;
     out.set_item("force", array2(py, kept, n_d, r.force)?)?;
     out.set_item("v", array2(py, kept, n_d, r.v)?)?;
+    if !r.shear.is_empty() {
+        out.set_item("shear", array2(py, kept, n, r.shear)?)?;
+    }
+    if !r.peaks.ductility.is_empty() {
+        out.set_item("events", r.n_events)?;
+    }
     if rtht {
         out.set_item("x_d", array2(py, kept, n_d, r.x_d)?)?;
         out.set_item("x_c", array2(py, kept, n_d, r.x_c)?)?;
@@ -434,6 +459,10 @@ fn case_dict<'py>(
         unc.set_item("acc_rms", u.acc_rms.into_pyarray(py))?;
         unc.set_item("J3", ui.j3)?;
         unc.set_item("J4", ui.j4)?;
+        if !u.ductility.is_empty() {
+            unc.set_item("ductility", u.ductility.into_pyarray(py))?;
+            unc.set_item("energy", u.energy.into_pyarray(py))?;
+        }
         d.set_item("uncontrolled", unc)?;
     }
     if let Some(h) = r.histories {

@@ -23,6 +23,10 @@ pub struct Peaks {
     pub force_physical: Vec<f64>,
     /// Per damper: RMS physical force (N), the J6 of each damper.
     pub force_physical_rms: Vec<f64>,
+    /// Yielding structures only (else empty), per story: peak drift over yield drift
+    /// (NaN for a linear story) and the dissipated hysteretic energy at the end (J).
+    pub ductility: Vec<f64>,
+    pub energy: Vec<f64>,
 }
 
 /// Result of a run. Histories are row-major `(n_kept, width)`.
@@ -49,6 +53,11 @@ pub struct ClosedLoopResult {
     pub x_c: Vec<f64>,
     /// With the RTHT actuator: piston displacements `x_p` `(n_kept, n_d)` (m).
     pub x_p: Vec<f64>,
+    /// With yielding stories: the springs' story shears `(n_kept, n)` (N; 0 for a
+    /// linear story); else empty.
+    pub shear: Vec<f64>,
+    /// Bilinear events located (yielding stories).
+    pub n_events: usize,
     /// Peak values over every step.
     pub peaks: Peaks,
     /// J3-J6 of Table 5.1.
@@ -104,6 +113,8 @@ pub(crate) struct Row<'a> {
     pub v: &'a [f64],
     /// With the RTHT actuator: `(x_d, x_c, x_p)` per damper.
     pub piston: Option<(&'a [f64], &'a [f64], &'a [f64])>,
+    /// With yielding stories: the story shears.
+    pub shear: Option<&'a [f64]>,
 }
 
 /// Running peaks, sums of squares and the kept histories of a run.
@@ -151,6 +162,8 @@ impl Recorder {
             x_d: Vec::with_capacity(n_piston),
             x_c: Vec::with_capacity(n_piston),
             x_p: Vec::with_capacity(n_piston),
+            shear: Vec::new(),
+            n_events: 0,
             peaks: Peaks {
                 q: vec![0.0; n],
                 qd: vec![0.0; n],
@@ -160,6 +173,8 @@ impl Recorder {
                 force: vec![0.0; nd],
                 force_physical: vec![0.0; nd],
                 force_physical_rms: vec![0.0; nd],
+                ductility: Vec::new(),
+                energy: Vec::new(),
             },
             indices: Indices::new(&[], &[], &[], &[], total_mass),
             n_steps: 0,
@@ -209,6 +224,9 @@ impl Recorder {
                     res.x_d.extend_from_slice(x_d);
                     res.x_c.extend_from_slice(x_c);
                     res.x_p.extend_from_slice(x_p);
+                }
+                if let Some(v) = r.shear {
+                    put(&mut res.shear, v);
                 }
                 self.row += 1;
             }

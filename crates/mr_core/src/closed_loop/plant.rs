@@ -12,8 +12,13 @@
 //!
 //! The plant stores `M^-1 K`, `M^-1 C`, `M^-1 G_s` (row-major), computed once by a
 //! Cholesky factorization of `M`.
+//!
+//! A yielding structure is the plant with story springs and P-Delta
+//! ([`Plant::with_stories`], [`crate::structures::Stories`]): `K q` becomes the
+//! restoring force `R(q)` of the stories, whose states the loop appends to its own.
 
 use crate::error::{all_finite, MrError, MrResult};
+use crate::structures::Stories;
 
 /// A linear structure with damper locations, validated and pre-solved.
 #[derive(Debug, Clone, PartialEq)]
@@ -27,6 +32,8 @@ pub struct Plant {
     d_s: Vec<f64>,
     total_mass: f64,
     omega_max: f64,
+    /// Story springs and P-Delta (`None`: the linear structure).
+    stories: Option<Box<Stories>>,
 }
 
 /// Check that `a` holds a row-major `rows x cols` matrix of finite values.
@@ -230,7 +237,34 @@ impl Plant {
             d_s: d_s.to_vec(),
             total_mass: m.iter().sum(),
             omega_max,
+            stories: None,
         })
+    }
+
+    /// This structure with the story springs and P-Delta of `stories` (one per
+    /// floor of a shear building): `K` stays the small-drift stiffness, of which the
+    /// springs take over their initial stiffnesses. Stories that change nothing (no
+    /// spring, no P-Delta) leave the linear plant.
+    pub fn with_stories(mut self, stories: Stories) -> MrResult<Self> {
+        if stories.n() != self.n {
+            return Err(MrError::Shape {
+                name: "stories",
+                got: stories.n(),
+                expected: self.n,
+            });
+        }
+        self.stories = if stories.is_linear() {
+            None
+        } else {
+            Some(Box::new(stories))
+        };
+        Ok(self)
+    }
+
+    /// The story springs and P-Delta, if the structure yields.
+    #[inline(always)]
+    pub fn stories(&self) -> Option<&Stories> {
+        self.stories.as_deref()
     }
 
     /// Number of degrees of freedom `n`.

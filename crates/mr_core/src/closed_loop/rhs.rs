@@ -1,8 +1,11 @@
 //! The right-hand side of the closed loop on one hold interval (4.15 with the devices'
-//! states): `y = [q, q', device states..., actuator states...]`, the commands held.
+//! states): `y = [q, q', device states..., actuator states..., story states...]`, the
+//! commands held.
 //!
 //! The structure's restoring and damping force enters through one function,
-//! [`Rhs::structure`]; the devices' forces through [`Rhs::forces`].
+//! [`Rhs::structure`] (with a yielding structure, the story springs and P-Delta of
+//! [`crate::structures::Stories`], their states last in `y`); the devices' forces
+//! through [`Rhs::forces`].
 
 use std::cell::RefCell;
 
@@ -69,6 +72,14 @@ pub(crate) struct Rhs<'a, E: DamperEval, const N: usize, const ND: usize> {
     pub lost: Vec<bool>,
     pub any_lost: bool,
     pub scratch: RefCell<Scratch>,
+    /// Start of the stories' states in `y` (after the devices' and actuators').
+    pub story_offset: usize,
+}
+
+/// Start of a yielding structure's story states in the loop state: after `q`, `q'`,
+/// the devices' and the actuators' states.
+pub(crate) fn story_offset(plant: &Plant, set: &DamperSet, act: Option<&RthtActuator>) -> usize {
+    2 * plant.n() + set.state_len() + act.map_or(0, |a| plant.n_dampers() * a.state_len())
 }
 
 impl<'a, E: DamperEval, const N: usize, const ND: usize> Rhs<'a, E, N, ND> {
@@ -94,6 +105,7 @@ impl<'a, E: DamperEval, const N: usize, const ND: usize> Rhs<'a, E, N, ND> {
             lost: held.lost,
             any_lost: held.any_lost,
             scratch: RefCell::new(held.scratch),
+            story_offset: story_offset(plant, set, actuator),
         }
     }
 
@@ -209,14 +221,29 @@ impl<'a, E: DamperEval, const N: usize, const ND: usize> Rhs<'a, E, N, ND> {
     }
 
     /// The structure's relative acceleration `q''` for the applied device forces `f`
-    /// and ground acceleration `ag` (4.15): the one place its restoring and damping
-    /// forces enter.
+    /// and ground acceleration `ag` (4.15), and the derivative of its story states
+    /// `s` into `ds` (empty for a linear structure): the one place its restoring and
+    /// damping forces enter. Yielding stories replace `K q` by `R(q)`
+    /// ([`crate::structures::Stories::rhs`]).
     #[inline(always)]
-    fn structure(&self, q: &[f64], qd: &[f64], f: &[f64], ag: f64, qdd: &mut [f64]) {
+    #[allow(clippy::too_many_arguments)]
+    fn structure(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        s: &[f64],
+        f: &[f64],
+        ag: f64,
+        qdd: &mut [f64],
+        ds: &mut [f64],
+    ) {
         if N > 0 {
             self.plant.acceleration_n::<N>(ND, q, qd, f, ag, qdd);
         } else {
             self.plant.acceleration(q, qd, f, ag, qdd);
+        }
+        if let Some(stories) = self.plant.stories() {
+            stories.rhs(q, qd, s, ds, qdd);
         }
     }
 
@@ -234,7 +261,10 @@ impl<'a, E: DamperEval, const N: usize, const ND: usize> Rhs<'a, E, N, ND> {
         for (a, &b) in dq.iter_mut().zip(&y[n..2 * n]) {
             *a = b;
         }
-        self.structure(&y[..n], &y[n..2 * n], &sc.f, ag, dqd);
+        // The stories' states end the state (none for a linear structure).
+        let o = self.story_offset.min(len);
+        let ds_story = &mut ds[o - 2 * n..];
+        self.structure(&y[..n], &y[n..2 * n], &y[o..], &sc.f, ag, dqd, ds_story);
     }
 
     /// The first RK4 stage `k1 = f(t, y)` and, from the same evaluation, the outputs

@@ -18,6 +18,11 @@
 //! actuator (and compensator) states of every damper, `[..., act_1, act_2, ...]`, and
 //! the dampers see the piston displacement and velocity instead of `x_1r / S_L`.
 //!
+//! A yielding structure ([`Plant::with_stories`]) appends its story states last,
+//! `[..., story states]`; the bilinear springs' kinks are located as events within
+//! each step ([`crate::structures::EventStepper`]), so RK4 keeps its order across
+//! them, and a run reports each story's peak ductility and hysteretic energy.
+//!
 //! The loop is caller-driven: a [`LoopState`] holds everything a run carries from one
 //! step to the next, and [`LoopState::advance`] takes a number of steps. [`simulate`]
 //! is that advance over the whole record; [`super::ClosedLoop`] takes it one
@@ -31,10 +36,11 @@ use super::ground::GroundMotion;
 use super::integrate::{check_finite, General, Stages};
 use super::outputs::{ClosedLoopResult, Recorder, Row};
 use super::plant::Plant;
-use super::rhs::{Held, Rhs, Scratch};
+use super::rhs::{story_offset, Held, Rhs, Scratch};
 use super::sensor::SensorPath;
 use super::settings::{steps_per_sample, validate, Settings};
 use crate::error::{MrError, MrResult};
+use crate::structures::{EventStepper, Layout};
 
 /// What a loop runs on, borrowed for each call.
 #[derive(Clone, Copy)]
@@ -78,6 +84,8 @@ pub(crate) struct LoopState {
     y: Vec<f64>,
     stages: Stages,
     general: Option<General>,
+    /// With bilinear stories: the event-located step, and where the stories sit.
+    events: Option<(EventStepper, Layout)>,
     held: Held,
     /// Steps per controller sample, between samples (`usize::MAX`: a constant
     /// command, sampled once), to the next sample.
@@ -95,6 +103,8 @@ pub(crate) struct LoopState {
     /// Outputs of the current step.
     acc: Vec<f64>,
     drift: Vec<f64>,
+    /// With yielding stories: the springs' story shears (else empty).
+    shear: Vec<f64>,
     f_phys: Vec<f64>,
     f: Vec<f64>,
     recorder: Recorder,
@@ -176,10 +186,17 @@ impl LoopState {
             Actuator::Ideal => None,
             Actuator::Rtht(a) => Some(a.as_ref()),
         };
-        let act_len = rtht.map_or(0, |a| nd * a.state_len());
-        // Actuator states start at rest (zero).
-        let mut y = vec![0.0; 2 * n + dampers.state_len() + act_len];
+        // Actuator states start at rest (zero); the stories after them, at rest.
+        let offset = story_offset(plant, dampers, rtht);
+        let stories = plant.stories();
+        let mut y = vec![0.0; offset + stories.map_or(0, |s| s.state_len())];
         dampers.initial_state(&mut y[2 * n..]);
+        if let Some(s) = stories {
+            s.initial_state(&mut y[offset..]);
+        }
+        let events = stories
+            .filter(|s| s.has_events())
+            .map(|_| (EventStepper::new(y.len()), Layout { n, offset }));
         let stages = Stages::new(y.len());
         let general = match &settings.method {
             Some(m) => Some(General::new(m, &y)?),
@@ -208,6 +225,7 @@ impl LoopState {
             y,
             stages,
             general,
+            events,
             held: Held {
                 v: vec![0.0; nd],
                 lost: vec![false; nd],
@@ -225,6 +243,7 @@ impl LoopState {
             stuck: vec![None; nd],
             acc: vec![0.0; n],
             drift: vec![0.0; n],
+            shear: vec![0.0; if stories.is_some() { n } else { 0 }],
             f_phys: vec![0.0; nd],
             f: vec![0.0; nd],
             recorder,
@@ -334,14 +353,19 @@ impl LoopState {
 
     /// The result so far (the run goes on).
     pub fn result(&self, p: &Problem) -> ClosedLoopResult {
-        self.recorder
+        let mut r = self
+            .recorder
             .clone()
-            .finish(p.dampers, self.t0, self.dt, self.k)
+            .finish(p.dampers, self.t0, self.dt, self.k);
+        story_measures(p, &self.y, &self.events, &mut r);
+        r
     }
 
     /// The result of the run.
     pub fn finish(self, p: &Problem) -> ClosedLoopResult {
-        self.recorder.finish(p.dampers, self.t0, self.dt, self.k)
+        let mut r = self.recorder.finish(p.dampers, self.t0, self.dt, self.k);
+        story_measures(p, &self.y, &self.events, &mut r);
+        r
     }
 
     /// Observe the current step (at the first call) and take `steps` steps `dt`,
@@ -415,6 +439,7 @@ impl LoopState {
             && (p.plant.n() != N
                 || p.plant.n_dampers() != ND
                 || E::K == 0
+                || p.plant.stories().is_some()
                 || !matches!(p.settings.actuator, Actuator::Ideal))
         {
             return self.advance_with::<E, 0, 0>(p, eval, controller, steps);
@@ -479,9 +504,24 @@ impl LoopState {
         }
         // The step as `t + dt - t`, like `Rk4::advance` over `[t, t + dt]`.
         let h = (t + dt) - t;
-        match self.general.as_mut() {
-            None => self.stages.finish(sys, t, &mut self.y, h),
-            Some(g) => g.step(sys, t, &mut self.y, h)?,
+        let (stages, general) = (&mut self.stages, &mut self.general);
+        // One step of the integrator from (t, y); `fresh`: from the observed state,
+        // whose first stage is in `k1` already.
+        let mut step = |t: f64, y: &mut Vec<f64>, h: f64, fresh: bool| -> MrResult<()> {
+            match general.as_mut() {
+                None => {
+                    if !fresh {
+                        sys.stage(sys.ground.at(t), y, &mut stages.k1);
+                    }
+                    stages.finish(sys, t, y, h);
+                    Ok(())
+                }
+                Some(g) => g.step(sys, t, y, h),
+            }
+        };
+        match (self.events.as_mut(), sys.plant.stories()) {
+            (Some((ev, at)), Some(stories)) => ev.advance(stories, *at, t, &mut self.y, h, step)?,
+            _ => step(t, &mut self.y, h, true)?,
         }
         check_finite(t + h, &self.y)
     }
@@ -599,6 +639,13 @@ impl LoopState {
         }
         let (q, qd) = (&self.y[..n], &self.y[n..2 * n]);
         p.plant.drifts(q, &mut self.drift);
+        let shear = match p.plant.stories() {
+            Some(stories) => {
+                stories.shears(q, &self.y[sys.story_offset..], &mut self.shear);
+                Some(&self.shear[..])
+            }
+            None => None,
+        };
         let sc = sys.scratch.borrow();
         let piston = sys
             .actuator
@@ -613,6 +660,7 @@ impl LoopState {
             f_phys: &self.f_phys,
             v,
             piston,
+            shear,
         });
         Ok(())
     }
@@ -640,4 +688,34 @@ pub fn simulate(
     let steps = st.remaining().unwrap_or(0);
     st.advance(&p, controller, steps)?;
     Ok(st.finish(&p))
+}
+
+/// A yielding structure's peak ductility and hysteretic energy per story (at the
+/// state `y`), and the events located, into `r`.
+fn story_measures(
+    p: &Problem,
+    y: &[f64],
+    events: &Option<(EventStepper, Layout)>,
+    r: &mut ClosedLoopResult,
+) {
+    let Some(stories) = p.plant.stories() else {
+        return;
+    };
+    let n = p.plant.n();
+    let rtht = match &p.settings.actuator {
+        Actuator::Ideal => None,
+        Actuator::Rtht(a) => Some(a.as_ref()),
+    };
+    let o = story_offset(p.plant, p.dampers, rtht);
+    let (q, s) = (&y[..n], &y[o..]);
+    r.peaks.ductility = r
+        .peaks
+        .drift
+        .iter()
+        .zip(stories.yield_drifts())
+        .map(|(d, d_y)| d / d_y)
+        .collect();
+    r.peaks.energy = vec![0.0; n];
+    stories.energies(q, s, &mut r.peaks.energy);
+    r.n_events = events.as_ref().map_or(0, |(e, _)| e.n_events);
 }
