@@ -1,11 +1,12 @@
-//! The closed-loop engine: a linear structure with MR dampers (4.12, 4.15), driven by
+//! The closed-loop engine: a linear (or yielding) structure with MR dampers (4.12, 4.15), driven by
 //! a ground acceleration record and a sampled controller, integrated with RK4 as in
 //! the seed's simulations (4.3.6), with the performance indices of Table 5.1.
 //!
 //! One concept a file: the settings ([`settings`]), the right-hand side ([`rhs`]),
 //! the step ([`integrate`]), the loop ([`stepper`]), caller-driven stepping
 //! ([`stepping`]), what a run keeps ([`outputs`]), the devices ([`damper_set`],
-//! [`devices`]), the plant, ground, sensors, failures, actuator, indices and batch.
+//! [`devices`]), the plant, ground, sensors, failures, actuator, indices and batch;
+//! what a yielding structure's run reports of its stories ([`yielding`]).
 
 pub mod actuator;
 pub mod batch;
@@ -24,6 +25,7 @@ pub mod settings;
 pub mod stepper;
 pub mod stepping;
 pub mod transfer_function;
+pub(crate) mod yielding;
 
 pub use actuator::{Actuator, Block, Piston, RthtActuator};
 pub use batch::{run_case, simulate_batch, BatchError, Case, CaseResult};
@@ -39,6 +41,6 @@ pub use outputs::{ClosedLoopResult, Peaks};
 pub use plant::Plant;
 pub use sensor::{Channel, Delay, Prng, SensorPath, Sensors};
 pub use settings::{steps_per_sample, Settings, RK4_STABILITY};
-pub use stepper::{simulate, Snapshot};
-pub use stepping::{ClosedLoop, Excitation};
+pub use stepper::simulate;
+pub use stepping::{ClosedLoop, Excitation, Snapshot};
 pub use transfer_function::{poly_mul, StateSpace};
