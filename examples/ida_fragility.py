@@ -2,9 +2,13 @@
 peak drift and the probability of exceeding each drift limit, per controller, with
 bootstrap bands; the IDA curves, fragility curves and the median damper force.
 
-The structure is the seed's linear 6-story WUSCEEL building (4.12-4.14) with its two MR
-dampers between the ground and floors 1 and 2 (RK4 at 2.5e-4 s, 4 substeps, as the shipped
-6-story cases); `building()` is the one line to change for the yielding building. The
+The structure is the seed's 6-story WUSCEEL building (4.12-4.14) made yielding
+(`structures.presets.six_story_yielding`: bilinear stories of the seed's stiffness yielding
+at half the uncontrolled linear peak story shear under El Centro x 0.4, 5 % hardening, no
+P-Delta; stated assumptions, not the seed's data) with its two MR dampers between the
+ground and floors 1 and 2 (RK4 at 2.5e-4 s, 4 substeps, as the shipped 6-story cases);
+`building()` is the one line to change (`structures.presets.six_story()` for the seed's
+linear building). The
 records are spread over the FEMA P695 far-field set; the IM is Sa(T1) (5 %). The seed
 gives neither a story height nor a design level: the story height is assumed 0.3 m, and
 the design level is the level the seed tests the building at, Sa(T1) of its El Centro
@@ -38,8 +42,8 @@ LIMITS = (0.005, 0.015, 0.025, 0.05)
 
 
 def building() -> structures.Structure:
-    """The structure of the study (the one line to change for the yielding building)."""
-    return structures.presets.six_story()
+    """The structure of the study (the one line to change: `six_story()` for the linear one)."""
+    return structures.presets.six_story_yielding()
 
 
 def main() -> None:

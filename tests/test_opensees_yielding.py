@@ -151,6 +151,31 @@ def test_drifts_with_damper_force_match_opensees(kind, record, fy, damper_forces
     assert relative(bare.drift, r.drift) > 10 * TOL
 
 
+@pytest.mark.parametrize("kind", ["bilinear", "bouc-wen"])
+def test_closed_loop_drifts_match_opensees(kind, linear, record, fy):
+    """mrctl's closed loop on the yielding building with the seed's two dampers in it
+    (passive-on): OpenSees, given the run's damper forces as nodal loads (Path series at
+    5e-4 s), gives the same drifts (the structure side of the loop checked against a
+    peer; the damper side is the damper models' own tests)."""
+    t, ag = record
+    stories, stories_ref = models(kind, fy)
+    y = linear.with_dampers([(0, 1), (0, 2)]).with_stories(stories)
+    dampers = [damper_presets.six_story_damper()] * 2
+    h = 2.5e-4  # the case files' step for these stiff dampers, with 4 substeps
+    run = simulate(y, dampers, "passive-on", (t, ag), dt=h, substeps=4,
+                   with_uncontrolled=False, decimate=1)
+    fine = np.arange(0.0, t[-1] + DT / 2, DT)
+    f = np.column_stack([np.interp(fine, run.t, run.force[:, j]) for j in range(2)])
+    _, _, rich = opensees_extrapolated(y, stories_ref, fine, np.interp(fine, t, ag), kind,
+                                       dampers=y.dampers, forces=f)
+    drift = run.drift[::int(round(OUT / h))]
+    assert drift.shape == rich.shape
+    assert relative(rich, drift) < TOL
+    mu = run.peaks["ductility"]
+    assert np.sum(mu > 1.0) >= 5 and np.max(mu) > 1.5  # the comparison is nonlinear
+    assert np.max(np.abs(f)) > 5.0  # N: the dampers act
+
+
 def drift_history(n=2000, seed=3):
     """A drift history with reversals at several amplitudes (m), up to ~4 yield drifts."""
     rng = np.random.default_rng(seed)

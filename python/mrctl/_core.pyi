@@ -219,14 +219,18 @@ class Callback(_ControllerCore):
 
 def simulate(run: dict[str, Any]) -> dict[str, Any]:
     """One closed-loop run, one crossing: ``run`` holds ``m, c, k, g_s, l_s, d_s``
-    (the structure, 4.15), ``devices`` (compiled damper / device models), ``t_record``,
+    (the structure, 4.15), ``stories`` and ``p_delta`` (a yielding structure's story
+    models, one `BilinearStory` / `BoucWenStory` / None per floor, and ``P / h`` per
+    story; None for a linear one), ``devices`` (compiled damper / device models), ``t_record``,
     ``ag`` (and ``vg``, ``xg`` or None), ``controller`` (a compiled controller, a
     design whose ``_law`` is one, or None: uncontrolled), ``settings`` (the canonical
     form of `mrctl.Settings`) and ``with_uncontrolled``. The uncontrolled reference
     (J1, J2) and the controlled run both in the core. Returns histories ``t, q, qd, acc,
     force_physical, force, v`` (``x_d, x_c, x_p`` with the RTHT actuator), per-floor /
     per-damper peaks, ``J1..J6``, ``steps``, ``weight`` and ``uncontrolled`` (the
-    reference's ``peak_drift, peak_acc, acc_rms, J3, J4``)."""
+    reference's ``peak_drift, peak_acc, acc_rms, J3, J4``); a yielding structure adds
+    ``ductility``, ``energy`` per story (also to ``uncontrolled``), ``shear`` histories
+    and ``events``."""
     ...
 
 def simulate_batch(

@@ -14,6 +14,9 @@ one record interval at a time, the bilinear regime switches found by scipy's own
 event location (terminal events on the switching functions, restart after each):
 an algorithm independent of mrctl's (fixed-step RK4 with Illinois on trial steps).
 The work on each spring, w' = V d', is integrated with the rest.
+
+A device (``device=``: a damper in the loop at a constant command) adds its own states
+and force: ``f = device(q, q', s) -> (forces, s')``, the forces added to the given ones.
 """
 
 from __future__ import annotations
@@ -117,21 +120,26 @@ class _Model:
 
 
 def respond(M, C, K, G, L, t, a_g, stories, theta=None, forces=None, rtol=1e-11,
-            atol=1e-14):
+            atol=1e-14, device=None):
     """Response at the sample times t from rest.
 
-    Returns a dict with q, qd (len(t), n), shear (len(t), n), work (len(t), n) and the
-    number of bilinear events.
+    ``device``: ``(n_states, s0, fn)`` with ``fn(q, qd, s) -> (forces (n_d,), s')``.
+    Returns a dict with q, qd (len(t), n), shear (len(t), n), work (len(t), n), the
+    device's states and forces (len(t), ...) and the number of bilinear events.
     """
     m = _Model(M, C, K, G, L, stories, theta)
     n, nb = m.n, len(m.bw)
+    nds, s0, fn = device if device is not None else (0, [], None)
     t = np.asarray(t, float)
     a_g = np.asarray(a_g, float)
     F = (np.zeros((t.size, m.G.shape[1])) if forces is None
          else np.asarray(forces, float).reshape(t.size, m.G.shape[1]))
-    y = np.zeros(3 * n + nb)
+    y = np.zeros(3 * n + nb + nds)
+    y[3 * n + nb:] = s0
     out = np.zeros((t.size, y.size))
+    out[0] = y
     shear = np.zeros((t.size, n))
+    dev_f = np.zeros((t.size, m.G.shape[1]))
     events = 0
     for i in range(t.size - 1):
         t0, t1 = t[i], t[i + 1]
@@ -141,8 +149,12 @@ def respond(M, C, K, G, L, t, a_g, stories, theta=None, forces=None, rtol=1e-11,
             ag = a_g[i] + w * (a_g[i + 1] - a_g[i])
             f = F[i] + w * (F[i + 1] - F[i])
             q, qd, z = m.unpack(s)
+            sd = []
+            if fn is not None:
+                fd, sd = fn(q, qd, s[3 * n + nb:])
+                f = f + fd
             qdd, zd, wd = m.rhs(q, qd, z, ag, f)
-            return np.concatenate([qd, qdd, zd, wd])
+            return np.concatenate([qd, qdd, zd, wd, sd])
 
         def make_event(j):
             def ev(tau, s):
@@ -170,10 +182,13 @@ def respond(M, C, K, G, L, t, a_g, stories, theta=None, forces=None, rtol=1e-11,
             if ta >= t1:
                 break
         out[i + 1] = y
-        q, _, z = m.unpack(y)
+        q, qd, z = m.unpack(y)
         shear[i + 1] = m.shears(m.T @ q, z)
+        if fn is not None:
+            dev_f[i + 1] = fn(q, qd, y[3 * n + nb:])[0]
     return {"q": out[:, :n], "qd": out[:, n:2 * n], "shear": shear,
-            "work": out[:, 2 * n + nb:], "events": events}
+            "work": out[:, 2 * n + nb:3 * n + nb], "device": out[:, 3 * n + nb:],
+            "device_force": dev_f, "events": events}
 
 
 def dissipated_energy(work, shear, k_i):

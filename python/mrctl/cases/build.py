@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -25,9 +26,15 @@ STRUCTURE_DEFAULTS: dict[str, dict[str, Any]] = {
     "three-story": dict(dampers=("rd1005",), s_l=7.25, s_f=60.0),
     # 4.2: two shear-mode dampers (4.9-4.11) at floors 1 and 2, unscaled.
     "six-story": dict(dampers=("six-story", "six-story"), s_l=1.0, s_f=1.0),
+    # The same building with yielding stories (structures.presets.six_story_yielding).
+    "six-story-yielding": dict(dampers=("six-story", "six-story"), s_l=1.0, s_f=1.0),
     # 4.1-4.11: the MR damper between the ground and the base, unscaled.
     "base-isolated": dict(dampers=("base-isolated",), s_l=1.0, s_f=1.0),
 }
+
+#: Keys of ``[structure]`` for ``six-story-yielding`` -> its keyword arguments.
+_YIELDING = {"story_model": "model", "yield_fraction": "fraction", "hardening": "b",
+             "story_height": "story_height"}
 
 #: Devices a case names beside the damper presets (`mrctl.dampers.presets`).
 DEVICE_PRESETS: dict[str, Any] = {
@@ -79,6 +86,11 @@ def build_structure(case: Case, stiffness_factor: float = 1.0,
             if s["preset"] == "base-isolated":  # the engine's relative coordinates (4.12)
                 base = structures.presets.base_isolated(
                     "relative", dampers=[tuple(p) for p in s.get("dampers", [(0, 1)])])
+            elif s["preset"] == "six-story-yielding":
+                kw = {k: s[key] for key, k in _YIELDING.items() if key in s}
+                if "dampers" in s:
+                    kw["dampers"] = [tuple(p) for p in s["dampers"]]
+                base = structures.presets.six_story_yielding(**kw)
             elif "dampers" in s:
                 base = structures.presets.PRESETS[s["preset"]](
                     dampers=[tuple(p) for p in s["dampers"]])
@@ -86,10 +98,16 @@ def build_structure(case: Case, stiffness_factor: float = 1.0,
                 base = structures.presets.get(s["preset"])
             if stiffness_factor == 1.0 and damping_factor == 1.0:
                 return base
-            return structures.from_matrices(
+            scaled = structures.from_matrices(
                 base.M, damping_factor * base.C, stiffness_factor * base.K,
                 dampers=base.dampers, L_s=base.L_s, coordinates=base.coordinates,
                 floor_names=base.floor_names, name=base.name)
+            if base.is_yielding:
+                # A draw scales each story's whole stiffness, its spring's with it.
+                springs = [None if st is None else dataclasses.replace(
+                    st, k0=stiffness_factor * st.k0) for st in base.stories or ()]
+                scaled = scaled.with_stories(springs or None, p_delta=base.p_delta)
+            return scaled
         return structures.from_matrices(
             np.asarray(s["M"]), damping_factor * np.asarray(s["C"]),
             stiffness_factor * np.asarray(s["K"]), dampers=[tuple(p) for p in s["dampers"]],

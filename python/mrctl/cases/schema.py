@@ -12,13 +12,20 @@ converted to SI on loading.
     ``name`` (str), ``description`` (str), ``seed_ref`` (str: the seed's table or
     figure this case reproduces).
 ``[structure]``
-    ``preset`` (str: ``three-story`` 4.15-4.19, ``six-story`` 4.12-4.14 or
+    ``preset`` (str: ``three-story`` 4.15-4.19, ``six-story`` 4.12-4.14,
+    ``six-story-yielding`` (the 6-story building with yielding stories,
+    `mrctl.structures.presets.six_story_yielding`, its stated assumptions) or
     ``base-isolated`` 4.1-4.8, the last in the engine's relative coordinates) with,
-    for a preset that takes them (``six-story``, ``base-isolated``), ``dampers`` (its
+    for a preset that takes them (``six-story``, ``six-story-yielding``,
+    ``base-isolated``), ``dampers`` (its
     device locations: ``[[0, 1], [0, 1]]`` puts two devices at the base, the friction
     isolator and the MR damper of the hybrid building); or the matrices ``M`` (mass),
     ``C`` (damping), ``K`` (stiffness) with ``dampers`` (list of ``[a, b]`` floor
-    pairs, 0 the ground), ``floor_names`` (list of str), ``name``.
+    pairs, 0 the ground), ``floor_names`` (list of str), ``name``. For
+    ``six-story-yielding``: ``story_model`` (``bilinear`` or ``bouc-wen``),
+    ``yield_fraction`` (yield shear over the uncontrolled linear peak story shear),
+    ``hardening`` (post-yield stiffness ratio), ``story_height`` (length, turns
+    P-Delta on).
 ``[dampers]``
     ``preset`` (str, one for every damper location, or a list of str, one per
     location: a damper preset of `mrctl.dampers.presets` or a device of
@@ -166,7 +173,15 @@ SCHEMA: dict[str, dict[str, Field]] = {
     },
     "structure": {
         "preset": F("str", "a preset building",
-                    choices=("three-story", "six-story", "base-isolated")),
+                    choices=("three-story", "six-story", "six-story-yielding",
+                             "base-isolated")),
+        "story_model": F("str", "story spring model of six-story-yielding",
+                         choices=("bilinear", "bouc-wen")),
+        "yield_fraction": F("float", "yield shear over the uncontrolled linear peak story "
+                                     "shear (six-story-yielding)"),
+        "hardening": F("float", "post-yield stiffness ratio (six-story-yielding)"),
+        "story_height": F("quantity", "story height, for P-Delta (six-story-yielding)",
+                          "length"),
         "M": F("array", "mass matrix", "mass"),
         "C": F("array", "damping matrix", "damping"),
         "K": F("array", "stiffness matrix", "stiffness"),

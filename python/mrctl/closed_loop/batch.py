@@ -108,6 +108,6 @@ def simulate_batch(cases: Sequence[dict[str, Any]], threads: int | None = None,
         res: dict[str, Any] = {"indices": indices, "peaks": peaks, "steps": int(r["steps"])}
         if histories:
             res.update({k: r[k] for k in ("t", "q", "qd", "acc", "force", "force_physical",
-                                          "v", "x_d", "x_c", "x_p") if k in r})
+                                          "v", "x_d", "x_c", "x_p", "shear") if k in r})
         out.append(res)
     return out

@@ -33,14 +33,19 @@ class SimulationResult:
         (m/s^2), J5 peak applied damper force over the weight, J6 RMS physical force (N).
     peaks : dict
         Per-floor peaks ``drift``, ``q``, ``qd``, ``acc`` and per-damper ``force``,
-        ``force_physical``.
+        ``force_physical``. A yielding structure (`Structure.with_stories`) adds per
+        story ``ductility`` (peak drift over yield drift; NaN for a linear story) and
+        ``energy`` (dissipated hysteretic energy at the end, J), how far the run went
+        into the nonlinear range.
     steps : int
         RK4 steps taken.
     wall_s : float
         Wall-clock time of the simulation (s).
     extra : dict
-        Further histories (the RTHT actuator's ``x_d, x_c, x_p``) and the uncontrolled
-        run's peaks.
+        Further histories (the RTHT actuator's ``x_d, x_c, x_p``; a yielding
+        structure's story shears ``shear`` (N), shape (N, n), and the bilinear
+        ``events`` located) and the uncontrolled run's peaks (with its ``ductility``
+        and ``energy`` for a yielding structure).
     settings : dict
         The run's settings as plain values (kept by `save`); empty when the engine
         did not fill it.

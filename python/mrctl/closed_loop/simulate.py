@@ -18,7 +18,7 @@ from ..structures import Structure
 from .result import SimulationResult
 from .settings import Settings
 
-__all__ = ["simulate", "use_registry", "state_names"]
+__all__ = ["simulate", "use_registry", "state_names", "story_state_names"]
 
 #: The registry that resolves a controller given by name (``make(name, structure,
 #: dampers, v_max=..., context=...)``), set by the package (`use_registry`): the
@@ -128,18 +128,35 @@ def run_args(structure: Structure, dampers: Sequence[Damper], controller: Any,
     else:
         t, ag = _excitation(excitation)
         ground = _ground(excitation, settings.ground_motion)
+    stories = p_delta = None
+    if structure.is_yielding:
+        items = structure.stories or (None,) * structure.n_dof
+        stories = [None if s is None else s._model for s in items]
+        p_delta = structure.p_delta_theta.tolist() if structure.p_delta is not None else None
     return dict(m=structure.M, c=structure.C, k=structure.K, g_s=structure.G_s,
-                l_s=structure.L_s, d_s=structure.D_s, devices=[d._model for d in dampers],
+                l_s=structure.L_s, d_s=structure.D_s, stories=stories, p_delta=p_delta,
+                devices=[d._model for d in dampers],
                 t_record=t, ag=ag, **ground, controller=controller, settings=core_settings,
                 with_uncontrolled=bool(settings.with_uncontrolled))
 
 
 def state_names(n: int, dampers: Sequence[Damper]) -> list[str]:
     """Names of the engine's state components: ``q[i]``, ``qd[i]`` (floor ``i``), then
-    ``damper[j].<state>`` of each damper; RTHT actuator states follow them."""
+    ``damper[j].<state>`` of each damper; RTHT actuator states follow them, then a
+    yielding structure's story states (`story_state_names`)."""
     names = [f"q[{i}]" for i in range(n)] + [f"qd[{i}]" for i in range(n)]
     for j, d in enumerate(dampers):
         names += [f"damper[{j}].{s}" for s in d.state_names]
+    return names
+
+
+def story_state_names(structure: Structure) -> list[str]:
+    """Names of a yielding structure's story states (``story[j].<state>``), last in the
+    engine's state."""
+    names: list[str] = []
+    for j, s in enumerate(structure.stories or ()):
+        if s is not None:
+            names += [f"story[{j}].{x}" for x in s.state_names]
     return names
 
 
@@ -148,7 +165,7 @@ def named(e: DivergenceError, names: Sequence[str]) -> DivergenceError:
     i = getattr(e, "component", None)
     if i is None:
         return e
-    name = names[i] if i < len(names) else f"actuator state {i - len(names)}"
+    name = names[i] if i < len(names) else f"actuator or story state {i - len(names)}"
     attrs = {k: v for k, v in vars(e).items() if k != "state"}
     new = DivergenceError(f"{e} (state {name})", **attrs)
     new.state = name
@@ -161,6 +178,9 @@ def summary(out: dict) -> tuple[dict, dict]:
     peaks = {"drift": out["peak_drift"], "q": out["peak_q"], "qd": out["peak_qd"],
              "acc": out["peak_acc"], "force": out["peak_force"],
              "force_physical": out["peak_force_physical"]}
+    if "ductility" in out:  # a yielding structure
+        peaks["ductility"] = out["ductility"]
+        peaks["energy"] = out["energy"]
     return indices, peaks
 
 
@@ -169,7 +189,7 @@ def result(out: dict, structure: Structure, wall: float) -> SimulationResult:
     extra: dict[str, Any] = {}
     if "uncontrolled" in out:
         extra["uncontrolled"] = dict(out["uncontrolled"])
-    for key in ("x_d", "x_c", "x_p"):
+    for key in ("x_d", "x_c", "x_p", "shear", "events"):
         if key in out:
             extra[key] = out[key]
     drift = np.asarray(out["q"]) @ np.asarray(structure.drift_matrix).T
@@ -236,6 +256,8 @@ def simulate(
     controller = resolve(controller, structure, dampers, s)
     run = run_args(structure, dampers, controller, excitation, s)
     names = state_names(structure.n_dof, list(dampers))
+    if s.actuator == "ideal":
+        names += story_state_names(structure)
     t0 = time.perf_counter()
     try:
         out = _core.simulate(run)

@@ -24,7 +24,8 @@ from ..records import Record
 from ..structures import Structure
 from .result import SimulationResult
 from .settings import Settings
-from .simulate import named, resolve, result, run_args, settings_of, state_names
+from .simulate import (named, resolve, result, run_args, settings_of, state_names,
+                       story_state_names)
 
 __all__ = ["ClosedLoop", "LoopOutputs"]
 
@@ -109,6 +110,8 @@ class ClosedLoop:
         self.controller = resolve(controller, structure, self.devices, s)
         self.settings = s
         self._names = state_names(structure.n_dof, self.devices)
+        if s.actuator == "ideal":
+            self._names += story_state_names(structure)
         run = run_args(structure, self.devices, self.controller, excitation, s)
         self._cl = _core.ClosedLoop(run, ag0=float(ag0))
 
@@ -168,7 +171,8 @@ class ClosedLoop:
 
     @property
     def state_names(self) -> list[str]:
-        """``q[i]``, ``qd[i]``, ``damper[j].<state>``; RTHT actuator states follow."""
+        """``q[i]``, ``qd[i]``, ``damper[j].<state>``; RTHT actuator states follow, then
+        a yielding structure's ``story[j].<state>``."""
         return list(self._names)
 
     @property

@@ -115,7 +115,13 @@ def _records(records: Any) -> list[Record]:
 
 
 def _description(structure, dampers, settings, im, heights, collapse_drift) -> dict:
-    return {"M": np.asarray(structure.M).tolist(), "C": np.asarray(structure.C).tolist(),
+    # A yielding structure's stories are part of what a study is (same M, C, K as the
+    # linear one); a linear structure's description is unchanged.
+    yielding = ({"stories": [repr(st) for st in structure.stories or ()],
+                 "p_delta": structure.p_delta_theta.tolist()}
+                if structure.is_yielding else {})
+    return {**yielding,
+            "M": np.asarray(structure.M).tolist(), "C": np.asarray(structure.C).tolist(),
             "K": np.asarray(structure.K).tolist(), "dampers_at": list(structure.dampers),
             "damper_models": [[type(d).__name__, d.params] for d in dampers],
             "settings": {k: (np.asarray(v).tolist() if isinstance(v, np.ndarray) else v)

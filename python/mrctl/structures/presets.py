@@ -207,3 +207,4 @@ def get(name: str) -> Structure:
 from .yielding import six_story_yielding  # noqa: E402
 
 __all__ += ["six_story_yielding"]
+PRESETS["six-story-yielding"] = six_story_yielding

@@ -90,6 +90,10 @@ class BilinearStory:
         model = _build("BilinearStory", _core.BilinearStory, k0=self.k0, fy=self.fy, b=self.b)
         object.__setattr__(self, "_model", model)
 
+    #: Names of the spring's states in the engine: the elastic branch's point, the
+    #: regime and the work done on the spring.
+    state_names = ("v_c", "d_c", "regime", "w")
+
     @property
     def yield_drift(self) -> float:
         """``d_y = F_y / k_0`` (m)."""
@@ -167,6 +171,9 @@ class BoucWenStory:
         is ``kappa``, its ``gamma`` is ``beta`` and its ``beta`` is ``phi``.
         """
         return cls(k0=ko, alpha=alpha, phi=beta, beta=gamma, kappa=Ao, n=n)
+
+    #: Names of the spring's states in the engine: ``z`` and the work done on it.
+    state_names = ("z", "w")
 
     @property
     def yield_drift(self) -> float:
