@@ -110,7 +110,8 @@ def test_friction_isolator_formula():
 
 
 def test_preset_registry():
-    assert set(presets.PRESETS) == {"three-story", "six-story", "base-isolated"}
+    assert set(presets.PRESETS) == {"three-story", "six-story", "six-story-yielding",
+                                    "base-isolated"}
     assert presets.get("six-story").n_dampers == 2
     with pytest.raises(ParameterError) as e:
         presets.get("suspension")

@@ -208,3 +208,36 @@ def test_rtht_actuator_with_stories():
                                rtol=1e-12)
     assert np.all(open_loop.ductility > 1)
     assert np.all(np.isfinite(r.peaks["ductility"])) and np.all(r.peaks["energy"] >= 0)
+
+
+def test_case_file_and_command_line():
+    """The preset in a case file (its keys, units converted) and on the command line."""
+    import json
+
+    from click.testing import CliRunner
+
+    from mrctl.cases import build, parse_case
+    from mrctl.cli.main import cli
+    from mrctl.cli.simulate import _table
+
+    c = parse_case({"structure": {"preset": "six-story-yielding", "story_model": "bouc-wen",
+                                  "yield_fraction": 0.6, "story_height": "30 cm"},
+                    "controller": {"name": "passive-on"},
+                    "excitation": {"record": "el-centro", "scale": 0.4, "duration": "3 s"},
+                    "integration": {"dt": "2.5e-4 s", "substeps": 4}})
+    args = build(c)
+    want = presets.six_story_yielding(model="bouc-wen", fraction=0.6, story_height=0.3)
+    assert args.structure.stories == want.stories and args.structure.p_delta == want.p_delta
+    assert all(isinstance(st, BoucWenStory) for st in args.structure.stories)
+    r = args.run()
+    assert r.peaks["ductility"].shape == (6,) and np.all(r.peaks["energy"] >= 0)
+    out = CliRunner().invoke(cli, ["simulate", "--structure", "six-story-yielding",
+                                   "--controller", "passive-on", "--record", "el-centro",
+                                   "--scale", "0.4", "--dt", "2.5e-4", "--substeps", "4",
+                                   "--json"])
+    assert out.exit_code == 0, out.output
+    d = json.loads(out.stdout)
+    assert len(d["peak_ductility"]) == 6 and len(d["hysteretic_energy"]) == 6
+    assert d["dampers"] == ["six-story", "six-story"]
+    table = _table(d, want.floor_names)  # the text output of the same run
+    assert "ductility" in table and "hyst. energy (J)" in table

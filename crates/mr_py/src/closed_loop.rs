@@ -85,9 +85,10 @@ pub(crate) struct RunArgs<'py> {
     d_s: ArrayLike<'py>,
     /// Yielding stories: one story model or None per floor (None: a linear
     /// structure), and the P-Delta coefficients `P / h` per story (N/m; None: none).
-    #[pyo3(item)]
+    /// Optional keys.
+    #[pyo3(item, default)]
     stories: Option<Vec<Bound<'py, PyAny>>>,
-    #[pyo3(item)]
+    #[pyo3(item, default)]
     p_delta: Option<Vec<f64>>,
     #[pyo3(item)]
     devices: Vec<Bound<'py, PyAny>>,

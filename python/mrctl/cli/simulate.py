@@ -30,6 +30,7 @@ _SIM_OPTIONS = {"dt": "--dt", "v_max": "--v-max", "s_l": "--s-l", "s_f": "--s-f"
 _UNITS = {"J1": "1", "J2": "1", "J3": "m", "J4": "m/s2", "J5": "1", "J6": "N",
           "peak_drift": "m", "peak_q": "m", "peak_qd": "m/s", "peak_acc": "m/s2",
           "peak_force": "N", "peak_force_physical": "N", "wall_s": "s", "dt": "s",
+          "peak_ductility": "1", "hysteretic_energy": "J",
           "v_max": "V (A for current-driven dampers)"}
 
 _INDEX_LABELS = {
@@ -76,6 +77,11 @@ def _table(out: dict[str, Any], floors: tuple[str, ...]) -> str:
                   f"{'abs. acc. (m/s2)':>17}"]
     for name, d, q, a in zip(floors, out["peak_drift"], out["peak_q"], out["peak_acc"]):
         lines.append(f"  {name:<10} {100 * d:>11.4f} {100 * q:>16.4f} {a:>17.4f}")
+    if "peak_ductility" in out:  # a yielding structure, per story
+        lines += ["", f"  {'story':<10} {'ductility':>11} {'hyst. energy (J)':>16}"]
+        for name, mu, e in zip(floors, out["peak_ductility"], out["hysteretic_energy"]):
+            mu_s = "linear" if mu is None else f"{mu:.4f}"
+            lines.append(f"  {name:<10} {mu_s:>11} {e:>16.6g}")
     lines += ["", f"  peak damper force (N): "
                   f"{', '.join(f'{f:.6g}' for f in out['peak_force_physical'])} physical, "
                   f"{', '.join(f'{f:.6g}' for f in out['peak_force'])} on the structure",

@@ -70,7 +70,11 @@ class SimulationResult:
         """Indices, per-floor peaks, steps and wall time as plain Python values (JSON-able)."""
         return {
             **{k: float(v) for k, v in self.indices.items()},
-            **{f"peak_{k}": np.asarray(v).tolist() for k, v in self.peaks.items()},
+            # A yielding structure's energy is the dissipated total at the end, not a peak;
+            # a linear story's ductility (NaN) is None.
+            **{"hysteretic_energy" if k == "energy" else f"peak_{k}":
+               [None if k == "ductility" and x != x else x for x in np.asarray(v).tolist()]
+               for k, v in self.peaks.items()},
             "steps": int(self.steps),
             "wall_s": float(self.wall_s),
         }
