@@ -15,6 +15,10 @@ b = 0.05), no dampers, under the first 10 s of El Centro (bundled, NS) at scale
    stories (tests/opensees_shear.py), Newmark average acceleration with Newton at
    dt = 5e-4 s, against mrctl at 5e-4 s: wall time per step, the ratio, and each one's
    error against the reference.
+3. The closed loop: the seed's 6-story building with its two Bouc-Wen dampers
+   (passive-on; RK4 at 2.5e-4 s with 4 substeps, as its case files) on the whole
+   El Centro x 0.4, linear against yielding (bilinear and Bouc-Wen stories): wall time
+   per loop step and the ratio (the price of the story states and the event location).
 
 Run: ``python benches/bench_yielding.py``. Not a test: nothing here asserts a time.
 """
@@ -146,6 +150,32 @@ def main():
     print(f"{'mrctl':10} {1e9 * best / steps:10.0f} {np.max(np.abs(r0.drift - d0)) / sc0:20.2e}")
     print(f"{'OpenSees':10} {1e9 * w_os / steps:10.0f} {np.max(np.abs(d_os - d0)) / sc0:20.2e}")
     print(f"ratio OpenSees / mrctl (wall time): {w_os / best:.1f}")
+    closed_loop()
+
+
+def closed_loop(repeat: int = 3) -> None:
+    from mrctl import simulate
+    from mrctl.dampers import presets as damper_presets
+
+    rec = records.bundled("el-centro").scaled(0.4)
+    dampers = [damper_presets.six_story_damper()] * 2
+    kw = dict(dt=2.5e-4, substeps=4, with_uncontrolled=False, decimate=0)
+    print("\n3. Closed loop, 6-story with two dampers, passive-on, El Centro x 0.4, "
+          "RK4 2.5e-4 s x 4 substeps")
+    print(f"{'structure':>22} {'ns/step':>10} {'ratio':>8} {'max mu':>8} {'events':>8}")
+    base = None
+    for label, s in (("linear", presets.six_story()),
+                     ("bilinear stories", presets.six_story_yielding()),
+                     ("Bouc-Wen stories", presets.six_story_yielding(model="bouc-wen"))):
+        best = np.inf
+        for _ in range(repeat):
+            r = simulate(s, dampers, "passive-on", rec, **kw)
+            best = min(best, r.wall_s)
+        per = 1e9 * best / r.steps
+        base = base or per
+        mu = np.max(r.peaks["ductility"]) if "ductility" in r.peaks else float("nan")
+        print(f"{label:>22} {per:10.0f} {per / base:8.2f} {mu:8.2f} "
+              f"{r.extra.get('events', 0):>8}")
 
 
 if __name__ == "__main__":
