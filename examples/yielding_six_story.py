@@ -18,7 +18,8 @@ sit between the ground and floors 1 and 2; RK4 at 2.5e-4 s with 4 substeps, as t
 shipped 6-story cases.
 
 Run: ``python examples/yielding_six_story.py`` (``--model bouc-wen``, ``--fraction``,
-``--record``, ``--scale``, ``--story-height``, ``--plot``; a few seconds per run).
+``--record``, ``--scale``, ``--duration``, ``--story-height``, ``--plot PATH``: the
+hysteresis loops of story 1; about 10 s per controller on the whole record).
 """
 
 from __future__ import annotations
@@ -41,22 +42,28 @@ def main() -> None:
                    help="yield shear over the uncontrolled linear peak story shear")
     p.add_argument("--record", default="el-centro")
     p.add_argument("--scale", type=float, default=0.4)
+    p.add_argument("--duration", type=float, default=None,
+                   help="keep only the first part of the record (s)")
     p.add_argument("--story-height", type=float, default=None,
                    help="story height (m) for P-Delta; none by default")
-    p.add_argument("--plot", action="store_true",
-                   help="hysteresis loops of story 1 per controller")
+    p.add_argument("--plot", default=None, metavar="PATH",
+                   help="save the hysteresis loops of story 1 per controller (PNG)")
     args = p.parse_args()
 
     s = structures.presets.six_story_yielding(model=args.model, fraction=args.fraction,
                                               story_height=args.story_height)
     rec = records.bundled(args.record).scaled(args.scale)
+    t, ag = np.asarray(rec.t), np.asarray(rec.acc)
+    if args.duration is not None:
+        keep = t <= t[0] + args.duration + 1e-9
+        t, ag = t[keep], ag[keep]
     dampers = [damper_presets.six_story_damper() for _ in range(s.n_dampers)]
     print(f"{s.name}: yield drifts (mm) {np.round(1e3 * s.yield_drifts, 2).tolist()}, "
           f"yield shears (N) {[round(st.fy, 1) for st in s.stories]}"
           if args.model == "bilinear" else
           f"{s.name}: yield drifts (mm) {np.round(1e3 * s.yield_drifts, 2).tolist()}")
-    print(f"record {args.record} x {args.scale}\n")
-    runs = {c: simulate(s, dampers, c, rec, **SETTINGS, decimate=4 if args.plot else 0)
+    print(f"record {args.record} x {args.scale}, {t[-1] - t[0]:.2f} s\n")
+    runs = {c: simulate(s, dampers, c, (t, ag), **SETTINGS, decimate=4 if args.plot else 0)
             for c in CONTROLLERS}
 
     def table(title: str, key: str, fmt: str) -> None:
@@ -89,8 +96,8 @@ def main() -> None:
         ax.legend()
         ax.grid(True, alpha=0.3)
         fig.tight_layout()
-        fig.savefig("yielding_six_story.png", dpi=120)
-        print("\nwrote yielding_six_story.png")
+        fig.savefig(args.plot, dpi=120)
+        print(f"\nwrote {args.plot}")
 
 
 if __name__ == "__main__":

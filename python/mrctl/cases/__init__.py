@@ -16,7 +16,9 @@ that name the key and the file.
   base-isolated building of Figs. 5.3-5.4 in its hybrid and passive configurations
   (``base-isolated-hybrid-el-centro``: the friction isolator 4.3 and the MR damper side
   by side at the base, relative coordinates, the baseline-corrected record, adaptive
-  backstepping; ``base-isolated-passive-el-centro``: the isolator alone). A controller
+  backstepping; ``base-isolated-passive-el-centro``: the isolator alone); the 6-story
+  building made yielding under qft-clipped (``six-story-yielding-qft-clipped-el-centro``,
+  issue 14, stated assumptions; ``mrctl ida`` runs it). A controller
   registered later that can be designed for the 3-story building gets a generated
   ``three-story-<controller>-<record>`` (no file) until it has one.
 
