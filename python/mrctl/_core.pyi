@@ -164,9 +164,10 @@ class LinearFeedback(_ControllerCore):
     def __init__(
         self, outputs: Sequence[tuple[str, int]], a: NDArray[np.float64],
         b: NDArray[np.float64], c: NDArray[np.float64], d: NDArray[np.float64], *,
-        law: Literal["clipped", "modified-clipped", "bouc-wen-inverse", "direct"],
+        law: Literal["clipped", "modified-clipped", "bouc-wen-inverse", "magnitude", "direct"],
         period: float | None, f_max: Sequence[float] | None, models: Sequence[Any] | None,
-        eps: float, x0: Sequence[float] | None,
+        eps: float, alpha_a: Sequence[float] | None, alpha_b: Sequence[float] | None,
+        x0: Sequence[float] | None,
     ) -> None: ...
     @property
     def n_dampers(self) -> int: ...

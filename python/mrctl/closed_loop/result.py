@@ -47,8 +47,8 @@ class SimulationResult:
         ``events`` located) and the uncontrolled run's peaks (with its ``ductility``
         and ``energy`` for a yielding structure).
     settings : dict
-        The run's settings as plain values (kept by `save`); empty when the engine
-        did not fill it.
+        The run's settings (`mrctl.Settings.to_dict`: every field by name, kept by
+        `save`); empty for a result built by hand.
     """
 
     t: NDArray[np.float64]

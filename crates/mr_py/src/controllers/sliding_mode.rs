@@ -31,7 +31,7 @@ controller_pyclass!(
         let s = sized(py, "S", &s, (n_d, 2 * n))?;
         let g = sized(py, "G", &g, (n_d, 2 * n))?;
         let k = sized(py, "K", &k, (n_d, n_d))?;
-        let law = voltage_law(py, law, None, models, eps)?;
+        let law = voltage_law(py, law, None, models, eps, (None, None))?;
         let inner = SlidingMode::new(s, g, k, phi, law, n, period).py_err(py)?;
         Ok(Self { inner, period })
     }
