@@ -14,6 +14,7 @@ mod convert;
 mod dampers;
 mod errors;
 mod stepping;
+mod structures;
 mod suspension;
 
 #[pymodule]
@@ -22,6 +23,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     dampers::register(m)?;
     controllers::register(m)?;
     suspension::register(m)?;
+    structures::register(m)?;
     m.add_function(wrap_pyfunction!(closed_loop::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(closed_loop::simulate_batch, m)?)?;
     m.add_class::<stepping::ClosedLoopPy>()?;
