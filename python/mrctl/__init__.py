@@ -7,21 +7,41 @@ motions and synthetic inputs (``mrctl.records``); the closed loop
 (``mrctl.analysis``); error norms (``mrctl.metrics``); saved results (``mrctl.io``,
 ``mrctl.load``); the ``mrctl`` command line. The
 numerical work runs in the compiled core ``mrctl._core`` (Rust).
+
+The subpackages are imported on first use (``mrctl.records`` loads when first read), so
+that ``import mrctl`` and the command line start quickly; ``from mrctl import simulate``
+and ``mrctl.simulate`` work as if everything were imported up front.
 """
 
 from __future__ import annotations
 
-from . import (analysis, closed_loop, controllers, dampers, exceptions, metrics, records,
-               structures, suspension)
-from . import lmi
-from . import identify
-from . import qft
+import importlib
+from typing import Any
+
 from ._core import __version__
-from .closed_loop import simulate, simulate_batch
-from . import batch, cases, report  # after simulate_batch, which batch uses
-from . import io, risk
-from .io import load
+
+# Subpackages, imported on first attribute access (PEP 562).
+_SUBMODULES = ("analysis", "batch", "cases", "closed_loop", "controllers", "dampers",
+               "exceptions", "identify", "io", "lmi", "metrics", "qft", "records", "report",
+               "risk", "structures", "suspension")
+# Functions re-exported from a subpackage: name -> subpackage.
+_FUNCTIONS = {"simulate": "closed_loop", "simulate_batch": "closed_loop", "load": "io"}
 
 __all__ = ["analysis", "closed_loop", "controllers", "dampers", "exceptions", "metrics",
            "records", "simulate", "simulate_batch", "structures", "suspension", "__version__", "lmi",
            "qft", "batch", "cases", "report", "identify", "io", "load", "risk"]
+
+
+def __getattr__(name: str) -> Any:
+    """Import a subpackage (or the subpackage of a re-exported function) on first use."""
+    if name in _SUBMODULES:
+        return importlib.import_module(f".{name}", __name__)
+    if name in _FUNCTIONS:
+        value = getattr(importlib.import_module(f".{_FUNCTIONS[name]}", __name__), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(__all__))

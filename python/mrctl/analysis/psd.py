@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy import signal as _signal
 
 from ..closed_loop import SimulationResult
 from ..exceptions import ParameterError
@@ -98,6 +97,8 @@ def psd(x: ArrayLike, dt: float, *, nperseg: int | None = None, window: str = "h
     if noverlap is not None and not 0 <= int(noverlap) < seg:
         raise ParameterError(f"argument `noverlap` = {noverlap!r}: must be in [0, {seg})",
                              argument="noverlap")
+    from scipy import signal as _signal  # slow to import: on first use
+
     f, P = _signal.welch(arr, fs=1.0 / step, window=window, nperseg=seg,
                          noverlap=noverlap, detrend=detrend, return_onesided=True,
                          scaling="density", axis=0)

@@ -11,13 +11,14 @@ import math
 import os
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Iterator, Mapping
+from typing import TYPE_CHECKING, Iterator, Mapping
 
 import click
 
-from .. import records
 from ..exceptions import MrctlError, SimulationError, UnitsError
-from ..records import Record, canonical_units
+
+if TYPE_CHECKING:
+    from ..records import Record
 
 __all__ = ["EXIT_RUNTIME", "EXIT_USAGE", "FiniteFloat", "RuntimeFailure", "one_line",
            "user_errors", "load_record", "UNITS_CHOICE"]
@@ -33,6 +34,8 @@ class Units(click.ParamType):
     name = "UNITS"
 
     def convert(self, value, param, ctx):
+        from ..records import canonical_units  # records import numpy: on first use
+
         try:
             return canonical_units(value)
         except UnitsError:
@@ -109,6 +112,8 @@ def user_errors(options: Mapping[str, str] | None = None) -> Iterator[None]:
 
 
 def _bundled_names() -> list[str]:
+    from .. import records
+
     names: list[str] = []
     for meta in records.list_bundled():
         names += [*meta["aliases"], meta["name"]]
@@ -120,6 +125,8 @@ def load_record(spec: str, units: str | None, dt: float | None,
     """The record ``spec`` names: a file (read with ``units`` and ``dt``, which it needs
     when it does not state them) or else a bundled record; and where it came from
     (``"file PATH"`` or ``"bundled"``). ``options`` names the options of ``units``, ``dt``."""
+    from .. import records
+
     path = Path(spec)
     if path.is_file():
         with user_errors(options):

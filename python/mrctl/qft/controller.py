@@ -23,7 +23,6 @@ from typing import Sequence
 
 import numpy as np
 import scipy.linalg
-import scipy.signal
 from numpy.typing import ArrayLike, NDArray
 
 from ..exceptions import NonFiniteError, ParameterError, SettingError, ShapeError
@@ -244,6 +243,8 @@ class Compensator:
         if self.order == 0:  # a pure gain: no state
             return (np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((1, 0)),
                     np.array([[self.num[-1] / self.den[-1]]]))
+        import scipy.signal  # slow to import: on first use
+
         lead = self.den[0]
         A, B, C, D = scipy.signal.tf2ss(self.num / lead, self.den / lead)
         if A.size:
@@ -289,6 +290,8 @@ class Compensator:
         A, B, C, D = self.to_state_space(require_stable=require_stable)
         if A.size == 0:
             return A.reshape(0, 0), B.reshape(0, 1), C.reshape(1, 0), D.reshape(1, 1)
+        import scipy.signal  # slow to import: on first use
+
         Ad, Bd, Cd, Dd, _ = scipy.signal.cont2discrete((A, B, C, D), T, method=METHODS[method])
         return Ad, Bd, Cd, Dd
 

@@ -16,7 +16,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.optimize
 from numpy.typing import ArrayLike, NDArray
 
 from ..exceptions import InfeasibleDesign, ParameterError, SettingError
@@ -187,6 +186,8 @@ def synthesize_prefilter(controller: Compensator, plant: UncertainPlant, spec: T
         return bool(margin(xk).min() >= target)
 
     if box:
+        import scipy.optimize  # slow to import: on first use
+
         res = scipy.optimize.differential_evolution(cost, box, maxiter=maxiter,
                                                     popsize=popsize, seed=seed, tol=1e-10,
                                                     polish=False, callback=done)

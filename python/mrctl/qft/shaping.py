@@ -21,7 +21,6 @@ from dataclasses import dataclass
 from typing import Sequence
 
 import numpy as np
-import scipy.optimize
 from numpy.typing import ArrayLike, NDArray
 
 from ..exceptions import InfeasibleDesign, ParameterError, SettingError, ShapeError
@@ -341,6 +340,8 @@ def auto_shape(bound_list: Sequence[Bound], plant: UncertainPlant, *, real_zeros
         return res
 
     if box:
+        import scipy.optimize  # slow to import: on first use
+
         res = scipy.optimize.differential_evolution(cost, box, maxiter=maxiter, popsize=popsize,
                                                     seed=seed, polish=False, tol=1e-8,
                                                     vectorized=True, updating="deferred")

@@ -23,7 +23,6 @@ from fractions import Fraction
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.signal import resample_poly
 
 from ..exceptions import ParameterError, SettingError
 
@@ -94,6 +93,8 @@ def resample(acc: NDArray[np.float64], dt: float, dt_new: float,
             )
         if frac.denominator == 1 and frac.numerator == 1:
             return a.copy()
+        from scipy.signal import resample_poly  # slow to import: on first use
+
         y = resample_poly(a, frac.numerator, frac.denominator, padtype="line")
         return np.ascontiguousarray(y[:n_new])
     raise SettingError(f"argument `method` = {method!r}: must be one of {METHODS}",

@@ -1,0 +1,74 @@
+"""Starting quickly (issue 13): ``import mrctl``, the command line and ``mrctl.simulate``
+do not import the heavy optional libraries (scipy.signal, matplotlib, pandas, dask,
+xarray) until a function needs them. No timing here: the modules loaded are what a test
+can check; the times are measured by benches/bench_startup.py."""
+
+from __future__ import annotations
+
+import importlib
+import json
+import subprocess
+import sys
+
+import pytest
+from click.testing import CliRunner
+
+HEAVY = ("scipy.signal", "scipy.optimize", "scipy.stats", "matplotlib", "pandas", "dask",
+         "xarray", "pyarrow")
+
+
+def loaded_after(code: str) -> list[str]:
+    """The HEAVY modules a fresh interpreter has imported after running ``code``."""
+    probe = f"{code}\nimport json, sys\nprint(json.dumps([m for m in {HEAVY!r} if m in sys.modules]))"
+    out = subprocess.run([sys.executable, "-c", probe], check=True, capture_output=True,
+                         text=True).stdout
+    return json.loads(out.splitlines()[-1])
+
+
+@pytest.mark.parametrize("code", [
+    "import mrctl",
+    "import mrctl.cli.main",
+    "from mrctl import simulate, records, structures; from mrctl.dampers import presets",
+    "import mrctl.cli.simulate",
+])
+def test_no_heavy_import(code):
+    assert loaded_after(code) == []
+
+
+def test_import_mrctl_loads_no_numerics():
+    # the package itself is lazy: numpy and scipy load with the first subpackage used
+    assert loaded_after("import mrctl; import sys; assert 'numpy' not in sys.modules, "
+                        "sorted(sys.modules)") == []
+
+
+def test_lazy_attributes_work():
+    import mrctl
+
+    assert mrctl.simulate is mrctl.closed_loop.simulate
+    assert mrctl.load is mrctl.io.load
+    for name in mrctl.__all__:
+        assert getattr(mrctl, name) is not None
+        assert name in dir(mrctl)
+    with pytest.raises(AttributeError, match="no attribute 'nonexistent'"):
+        mrctl.nonexistent  # noqa: B018
+
+
+def test_command_summaries_match_the_commands():
+    from mrctl.cli import main
+
+    for name, (module, summary) in main.COMMANDS.items():
+        cmd = getattr(importlib.import_module(f"mrctl.cli.{module}"), name)
+        assert cmd.get_short_help_str(10_000) == summary, name
+
+
+def test_help_lists_every_command():
+    from mrctl.cli.main import COMMANDS, cli
+
+    res = CliRunner().invoke(cli, ["--help"])
+    assert res.exit_code == 0
+    listed = [line.split()[0] for line in res.output.split("Commands:")[1].splitlines()
+              if line.strip()]
+    assert listed == sorted(COMMANDS)
+    # and a command runs through the lazy group
+    res = CliRunner().invoke(cli, ["records", "--help"])
+    assert res.exit_code == 0 and "records [OPTIONS]" in res.output
