@@ -14,6 +14,16 @@ from the step's first stage, as in the reference.
 (as the reference and mrctl's default do), else only the peaks are tracked.
 Returns ``(peak drift (3,), peak |acc| (3,), peak |f*|, histories...)``. Compiled
 with ``nogil=True``, so that threads run it in parallel (the batch baseline).
+
+``simulate_backstepping(ag, dt_record, dt, v_max, h1, h2, p, keep)``: the same loop
+under the clipped backstepping controller (5.36-5.42, 5.48), sampled every step: the
+first floor in absolute coordinates ``y_1 = x_1 + x_g``, ``y_2 = x_1' + x_g'`` (5.40),
+the coupling ``f_c = sum_{j>=2} (c_1j x_aj' + k_1j x_aj)`` (5.38), the ground force
+``f_g = (sum_j c_1j) x_g' + (sum_j k_1j) x_g`` (5.39), the force law 5.42 and the
+voltage ``v = V_max H((f_mr - f) f)`` (5.48) with ``f`` the applied force ``S_F f*``
+measured at the sample (the command held before it). The ground velocity and
+displacement are the exact integrals of the linear-between-samples acceleration.
+Returns the same tuple plus the command history ``v (n,)``.
 """
 
 from __future__ import annotations
@@ -128,3 +138,98 @@ def simulate(ag, dt_record, dt, v, with_damper, p, keep):
         z += h6 * (dz1 + 2.0 * (dz2 + dz3) + dz4)
         vf += h6 * (dvf1 + 2.0 * (dvf2 + dvf3) + dvf4)
     return pd, pa, pf, ts, xs, vs, accs, fss
+
+
+@njit(cache=False)
+def ground_motion(ag, dt_record):
+    """Ground velocity and displacement at the record samples: exact integrals of the
+    acceleration taken linear between samples, from rest."""
+    vg = np.zeros(ag.size)
+    xg = np.zeros(ag.size)
+    for k in range(ag.size - 1):
+        a0, a1 = ag[k], ag[k + 1]
+        vg[k + 1] = vg[k] + 0.5 * dt_record * (a0 + a1)
+        xg[k + 1] = xg[k] + dt_record * vg[k] + dt_record * dt_record * (a0 / 3.0 + a1 / 6.0)
+    return vg, xg
+
+
+@njit(cache=False, nogil=True)
+def simulate_backstepping(ag, dt_record, dt, v_max, h1, h2, p, keep):
+    last = ag.size - 1
+    vgs, xgs = ground_motion(ag, dt_record)
+    n_steps = int(math.floor(last * dt_record / dt * (1 + 1e-12)))
+    n_kept = n_steps + 1 if keep else 1
+    ts = np.zeros(n_kept)
+    xs = np.zeros((n_kept, 3))
+    vs = np.zeros((n_kept, 3))
+    accs = np.zeros((n_kept, 3))
+    fss = np.zeros(n_kept)
+    cmd = np.zeros(n_kept)
+    pd = np.zeros(3)
+    pa = np.zeros(3)
+    pf = 0.0
+    s_f, m1 = p[11], p[30]
+    c11, c12, c13, k11, k12, k13 = p[12], p[13], p[14], p[21], p[22], p[23]
+    x1 = x2 = x3 = v1 = v2 = v3 = z = vf = 0.0
+    v = 0.0
+    h_2 = 0.5 * dt
+    h6 = dt / 6.0
+    for k in range(n_steps + 1):
+        t = k * dt
+        a1, a2, a3, dz1, dvf1, fs, g = _rhs(t, x1, x2, x3, v1, v2, v3, z, vf, ag, dt_record,
+                                            last, v, True, p)
+        # the sample: measurements with the held command, then the new command (5.48)
+        s = t / dt_record
+        i = min(int(s), last - 1)
+        tau = t - i * dt_record
+        da = (ag[i + 1] - ag[i]) / dt_record
+        vg = vgs[i] + tau * (ag[i] + 0.5 * tau * da)
+        xg = xgs[i] + tau * vgs[i] + tau * tau * (0.5 * ag[i] + tau * da / 6.0)
+        y1, y2 = x1 + xg, v1 + vg
+        f_c = c12 * (v2 + vg) + k12 * (x2 + xg) + c13 * (v3 + vg) + k13 * (x3 + xg)
+        f_g = (c11 + c12 + c13) * vg + (k11 + k12 + k13) * xg
+        f_mr = ((m1 - k11 + h1 * h2 * m1) * y1 + (h1 * m1 - c11 + h2 * m1) * y2
+                - f_c + f_g)
+        f = s_f * fs
+        v = v_max if (f_mr - f) * f > 0.0 else 0.0
+        dvf1 = -p[9] * (vf - v)  # the first stage with the new command (4.22)
+        d1, d2, d3 = abs(x1), abs(x2 - x1), abs(x3 - x2)
+        pd[0], pd[1], pd[2] = max(pd[0], d1), max(pd[1], d2), max(pd[2], d3)
+        b1, b2, b3 = a1 + g, a2 + g, a3 + g
+        pa[0], pa[1], pa[2] = max(pa[0], abs(b1)), max(pa[1], abs(b2)), max(pa[2], abs(b3))
+        pf = max(pf, abs(fs))
+        if keep:
+            ts[k] = t
+            xs[k, 0], xs[k, 1], xs[k, 2] = x1, x2, x3
+            vs[k, 0], vs[k, 1], vs[k, 2] = v1, v2, v3
+            accs[k, 0], accs[k, 1], accs[k, 2] = b1, b2, b3
+            fss[k] = fs
+            cmd[k] = v
+        if k == n_steps:
+            break
+        q1, q2, q3 = x1 + h_2 * v1, x2 + h_2 * v2, x3 + h_2 * v3
+        w1, w2, w3 = v1 + h_2 * a1, v2 + h_2 * a2, v3 + h_2 * a3
+        zz, ff = z + h_2 * dz1, vf + h_2 * dvf1
+        e1, e2, e3, dz2, dvf2, _, _ = _rhs(t + h_2, q1, q2, q3, w1, w2, w3, zz, ff, ag,
+                                           dt_record, last, v, True, p)
+        u1, u2, u3 = w1, w2, w3
+        q1, q2, q3 = x1 + h_2 * u1, x2 + h_2 * u2, x3 + h_2 * u3
+        w1, w2, w3 = v1 + h_2 * e1, v2 + h_2 * e2, v3 + h_2 * e3
+        zz, ff = z + h_2 * dz2, vf + h_2 * dvf2
+        f1, f2, f3, dz3, dvf3, _, _ = _rhs(t + h_2, q1, q2, q3, w1, w2, w3, zz, ff, ag,
+                                           dt_record, last, v, True, p)
+        r1, r2, r3 = w1, w2, w3
+        q1, q2, q3 = x1 + dt * r1, x2 + dt * r2, x3 + dt * r3
+        w1, w2, w3 = v1 + dt * f1, v2 + dt * f2, v3 + dt * f3
+        zz, ff = z + dt * dz3, vf + dt * dvf3
+        g1, g2, g3, dz4, dvf4, _, _ = _rhs(t + dt, q1, q2, q3, w1, w2, w3, zz, ff, ag,
+                                           dt_record, last, v, True, p)
+        x1 += h6 * (v1 + 2.0 * (u1 + r1) + w1)
+        x2 += h6 * (v2 + 2.0 * (u2 + r2) + w2)
+        x3 += h6 * (v3 + 2.0 * (u3 + r3) + w3)
+        v1 += h6 * (a1 + 2.0 * (e1 + f1) + g1)
+        v2 += h6 * (a2 + 2.0 * (e2 + f2) + g2)
+        v3 += h6 * (a3 + 2.0 * (e3 + f3) + g3)
+        z += h6 * (dz1 + 2.0 * (dz2 + dz3) + dz4)
+        vf += h6 * (dvf1 + 2.0 * (dvf2 + dvf3) + dvf4)
+    return pd, pa, pf, ts, xs, vs, accs, fss, cmd
