@@ -233,3 +233,76 @@ def simulate_backstepping(ag, dt_record, dt, v_max, h1, h2, p, keep):
         z += h6 * (dz1 + 2.0 * (dz2 + dz3) + dz4)
         vf += h6 * (dvf1 + 2.0 * (dvf2 + dvf3) + dvf4)
     return pd, pa, pf, ts, xs, vs, accs, fss, cmd
+
+
+@njit(cache=False, nogil=True)
+def simulate_general(ag, dt_record, dt, v, p, minv_k, minv_c, minv_g, d_s, s_l, s_f):
+    """A shear building of any size ``n`` with ``nd`` RD-1005 dampers (passive command
+    ``v``), peaks only: the same equations as `simulate` written for matrices,
+    ``q'' = -M^-1 C q' - M^-1 K q + M^-1 G_s S_F f* - a_g`` (4.15, ``L_s = 1``) with
+    damper ``j`` at the piston displacement ``(D_s q)_j / S_L`` (4.20-4.22).
+    Returns the peak drifts ``(n,)``."""
+    ca, cb, ka, kb, aa, ab, phi, beta, kappa, eta = p[0], p[1], p[2], p[3], p[4], p[5], \
+        p[6], p[7], p[8], p[9]
+    n, nd = minv_k.shape[0], d_s.shape[0]
+    m = 2 * n + 2 * nd
+    last = ag.size - 1
+    n_steps = int(math.floor(last * dt_record / dt * (1 + 1e-12)))
+    y = np.zeros(m)
+    for j in range(nd):
+        y[2 * n + nd + j] = 0.0
+    k1, k2, k3, k4, tmp = np.zeros(m), np.zeros(m), np.zeros(m), np.zeros(m), np.zeros(m)
+    fs = np.zeros(nd)
+    pd = np.zeros(n)
+
+    def rhs(t, y, out):
+        s = t / dt_record
+        i = min(int(s), last - 1)
+        a = s - i
+        g = ag[i] + a * (ag[i + 1] - ag[i])
+        for j in range(nd):
+            xp = 0.0
+            xpd = 0.0
+            for c in range(n):
+                xp += d_s[j, c] * y[c]
+                xpd += d_s[j, c] * y[n + c]
+            xp /= s_l
+            xpd /= s_l
+            z = y[2 * n + j]
+            vf = y[2 * n + nd + j]
+            fs[j] = (ca + cb * vf) * xpd + (ka + kb * vf) * xp + (aa + ab * vf) * z
+            out[2 * n + j] = -phi * abs(xpd) * z * abs(z) - beta * xpd * z * z + kappa * xpd
+            out[2 * n + nd + j] = -eta * (vf - v)
+        for r in range(n):
+            out[r] = y[n + r]
+            acc = -g
+            for c in range(n):
+                acc -= minv_c[r, c] * y[n + c] + minv_k[r, c] * y[c]
+            for j in range(nd):
+                acc += minv_g[r, j] * s_f * fs[j]
+            out[n + r] = acc
+
+    h2 = 0.5 * dt
+    for k in range(n_steps + 1):
+        t = k * dt
+        prev = 0.0
+        for r in range(n):
+            d = abs(y[r] - prev)
+            prev = y[r]
+            if d > pd[r]:
+                pd[r] = d
+        if k == n_steps:
+            break
+        rhs(t, y, k1)
+        for r in range(m):
+            tmp[r] = y[r] + h2 * k1[r]
+        rhs(t + h2, tmp, k2)
+        for r in range(m):
+            tmp[r] = y[r] + h2 * k2[r]
+        rhs(t + h2, tmp, k3)
+        for r in range(m):
+            tmp[r] = y[r] + dt * k3[r]
+        rhs(t + dt, tmp, k4)
+        for r in range(m):
+            y[r] += dt / 6.0 * (k1[r] + 2.0 * (k2[r] + k3[r]) + k4[r])
+    return pd
