@@ -1,7 +1,8 @@
 """Time mrctl's closed-loop engine against a plain Python RK4 loop and numba.
 
 The 3-story RTHT building (``structures.presets.three_story``) with the RD-1005
-Bouc-Wen damper (filter, S_L = 7.25, S_F = 60), passive-on (5 V) and uncontrolled,
+Bouc-Wen damper (filter, S_L = 7.25, S_F = 60), passive-on (5 V), uncontrolled and
+under the clipped backstepping controller (5.42, 5.48, sampled every step),
 under the classic El Centro NS x 0.4 (53.76 s) at dt = 5e-4 s (107 520 RK4 steps),
 through (a) ``mrctl.closed_loop.simulate`` (histories at every step) and
 ``_core.simulate`` with ``decimate=0`` (peaks and indices only), (b) the
@@ -39,11 +40,12 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 sys.path.insert(0, str(HERE.parent / "tests"))
+sys.path.insert(0, str(HERE.parent / "docs" / "_ext"))
 
 import mrctl  # noqa: E402
 from mrctl import _core, structures  # noqa: E402
 from mrctl.closed_loop import Settings, simulate  # noqa: E402
-from mrctl.closed_loop.simulate import run_args  # noqa: E402
+from mrctl.closed_loop.simulate import resolve, run_args  # noqa: E402
 from mrctl.controllers import Passive  # noqa: E402
 from mrctl.dampers import presets  # noqa: E402
 
@@ -51,7 +53,12 @@ RECORD = (Path(__file__).resolve().parents[1] / ".." / "shared" / "data" / "grou
           / "reference" / "elcentro1940_NS_classic_dt0.02_mps2.txt")
 DT_RECORD, SCALE, DT, V_ON, S_L, S_F = 0.02, 0.4, 5e-4, 5.0, 7.25, 60.0
 GOAL_X_NUMPY, GOAL_X_NUMBA, GOAL_NS, GOAL_SCALING = 100.0, 1.0, 1000.0, 1.8
-CASES = {"passive-on": (Passive(V_ON), True), "uncontrolled": (None, False)}
+# case: (controller for mrctl, for the core call, with the damper, numba peer)
+CASES = {"passive-on": ("passive-on", Passive(V_ON), True, "passive"),
+         "uncontrolled": ("uncontrolled", None, False, "passive"),
+         "clipped-backstepping": ("clipped-backstepping", "clipped-backstepping", True,
+                                  "backstepping")}
+H1, H2 = 1e-3, 1e-6  # the seed's backstepping gains (5.3.2), mrctl's defaults
 
 
 def record(scale=SCALE):
@@ -71,10 +78,11 @@ def best_of(fn, repeat):
 def core_run(structure, damper, t, ag, spec, decimate=0):
     """One run of the engine without the Python wrapper (``decimate=0``: no histories):
     the run's dict built as `mrctl.simulate` builds it, then the one core call."""
-    run = run_args(structure, [damper], spec, (t, ag),
-                   Settings(dt=DT, v_max=V_ON, s_l=S_L, s_f=S_F, decimate=decimate,
-                            with_uncontrolled=False))
-    return _core.simulate(run)
+    s = Settings(dt=DT, v_max=V_ON, s_l=S_L, s_f=S_F, decimate=decimate,
+                 with_uncontrolled=False)
+    if isinstance(spec, str):
+        spec = resolve(spec, structure, [damper], s)
+    return _core.simulate(run_args(structure, [damper], spec, (t, ag), s))
 
 
 def ref_peak_drift(xs):
@@ -94,24 +102,30 @@ def timings(args):
     n_quick = int(round(5.0 / DT_RECORD)) + 1 if args.quick else t.size
     p = nbm.pack()
     nbm.simulate(ag[:3], DT_RECORD, DT, V_ON, True, p, True)  # compile
+    nbm.simulate_backstepping(ag[:3], DT_RECORD, DT, V_ON, H1, H2, p, True)
     rows = []
-    for case, (spec, with_damper) in CASES.items():
-        ctl = "passive-on" if spec else "uncontrolled"
+    for case, (ctl, spec, with_damper, peer) in CASES.items():
         mr = lambda: simulate(structure, [damper], ctl, (t, ag), dt=DT, v_max=V_ON,  # noqa: E731
                               s_l=S_L, s_f=S_F, with_uncontrolled=False)
         r = mr()
         steps = r.steps
-        # (b) the plain-Python loop (about 1 s per 1e5 steps)
         v_ref = V_ON if with_damper else 0.0
-        t_np, out_np = best_of(lambda: ref.simulate(ag[:n_quick], DT_RECORD, DT, v_ref,
-                                                    with_damper=with_damper),
-                              args.np_repeat)
-        steps_np = out_np[0].size - 1
-        nb = lambda keep: nbm.simulate(ag, DT_RECORD, DT, v_ref, with_damper, p, keep)  # noqa
+        if peer == "passive":
+            # (b) the plain-Python loop (about 1 s per 1e5 steps)
+            t_np, out_np = best_of(lambda: ref.simulate(ag[:n_quick], DT_RECORD, DT, v_ref,
+                                                        with_damper=with_damper),
+                                   args.np_repeat)
+            steps_np = out_np[0].size - 1
+            nb = lambda keep: nbm.simulate(ag, DT_RECORD, DT, v_ref, with_damper, p,  # noqa
+                                           keep)
+            short = core_run(structure, damper, t[:n_quick], ag[:n_quick], spec)
+            e_np = rel(short["peak_drift"], ref_peak_drift(out_np[1]))
+        else:  # no plain-Python loop of the controller
+            t_np, steps_np, e_np = np.nan, 1, 0.0
+            nb = lambda keep: nbm.simulate_backstepping(ag, DT_RECORD, DT, V_ON, H1, H2,  # noqa
+                                                        p, keep)
         out_nb = nb(True)
         # agreement first: peak drifts (the numpy loop on its span only)
-        short = core_run(structure, damper, t[:n_quick], ag[:n_quick], spec)
-        e_np = rel(short["peak_drift"], ref_peak_drift(out_np[1]))
         e_nb = rel(r.peaks["drift"], out_nb[0])
         e_core = rel(core_run(structure, damper, t, ag, spec)["peak_drift"], out_nb[0])
         worst = max(e_np, e_nb, e_core)
@@ -119,44 +133,73 @@ def timings(args):
             raise SystemExit(f"{case}: implementations disagree on the peak drift: "
                              f"mrctl-numpy {e_np:.1e}, mrctl-numba {e_nb:.1e}")
         # interleaved, so that a busy machine penalizes all alike; best of the runs
-        t_mr = t_core = t_nb = t_nb0 = np.inf
+        t_mr = t_core = t_nb = t_nb0 = t_hist = np.inf
         for _ in range(args.repeat):
             t_mr = min(t_mr, best_of(mr, 1)[0])
             t_core = min(t_core, best_of(lambda: core_run(structure, damper, t, ag, spec), 1)[0])
+            t_hist = min(t_hist, best_of(lambda: core_run(structure, damper, t, ag, spec, 1),
+                                         1)[0])
             t_nb = min(t_nb, best_of(lambda: nb(True), 1)[0])
             t_nb0 = min(t_nb0, best_of(lambda: nb(False), 1)[0])
         ns = lambda sec, n=steps: 1e9 * sec / n  # noqa: E731
-        rows.append(dict(case=case, mr=ns(t_mr), core=ns(t_core), np=ns(t_np, steps_np),
-                         nb=ns(t_nb), nb0=ns(t_nb0), err=worst, steps=steps,
-                         drift=r.peaks["drift"]))
+        rows.append(dict(case=case, mr=ns(t_mr), core=ns(t_core), hist=ns(t_hist),
+                         np=ns(t_np, steps_np), nb=ns(t_nb), nb0=ns(t_nb0), err=worst,
+                         steps=steps, drift=r.peaks["drift"]))
 
     print(f"3-story + RD-1005 (S_L = {S_L:g}, S_F = {S_F:g}), El Centro NS x {SCALE:g}, "
           f"dt = {DT:g} s, {rows[0]['steps']} RK4 steps; ns per step, best of {args.repeat}"
           f" (numpy: {args.np_repeat}{', on 5 s of the record' if args.quick else ''})")
-    hdr = (f"{'case':<14}{'mrctl':>8}{'(_core)':>9}{'numpy':>9}{'numba':>8}{'(nb pk)':>9}"
-           f"{'x numpy':>9}{'x numba':>9}{'(core/pk)':>10}  {'agree':>7}")
+    hdr = (f"{'case':<21}{'mrctl':>7}{'core h':>8}{'core pk':>8}{'numpy':>8}{'nb h':>7}"
+           f"{'nb pk':>7}{'x numpy':>8}{'x nb h':>8}{'core h':>8}{'core pk':>8}  {'agree':>6}")
     print(hdr)
     print("-" * len(hdr))
     for w in rows:
-        print(f"{w['case']:<14}{w['mr']:8.0f}{w['core']:9.0f}{w['np']:9.0f}{w['nb']:8.0f}"
-              f"{w['nb0']:9.0f}{w['np'] / w['mr']:9.1f}{w['nb'] / w['mr']:9.2f}"
-              f"{w['nb0'] / w['core']:10.2f}  {w['err']:7.0e}")
-    print("mrctl: closed_loop.simulate (histories at every step); (_core): "
-          "_core.simulate, decimate=0 (peaks/indices only); numpy: the plain-"
-          "Python reference loop (histories); numba: same equations @njit with histories, "
-          "(nb pk) peaks only. x numpy, x numba: mrctl's speed-up (simulate vs histories "
-          "loops); (core/pk): numba peaks-only over _core peaks-only; agree: worst relative "
-          "peak-drift difference of the three.")
+        print(f"{w['case']:<21}{w['mr']:7.0f}{w['hist']:8.0f}{w['core']:8.0f}{w['np']:8.0f}"
+              f"{w['nb']:7.0f}{w['nb0']:7.0f}{w['np'] / w['mr']:8.1f}{w['nb'] / w['mr']:8.2f}"
+              f"{w['nb'] / w['hist']:8.2f}{w['nb0'] / w['core']:8.2f}  {w['err']:6.0e}")
+    print("mrctl: closed_loop.simulate (histories at every step, the Python wrapper); core h: "
+          "_core.simulate with histories (decimate=1); core pk: _core.simulate, decimate=0 "
+          "(peaks/indices only); numpy: the plain-Python reference loop (histories); nb h: "
+          "the same equations @njit with histories, nb pk: peaks only. x numpy, x nb h: "
+          "mrctl's speed-up (simulate vs the histories loops); core h, core pk: numba over "
+          "the core call, histories and peaks only (> 1: mrctl faster); agree: worst "
+          "relative peak-drift difference.")
     w = rows[0]
-    print("\nGoals (passive-on):")
-    for name, ok, got in (
-            (f">= {GOAL_X_NUMPY:g}x the numpy loop", w["np"] / w["mr"] >= GOAL_X_NUMPY,
-             f"{w['np'] / w['mr']:.1f}x"),
-            (">= numba (same output)", w["nb"] / w["mr"] >= GOAL_X_NUMBA,
-             f"{w['nb'] / w['mr']:.2f}x ({w['nb0'] / w['core']:.2f}x peaks only)"),
-            (f"<= {GOAL_NS / 1e3:g} us per step", w["mr"] <= GOAL_NS, f"{w['mr']:.0f} ns")):
-        print(f"  {name:<26} {'met' if ok else 'MISSED':<7} {got}")
+    print("\nGoals:")
+    goals = [(f"passive-on: >= {GOAL_X_NUMPY:g}x the numpy loop",
+              w["np"] / w["mr"] >= GOAL_X_NUMPY, f"{w['np'] / w['mr']:.1f}x"),
+             (f"passive-on: <= {GOAL_NS / 1e3:g} us per step", w["mr"] <= GOAL_NS,
+              f"{w['mr']:.0f} ns")]
+    for r in rows:
+        for label, got in (("histories", r["nb"] / r["hist"]), ("indices only",
+                                                                  r["nb0"] / r["core"])):
+            goals.append((f"{r['case']}, {label}: >= numba", got >= GOAL_X_NUMBA,
+                          f"{got:.2f}x"))
+    for name, ok, got in goals:
+        print(f"  {name:<44} {'met' if ok else 'MISSED':<7} {got}")
     print(f"  peak drifts (m): {np.array2string(w['drift'], precision=5)}")
+    if not args.no_fragment:
+        from benchmarks_page import write_fragment
+
+        frag = [{"case": f"{r['case']}, {label}", "mrctl (ns/step)": f"{mr:.0f}",
+                 "numba (ns/step)": f"{nb:.0f}", "ratio (numba/mrctl)": f"{nb / mr:.2f}",
+                 "goal": ">= 1.0"}
+                for r in rows for label, mr, nb in (("histories", r["hist"], r["nb"]),
+                                                    ("indices only", r["core"], r["nb0"]))]
+        frag.append({"case": "passive-on, plain-Python loop", "mrctl (ns/step)":
+                     f"{w['mr']:.0f}", "numba (ns/step)": "", "ratio (numba/mrctl)":
+                     f"{w['np'] / w['mr']:.1f} (numpy/mrctl)", "goal": f">= {GOAL_X_NUMPY:g}"})
+        path = write_fragment(
+            "closed_loop", "One trajectory: mrctl's engine against numba", frag,
+            columns=list(frag[0]),
+            note=(f"benches/bench_closed_loop.py: the 3-story building with the RD-1005, "
+                  f"El Centro x {SCALE:g}, dt {DT:g} s, {w['steps']} steps, best of "
+                  f"{args.repeat}; numba is the same equations written flat "
+                  "(benches/closed_loop_models.py); mrctl is the core call (histories: "
+                  "decimate=1)."),
+            machine=f"{os.cpu_count()} cores",
+            date=time.strftime("%Y-%m-%d", time.gmtime()))
+        print(f"wrote {path}")
 
 
 def where(args):
@@ -276,6 +319,8 @@ def main():
     ap.add_argument("--np-repeat", type=int, default=2, help="runs of the Python loop")
     ap.add_argument("--k", type=int, default=40, help="runs in the batch")
     ap.add_argument("--batch-repeat", type=int, default=3)
+    ap.add_argument("--no-fragment", action="store_true", help="do not write the docs file")
+    ap.add_argument("--skip-batch", action="store_true", help="timings only")
     ap.add_argument("--memory-child", nargs=2, metavar=("N", "KEEP"), help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.memory_child:
@@ -283,8 +328,9 @@ def main():
         return
     print(f"mrctl {getattr(mrctl, '__version__', '?')}")
     timings(args)
-    where(args)
-    batch(args)
+    if not args.skip_batch:
+        where(args)
+        batch(args)
 
 
 if __name__ == "__main__":

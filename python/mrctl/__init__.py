@@ -13,7 +13,7 @@ The subpackages are imported on first use (``mrctl.records`` loads when first re
 that ``import mrctl`` and the command line start quickly; ``from mrctl import simulate``
 and ``mrctl.simulate`` work as if everything were imported up front (controller names
 given to the closed loop are resolved by ``mrctl.controllers``' registry, which the
-closed loop imports when it first meets a name).
+package hands the closed loop when it first meets a name).
 """
 
 from __future__ import annotations
@@ -46,6 +46,14 @@ def __getattr__(name: str) -> Any:
         globals()[name] = value
         return value
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def _controller_registry() -> Any:
+    """What the closed loop resolves controller names with (`mrctl.closed_loop.
+    use_registry`): `mrctl.controllers.make`, imported when first needed."""
+    from .controllers import make
+
+    return make
 
 
 def __dir__() -> list[str]:

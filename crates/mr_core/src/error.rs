@@ -85,6 +85,38 @@ pub enum MrError {
     /// A caller-driven loop was stepped past what it can do (the end of its record).
     #[error("cannot step: {reason} (at t = {t} s)")]
     Stepping { t: f64, reason: &'static str },
+    /// A run was asked to stop from outside (Ctrl-C) and stopped at `t`.
+    #[error("interrupted at t = {t} s")]
+    Interrupted { t: f64 },
+    /// The structure's energy passed the physical plausibility bound: a numerical
+    /// blow-up caught while the state is still finite.
+    #[error(
+        "simulation diverged at t = {t} s: the structure's energy {energy:.3e} J exceeds the \
+         plausibility bound {bound:.3e} J ({factor}^2 x what the ground motion and device \
+         forces up to the structure's weight can give); largest state component {component} \
+         = {value:.3e} (a smaller dt, another method, or the setting `plausibility` = None \
+         to disable the bound)"
+    )]
+    Implausible {
+        t: f64,
+        energy: f64,
+        bound: f64,
+        factor: f64,
+        component: usize,
+        value: f64,
+    },
+    /// The histories a run would keep do not fit in memory.
+    #[error(
+        "the histories of {rows} kept steps need {bytes:.3e} bytes, more than the \
+         {available:.3e} bytes of memory available: keep every {every}-th step \
+         (decimate = {every}) or indices only (decimate = 0)"
+    )]
+    HistoryMemory {
+        rows: usize,
+        bytes: f64,
+        available: f64,
+        every: usize,
+    },
 }
 
 /// Result alias of the core.

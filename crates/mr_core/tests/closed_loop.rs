@@ -352,20 +352,34 @@ fn plant_and_record_errors() {
 #[test]
 fn diverging_run_names_time_and_component() {
     // Negative damping -1000 N s/m on a unit mass: growth e^{1000 t}, overflow near 0.7 s.
+    // The finiteness check, without the plausibility bound (which stops this run at
+    // t = 0.128 s, long before it overflows: `the_bound_stops_growth_before_overflow`).
     let plant = Plant::new(1, 0, &[1.0], &[-1000.0], &[1.0], &[], &[1.0], &[]).unwrap();
     let ground = sine_record(1.0, 3.0, 5.0, 0.01);
-    match simulate(
-        &plant,
-        &DamperSet::new(vec![]),
-        &ground,
-        None,
-        &Settings::new(vec![]),
-    ) {
+    let mut settings = Settings::new(vec![]);
+    settings.plausibility = None;
+    match simulate(&plant, &DamperSet::new(vec![]), &ground, None, &settings) {
         Err(MrError::Diverged { t, component, .. }) => {
             assert!(t > 0.5 && t < 1.0, "t = {t}");
             assert!(component < 2);
         }
         other => panic!("expected Diverged, got {other:?}"),
+    }
+}
+
+#[test]
+fn the_bound_stops_growth_before_overflow() {
+    let plant = Plant::new(1, 0, &[1.0], &[-1000.0], &[1.0], &[], &[1.0], &[]).unwrap();
+    let ground = sine_record(1.0, 3.0, 5.0, 0.01);
+    let settings = Settings::new(vec![]);
+    match simulate(&plant, &DamperSet::new(vec![]), &ground, None, &settings) {
+        Err(MrError::Implausible {
+            t, energy, bound, ..
+        }) => {
+            // at the first poll past the bound: finite, far beyond it
+            assert!(t < 0.5 && energy.is_finite() && energy > bound, "t = {t}");
+        }
+        other => panic!("expected Implausible, got {other:?}"),
     }
 }
 

@@ -13,7 +13,7 @@ use std::sync::Arc;
 use crate::controllers::{law_of, ErrorSlot, Extracted};
 use crate::convert::{array2, matrix, ArrayLike, PerDamper};
 use crate::dampers::core_damper;
-use crate::errors::{binding_error, run_error, to_py, IntoPyResult};
+use crate::errors::{binding_error, IntoPyResult};
 use mr_core::closed_loop::{
     run_case, simulate_batch as run_batch, Actuator, Case, CaseResult, Channel, ClosedLoopResult,
     DamperSet, Delay, Failure, GroundMotion, Indices, Peaks, Plant, RthtActuator, ScaledDamper,
@@ -66,6 +66,9 @@ pub(crate) struct SettingsArgs<'py> {
     atol: f64,
     #[pyo3(item)]
     h_max: f64,
+    /// The factor of the plausibility bound (None: no bound).
+    #[pyo3(item)]
+    plausibility: Option<f64>,
 }
 
 /// One run as given from Python.
@@ -235,6 +238,7 @@ fn settings(
         )?)
     };
     s.actuator = actuator;
+    s.plausibility = a.plausibility;
     if let Some(d) = &a.noise {
         sensor_dict(py, "noise", d, &mut s.sensors)?;
     }
@@ -494,9 +498,9 @@ fn into_case(
 pub fn simulate<'py>(py: Python<'py>, run: RunArgs<'py>) -> PyResult<Bound<'py, PyDict>> {
     let p = prepare(py, run)?;
     let (case, (n, n_d, rtht, weight), errors) = into_case(py, p, true)?;
-    let r = py
-        .detach(|| run_case(case))
-        .map_err(|e| run_error(py, e, errors.as_ref()))?;
+    let main = crate::interrupt::on_main_thread(py);
+    let (r, signal) = py.detach(|| crate::interrupt::watching(main, || run_case(case)));
+    let r = r.map_err(|e| crate::interrupt::run_error(py, e, signal, errors.as_ref()))?;
     case_dict(py, r, n, n_d, rtht, weight)
 }
 
@@ -548,11 +552,12 @@ pub fn simulate_batch<'py>(
         slots.push(errors);
         core.push(case);
     }
-    let results = py.detach(|| run_batch(core, threads)).map_err(|e| {
-        let err = match slots.get(e.index).and_then(|s| s.as_ref()) {
-            Some(slot) => run_error(py, e.error, Some(slot)),
-            None => to_py(py, e.error),
-        };
+    let main = crate::interrupt::on_main_thread(py);
+    let (results, signal) =
+        py.detach(|| crate::interrupt::watching(main, || run_batch(core, threads)));
+    let results = results.map_err(|e| {
+        let slot = slots.get(e.index).and_then(|s| s.as_ref());
+        let err = crate::interrupt::run_error(py, e.error, signal, slot);
         with_case(py, err, e.index)
     })?;
     results

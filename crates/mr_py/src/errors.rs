@@ -84,7 +84,22 @@ pub fn to_py(py: Python<'_>, e: MrError) -> PyErr {
                 ("got", u(*law)?),
                 ("expected", u(*run)?),
             ],
-            MrError::ControllerFailed { t } | MrError::Stepping { t, .. } => vec![("t", o(*t)?)],
+            MrError::ControllerFailed { t }
+            | MrError::Stepping { t, .. }
+            | MrError::Interrupted { t } => vec![("t", o(*t)?)],
+            MrError::Implausible {
+                t,
+                component,
+                value,
+                ..
+            } => vec![
+                ("t", o(*t)?),
+                ("component", u(*component)?),
+                ("value", o(*value)?),
+            ],
+            MrError::HistoryMemory { every, .. } => {
+                vec![("argument", s("decimate")?), ("value", u(*every)?)]
+            }
         })
     })();
     let attrs = match attrs {
@@ -98,7 +113,11 @@ pub fn to_py(py: Python<'_>, e: MrError) -> PyErr {
         MrError::NonIncreasingTime { .. } | MrError::NonUniformTime { .. } => "TimeVectorError",
         MrError::MatrixShape { .. } => "ShapeError",
         MrError::Setting { .. } => "SettingError",
-        MrError::Diverged { .. } => "DivergenceError",
+        MrError::Diverged { .. } | MrError::Implausible { .. } => "DivergenceError",
+        MrError::HistoryMemory { .. } => "SettingError",
+        MrError::Interrupted { .. } => {
+            return pyo3::exceptions::PyKeyboardInterrupt::new_err(msg);
+        }
         MrError::StepSizeTooSmall { .. }
         | MrError::SingularMatrix { .. }
         | MrError::MaxStepsReached { .. } => "IntegrationError",

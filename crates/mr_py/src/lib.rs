@@ -13,6 +13,7 @@ mod convert;
 #[macro_use]
 mod dampers;
 mod errors;
+mod interrupt;
 mod stepping;
 mod suspension;
 

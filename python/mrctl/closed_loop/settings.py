@@ -210,6 +210,13 @@ class Settings:
         The ground velocity and displacement controllers measure: the exact integrals
         of the linear acceleration from rest, or the record's baseline-corrected ones.
         Default ``"exact"``.
+    plausibility : float or None
+        The physical plausibility bound on the structure's energy: a run stops with a
+        `mrctl.exceptions.DivergenceError` once ``sqrt(E)`` exceeds this factor times
+        ``sqrt(m_L / 2) (int |a_g| dt + g t)``, which bounds the energy the ground motion
+        and device forces up to the structure's weight can give a dissipative
+        structure; a numerical blow-up passes it while still finite. ``None``: no
+        bound (a run with a caller's external device force has none). Default 10.0.
 
     Examples
     --------
@@ -243,6 +250,7 @@ class Settings:
     failures: Sequence[Any] | Mapping[int, Any] | None = None
     measured: Sequence[str] | None = None
     ground_motion: str = "exact"
+    plausibility: float | None = 10.0
 
     @classmethod
     def names(cls) -> tuple[str, ...]:
@@ -302,6 +310,11 @@ class Settings:
                                    argument="measured")
         if self.ground_motion not in GROUND_MOTIONS:
             raise _bad("ground_motion", self.ground_motion, "expected 'exact' or 'baseline'")
+        if self.plausibility is not None:
+            v = _real("plausibility", self.plausibility)
+            if not (math.isfinite(v) and v > 0):
+                raise _bad("plausibility", self.plausibility,
+                           "must be finite and > 0 (or None: no bound)")
         return self
 
     def to_dict(self) -> dict[str, Any]:
@@ -323,4 +336,6 @@ class Settings:
                 "delay_samples": samples, "delay_steps": steps, "seed": int(self.seed),
                 "failures": _failures(self.failures, n_devices), "method": self.method,
                 "substeps": int(self.substeps), "rtol": float(self.rtol),
-                "atol": float(self.atol), "h_max": float(self.h_max)}
+                "atol": float(self.atol), "h_max": float(self.h_max),
+                "plausibility": (None if self.plausibility is None
+                                 else float(self.plausibility))}

@@ -85,9 +85,11 @@ def resolve(controller: Any, structure: Structure, dampers: Sequence[Damper],
     ``structure`` with the registry (`use_registry`)."""
     if isinstance(controller, str):
         if _registry is None:
-            raise ParameterError(f"argument `controller` = {controller!r}: no registry to "
-                                 "resolve controller names (import mrctl)",
-                                 argument="controller")
+            # The package imports its subpackages on first use: it hands the registry
+            # over when the closed loop first meets a name.
+            from .. import _controller_registry
+
+            use_registry(_controller_registry())
         controller = _registry(controller, structure, dampers,
                                v_max=float(np.max(settings.v_max)),
                                context={"s_l": settings.s_l, "s_f": settings.s_f,

@@ -7,17 +7,23 @@
 //! histories, only its indices and peaks are kept, so memory does not grow with the
 //! number of runs beyond that summary.
 
-use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{mpsc, Arc};
+use std::time::Duration;
 
 use super::controller::Controller;
 use super::damper_set::DamperSet;
 use super::ground::GroundMotion;
 use super::indices::{j1, j2, Indices};
+use super::interrupt;
 use super::outputs::{ClosedLoopResult, Peaks};
 use super::plant::Plant;
 use super::settings::Settings;
 use super::stepper::{simulate, LoopState, Problem};
 use crate::error::MrError;
+
+/// How often the calling thread of a batch polls its interrupt hook while it waits.
+const WAIT: Duration = Duration::from_millis(10);
 
 /// One run of a batch.
 pub struct Case {
@@ -127,6 +133,11 @@ pub fn run_case(mut case: Case) -> Result<CaseResult, MrError> {
 
 /// Run `cases` on `threads` threads (at least 1, at most the number of cases);
 /// results in case order, or the error of the lowest-indexed failing case.
+///
+/// The calling thread waits polling its interrupt hook ([`interrupt::with_hook`],
+/// every few milliseconds): once it asks to stop, every worker stops its run within
+/// [`interrupt::POLL_STEPS`] steps and starts no other, and the batch returns
+/// [`MrError::Interrupted`] (of the lowest-indexed case it stopped) with no results.
 pub fn simulate_batch(cases: Vec<Case>, threads: usize) -> Result<Vec<CaseResult>, BatchError> {
     let n = cases.len();
     let threads = threads.clamp(1, n.max(1));
@@ -135,18 +146,48 @@ pub fn simulate_batch(cases: Vec<Case>, threads: usize) -> Result<Vec<CaseResult
         work[i % threads].push((i, c));
     }
     let mut slots: Vec<Option<Result<CaseResult, MrError>>> = (0..n).map(|_| None).collect();
+    let stop = Arc::new(AtomicBool::new(false));
+    let (done_tx, done_rx) = mpsc::channel::<()>();
     std::thread::scope(|s| {
         let handles: Vec<_> = work
             .into_iter()
             .map(|chunk| {
+                let stop = stop.clone();
+                let done_tx = done_tx.clone();
                 s.spawn(move || {
-                    chunk
-                        .into_iter()
-                        .map(|(i, c)| (i, run_case(c)))
-                        .collect::<Vec<_>>()
+                    let out = interrupt::with_flag(stop.clone(), || {
+                        chunk
+                            .into_iter()
+                            .map(|(i, c)| {
+                                if stop.load(Ordering::Relaxed) {
+                                    let t = c.ground.t0();
+                                    return (i, Err(MrError::Interrupted { t }));
+                                }
+                                (i, run_case(c))
+                            })
+                            .collect::<Vec<_>>()
+                    });
+                    // The receiver outlives the workers (it is dropped after the scope).
+                    let _ = done_tx.send(());
+                    out
                 })
             })
             .collect();
+        drop(done_tx);
+        // Wake on each finished worker, and every WAIT to poll the interrupt hook; a
+        // panicking worker drops its sender without sending (then the channel closes).
+        let mut finished = 0;
+        while finished < handles.len() {
+            match done_rx.recv_timeout(WAIT) {
+                Ok(()) => finished += 1,
+                Err(mpsc::RecvTimeoutError::Timeout) => {
+                    if interrupt::requested() {
+                        stop.store(true, Ordering::Relaxed);
+                    }
+                }
+                Err(mpsc::RecvTimeoutError::Disconnected) => break,
+            }
+        }
         for h in handles {
             // A panic in a worker is a bug of the core: propagate it unchanged.
             let done = h.join().unwrap_or_else(|e| std::panic::resume_unwind(e));
@@ -155,6 +196,17 @@ pub fn simulate_batch(cases: Vec<Case>, threads: usize) -> Result<Vec<CaseResult
             }
         }
     });
+    if stop.load(Ordering::Relaxed) {
+        let (index, error) = slots
+            .iter()
+            .enumerate()
+            .find_map(|(i, r)| match r {
+                Some(Err(e @ MrError::Interrupted { .. })) => Some((i, e.clone())),
+                _ => None,
+            })
+            .unwrap_or((0, MrError::Interrupted { t: 0.0 }));
+        return Err(BatchError { index, error });
+    }
     let mut out = Vec::with_capacity(n);
     for (index, slot) in slots.into_iter().enumerate() {
         match slot {

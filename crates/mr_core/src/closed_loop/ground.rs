@@ -10,6 +10,18 @@
 
 use crate::error::{all_finite, strictly_increasing, MrError, MrResult};
 
+/// Running trapezoid integral of `|a|` over samples `dt` apart, from 0.
+fn abs_integral(a: &[f64], dt: f64) -> Vec<f64> {
+    let mut out = Vec::with_capacity(a.len());
+    let mut s = 0.0;
+    out.push(s);
+    for w in a.windows(2) {
+        s += 0.5 * dt * (w[0].abs() + w[1].abs());
+        out.push(s);
+    }
+    out
+}
+
 /// A uniformly sampled ground acceleration `a_g` (m/s^2).
 #[derive(Debug, Clone, PartialEq)]
 pub struct GroundMotion {
@@ -25,6 +37,11 @@ pub struct GroundMotion {
     /// Whether `vg`, `xg` were given (linear between samples) or are the exact
     /// integrals of the linear acceleration (quadratic / cubic between samples).
     given: bool,
+    /// `int |a_g| dt` from the first sample to each sample, by the trapezoid rule on
+    /// `|a_g|` (an upper bound of the integral); for a stream, the integral before
+    /// the current window is `abs_before`.
+    abs_int: Vec<f64>,
+    abs_before: f64,
 }
 
 impl GroundMotion {
@@ -72,10 +89,12 @@ impl GroundMotion {
             t0: t[0],
             dt,
             inv_dt: 1.0 / dt,
+            abs_int: abs_integral(ag, dt),
             ag: ag.to_vec(),
             vg,
             xg,
             given: false,
+            abs_before: 0.0,
         })
     }
 
@@ -113,6 +132,8 @@ impl GroundMotion {
             vg: vec![0.0, 0.5 * dt * (a0 + a0)],
             xg: vec![0.0, dt * dt * (a0 / 3.0 + a0 / 6.0)],
             given: false,
+            abs_int: abs_integral(&[a0, a0], dt),
+            abs_before: 0.0,
         })
     }
 
@@ -122,6 +143,8 @@ impl GroundMotion {
         crate::error::finite("ag", a_next)?;
         let dt = self.dt;
         let (a0, v0, x0) = (self.ag[1], self.vg[1], self.xg[1]);
+        self.abs_before += self.abs_int[1];
+        self.abs_int = abs_integral(&[a0, a_next], dt);
         self.t0 = t0;
         self.ag[0] = a0;
         self.ag[1] = a_next;
@@ -158,6 +181,21 @@ impl GroundMotion {
         let v = self.vg[k] + tau * (a0 + 0.5 * a * da);
         let x = self.xg[k] + tau * self.vg[k] + tau * tau * (0.5 * a0 + a * da / 6.0);
         (v, x)
+    }
+
+    /// An upper bound of `int |a_g| dt` (m/s) from the first sample to `t`: the
+    /// trapezoid rule on `|a_g|` up to the sample at or after `t` (the acceleration
+    /// held after the end of the record).
+    pub fn abs_integral_to(&self, t: f64) -> f64 {
+        let last = self.ag.len() - 1;
+        let s = ((t - self.t0) * self.inv_dt).max(0.0);
+        let held = (t - self.t_end()).max(0.0) * self.ag[last].abs();
+        let k = if s.is_finite() {
+            (s.ceil() as usize).min(last)
+        } else {
+            last
+        };
+        self.abs_before + self.abs_int[k] + held
     }
 
     /// First sample time (s).

@@ -5,7 +5,9 @@
 //! One concept a file: the settings ([`settings`]), the right-hand side ([`rhs`]),
 //! the step ([`integrate`]), the loop ([`stepper`]), caller-driven stepping
 //! ([`stepping`]), what a run keeps ([`outputs`]), the devices ([`damper_set`],
-//! [`devices`]), the plant, ground, sensors, failures, actuator, indices and batch.
+//! [`devices`]), the plant, ground, sensors, failures, actuator, indices and batch;
+//! what keeps a run honest: the plausibility bound ([`plausibility`]) and stopping
+//! from outside ([`interrupt`]).
 
 pub mod actuator;
 pub mod batch;
@@ -16,8 +18,10 @@ pub mod failure;
 pub mod ground;
 pub mod indices;
 pub(crate) mod integrate;
+pub mod interrupt;
 pub mod outputs;
 pub mod plant;
+pub mod plausibility;
 pub(crate) mod rhs;
 pub mod sensor;
 pub mod settings;

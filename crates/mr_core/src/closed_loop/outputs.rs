@@ -3,6 +3,63 @@
 
 use super::damper_set::DamperSet;
 use super::indices::Indices;
+use crate::error::{MrError, MrResult};
+
+/// Floats per kept row of the histories: the time, `q`, `q'`, the absolute
+/// accelerations (`n` each), the physical and applied forces and the commands (`nd`
+/// each), and the RTHT piston's `x_d`, `x_c`, `x_p` (`nd` each) when `piston`.
+pub fn row_width(n: usize, nd: usize, piston: bool) -> usize {
+    1 + 3 * n + 3 * nd + if piston { 3 * nd } else { 0 }
+}
+
+/// The memory the histories of a run need (bytes): `rows` kept rows of `width`
+/// floats, twice (the core's and the caller's copy: the Python binding copies them
+/// into arrays).
+pub fn history_bytes(rows: usize, width: usize) -> f64 {
+    2.0 * 8.0 * rows as f64 * width as f64
+}
+
+/// Fail with [`MrError::HistoryMemory`] when `rows` kept rows of `width` floats
+/// (out of `steps` steps) need more than half the `available` memory (bytes;
+/// `None`: unknown, no check), saying which decimation would fit.
+pub fn check_memory(
+    rows: usize,
+    width: usize,
+    steps: usize,
+    available: Option<f64>,
+) -> MrResult<()> {
+    match available {
+        Some(a) if history_bytes(rows, width) > 0.5 * a => Err(memory_error(rows, width, steps, a)),
+        _ => Ok(()),
+    }
+}
+
+/// The error of histories that do not fit in `available` bytes, with the decimation
+/// that would fit in half of them.
+fn memory_error(rows: usize, width: usize, steps: usize, available: f64) -> MrError {
+    // keep every k-th of `steps` steps: (steps / k + 1) rows within the budget
+    let fit = (0.5 * available / history_bytes(1, width)).floor().max(2.0) - 1.0;
+    let every = ((steps as f64 / fit).ceil() as usize).max(2);
+    MrError::HistoryMemory {
+        rows,
+        bytes: history_bytes(rows, width),
+        available,
+        every,
+    }
+}
+
+/// Histories above this size (bytes) are checked against the memory available
+/// (reading it costs a file read; smaller ones are only reserved fallibly).
+const CHECKED_ABOVE: f64 = 64.0 * 1024.0 * 1024.0;
+
+/// The memory available to the process (bytes): `MemAvailable` of `/proc/meminfo`
+/// on Linux, `None` where unknown (the fallible reservation still guards).
+pub fn available_memory() -> Option<f64> {
+    let text = std::fs::read_to_string("/proc/meminfo").ok()?;
+    let line = text.lines().find(|l| l.starts_with("MemAvailable:"))?;
+    let kb: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb * 1024.0)
+}
 
 /// Peak (and RMS) values of a run, over every integration step.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -126,7 +183,9 @@ pub(crate) struct Recorder {
 impl Recorder {
     /// A recorder for `n` floors and `nd` dampers keeping every `every`-th step,
     /// with room for `steps` steps (`None`: unknown, the histories grow) and the
-    /// RTHT piston histories when `piston`. The only allocation of the histories.
+    /// RTHT piston histories when `piston`. The only allocation of the histories:
+    /// checked first against the memory available ([`check_memory`]), then reserved
+    /// fallibly, so that a size from the user cannot abort the process.
     pub fn new(
         n: usize,
         nd: usize,
@@ -134,23 +193,36 @@ impl Recorder {
         steps: Option<usize>,
         piston: bool,
         total_mass: f64,
-    ) -> Self {
+    ) -> MrResult<Self> {
         let n_kept = match (every, steps) {
             (Some(k), Some(s)) => s / k + 1,
             _ => 0,
         };
+        let width = row_width(n, nd, piston);
+        let steps_n = steps.unwrap_or(0);
+        if history_bytes(n_kept, width) > CHECKED_ABOVE {
+            check_memory(n_kept, width, steps_n, available_memory())?;
+        }
         let n_piston = if piston { n_kept * nd } else { 0 };
+        let room = |len: usize| -> MrResult<Vec<f64>> {
+            let mut v = Vec::new();
+            v.try_reserve_exact(len).map_err(|_| {
+                let a = available_memory().unwrap_or(0.0);
+                memory_error(n_kept, width, steps_n, a)
+            })?;
+            Ok(v)
+        };
         let res = ClosedLoopResult {
-            t: Vec::with_capacity(n_kept),
-            q: Vec::with_capacity(n_kept * n),
-            qd: Vec::with_capacity(n_kept * n),
-            acc: Vec::with_capacity(n_kept * n),
-            force_physical: Vec::with_capacity(n_kept * nd),
-            force: Vec::with_capacity(n_kept * nd),
-            v: Vec::with_capacity(n_kept * nd),
-            x_d: Vec::with_capacity(n_piston),
-            x_c: Vec::with_capacity(n_piston),
-            x_p: Vec::with_capacity(n_piston),
+            t: room(n_kept)?,
+            q: room(n_kept * n)?,
+            qd: room(n_kept * n)?,
+            acc: room(n_kept * n)?,
+            force_physical: room(n_kept * nd)?,
+            force: room(n_kept * nd)?,
+            v: room(n_kept * nd)?,
+            x_d: room(n_piston)?,
+            x_c: room(n_piston)?,
+            x_p: room(n_piston)?,
             peaks: Peaks {
                 q: vec![0.0; n],
                 qd: vec![0.0; n],
@@ -164,7 +236,7 @@ impl Recorder {
             indices: Indices::new(&[], &[], &[], &[], total_mass),
             n_steps: 0,
         };
-        Self {
+        Ok(Self {
             res,
             every,
             to_keep: 0,
@@ -173,7 +245,7 @@ impl Recorder {
             v_log: Vec::new(),
             samples: 0,
             total_mass,
-        }
+        })
     }
 
     /// Record one step: peaks and sums always, the histories on a kept step.

@@ -15,6 +15,40 @@
 
 use crate::error::{all_finite, MrError, MrResult};
 
+/// The largest building whose acceleration is compiled for its size (every loop
+/// bound a constant); beyond, the column kernel of [`Plant::acceleration`].
+pub const FIXED_MAX: usize = 12;
+
+/// The transpose (row-major `cols x rows`) of a row-major `rows x cols` matrix.
+fn transpose(a: &[f64], rows: usize, cols: usize) -> Vec<f64> {
+    let mut t = vec![0.0; a.len()];
+    for i in 0..rows {
+        for j in 0..cols {
+            t[j * rows + i] = a[i * cols + j];
+        }
+    }
+    t
+}
+
+/// Whether the CPU runs AVX2 instructions (detected once per plant).
+fn has_avx2() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+/// `x^T A x` for a row-major `n x n` matrix `A`.
+fn quadratic(a: &[f64], x: &[f64], n: usize) -> f64 {
+    (0..n)
+        .map(|i| x[i] * (0..n).map(|j| a[i * n + j] * x[j]).sum::<f64>())
+        .sum()
+}
+
 /// A linear structure with damper locations, validated and pre-solved.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Plant {
@@ -27,6 +61,18 @@ pub struct Plant {
     d_s: Vec<f64>,
     total_mass: f64,
     omega_max: f64,
+    /// `M^-1 K`, `M^-1 C`, `M^-1 G_s` column by column (their transposes, row-major),
+    /// for the acceleration of large buildings ([`Plant::acceleration`] beyond
+    /// [`FIXED_MAX`] floors); empty below.
+    minv_k_t: Vec<f64>,
+    minv_c_t: Vec<f64>,
+    minv_g_t: Vec<f64>,
+    /// Whether the CPU runs AVX2 (the column kernel is compiled for it too).
+    avx2: bool,
+    /// `M`, `K` (row-major) for the energy of [`Plant::energy`], and `m_L = L_s^T M L_s`.
+    m: Vec<f64>,
+    k: Vec<f64>,
+    influence_mass: f64,
 }
 
 /// Check that `a` holds a row-major `rows x cols` matrix of finite values.
@@ -220,16 +266,36 @@ impl Plant {
         let l = cholesky("M", m, n)?;
         cholesky("K", k, n)?;
         let omega_max = max_eigenvalue(&l, k, n).max(0.0).sqrt();
+        let (minv_k, minv_c, minv_g) = (
+            solve_columns(&l, n, k, n),
+            solve_columns(&l, n, c, n),
+            solve_columns(&l, n, g_s, n_d),
+        );
+        let large = n > FIXED_MAX;
+        let t = |a: &[f64], cols: usize| {
+            if large {
+                transpose(a, n, cols)
+            } else {
+                Vec::new()
+            }
+        };
         Ok(Self {
             n,
             n_d,
-            minv_k: solve_columns(&l, n, k, n),
-            minv_c: solve_columns(&l, n, c, n),
-            minv_g: solve_columns(&l, n, g_s, n_d),
+            minv_k_t: t(&minv_k, n),
+            minv_c_t: t(&minv_c, n),
+            minv_g_t: t(&minv_g, n_d),
+            avx2: has_avx2(),
+            minv_k,
+            minv_c,
+            minv_g,
             l_s: l_s.to_vec(),
             d_s: d_s.to_vec(),
             total_mass: m.iter().sum(),
             omega_max,
+            m: m.to_vec(),
+            k: k.to_vec(),
+            influence_mass: quadratic(m, l_s, n),
         })
     }
 
@@ -246,6 +312,17 @@ impl Plant {
     /// Total mass `1^T M 1` (kg): `sum(m_i)` for a lumped mass matrix.
     pub fn total_mass(&self) -> f64 {
         self.total_mass
+    }
+
+    /// `m_L = L_s^T M L_s` (kg): the mass the ground acceleration drives (the total
+    /// mass for `L_s = 1`).
+    pub fn influence_mass(&self) -> f64 {
+        self.influence_mass
+    }
+
+    /// Energy of the structure `q'^T M q' / 2 + q^T K q / 2` (J).
+    pub fn energy(&self, q: &[f64], qd: &[f64]) -> f64 {
+        0.5 * (quadratic(&self.m, qd, self.n) + quadratic(&self.k, q, self.n))
     }
 
     /// Highest undamped natural frequency `omega_max` (rad/s): the square root of the
@@ -314,7 +391,7 @@ impl Plant {
                 }
             };
         }
-        fixed!(1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12)
+        fixed!(1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12) // up to FIXED_MAX
     }
 
     /// [`Plant::acceleration`] for `n = N` and `nd` dampers (`nd` a constant where
@@ -345,8 +422,65 @@ impl Plant {
         }
     }
 
-    /// [`Plant::acceleration`] for any `n`.
+    /// [`Plant::acceleration`] for any `n`: column by column, so that the rows'
+    /// sums (each in the same order as a row-by-row product, so the same bits) run
+    /// side by side in SIMD registers, compiled for AVX2 too where the CPU has it.
     fn acceleration_dyn(&self, q: &[f64], qd: &[f64], f: &[f64], ag: f64, qdd: &mut [f64]) {
+        #[cfg(target_arch = "x86_64")]
+        if self.avx2 {
+            // SAFETY: the CPU runs AVX2 (detected at construction).
+            unsafe { self.acceleration_columns_avx2(q, qd, f, ag, qdd) };
+            return;
+        }
+        self.acceleration_columns(q, qd, f, ag, qdd);
+    }
+
+    /// [`Plant::acceleration_columns`] compiled for AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn acceleration_columns_avx2(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        f: &[f64],
+        ag: f64,
+        qdd: &mut [f64],
+    ) {
+        self.acceleration_columns(q, qd, f, ag, qdd);
+    }
+
+    /// `q''` column by column: `q''_i = -l_i a_g - sum_j (K_ij q_j + C_ij q'_j) +
+    /// sum_j G_ij f_j`, every row's sum in the order of `j`.
+    #[inline(always)]
+    fn acceleration_columns(&self, q: &[f64], qd: &[f64], f: &[f64], ag: f64, qdd: &mut [f64]) {
+        let n = self.n;
+        let nd = self.n_d;
+        let qdd = &mut qdd[..n];
+        for (a, &l) in qdd.iter_mut().zip(&self.l_s) {
+            *a = -l * ag;
+        }
+        for j in 0..n {
+            let (kj, cj) = (
+                &self.minv_k_t[j * n..(j + 1) * n],
+                &self.minv_c_t[j * n..(j + 1) * n],
+            );
+            let (qj, qdj) = (q[j], qd[j]);
+            for ((a, &k), &c) in qdd.iter_mut().zip(kj).zip(cj) {
+                *a -= k * qj + c * qdj;
+            }
+        }
+        for (j, &fj) in f.iter().enumerate().take(nd) {
+            let gj = &self.minv_g_t[j * n..(j + 1) * n];
+            for (a, &g) in qdd.iter_mut().zip(gj) {
+                *a += g * fj;
+            }
+        }
+    }
+
+    /// The row-by-row product of [`Plant::acceleration`] for any `n` (the column
+    /// kernel's reference in the tests).
+    #[cfg(test)]
+    fn acceleration_rows(&self, q: &[f64], qd: &[f64], f: &[f64], ag: f64, qdd: &mut [f64]) {
         let n = self.n;
         let nd = self.n_d;
         for (i, out) in qdd.iter_mut().enumerate().take(n) {
@@ -380,6 +514,54 @@ impl Plant {
         for (di, &qi) in d.iter_mut().zip(q) {
             *di = qi - below;
             below = qi;
+        }
+    }
+}
+
+#[cfg(test)]
+mod column_tests {
+    use super::*;
+
+    #[test]
+    fn the_column_kernel_gives_the_bits_of_the_row_product() {
+        // A 20-floor shear building with a dense damping matrix and three dampers.
+        let n = 20;
+        let nd = 3;
+        let mut m = vec![0.0; n * n];
+        let mut k = vec![0.0; n * n];
+        let mut c = vec![0.0; n * n];
+        for i in 0..n {
+            m[i * n + i] = 1.0e4 + 37.0 * i as f64;
+            k[i * n + i] = if i + 1 < n { 2.0e7 } else { 1.0e7 };
+            if i + 1 < n {
+                k[i * n + i + 1] = -1.0e7;
+                k[(i + 1) * n + i] = -1.0e7;
+            }
+            for j in 0..n {
+                c[i * n + j] = 1.0e3 / (1.0 + (i as f64 - j as f64).abs()) * 0.37;
+            }
+        }
+        let mut g = vec![0.0; n * nd];
+        let mut d = vec![0.0; nd * n];
+        for (j, s) in [0usize, 7, 13].iter().enumerate() {
+            g[s * nd + j] = -1.0;
+            d[j * n + s] = 1.0;
+        }
+        let l = vec![1.0; n];
+        let p = Plant::new(n, nd, &m, &c, &k, &g, &l, &d).unwrap();
+        let q: Vec<f64> = (0..n).map(|i| (0.3 * i as f64).sin() * 1e-2).collect();
+        let qd: Vec<f64> = (0..n).map(|i| (0.7 * i as f64).cos() * 1e-1).collect();
+        let f = [1.5e3, -2.5e2, 7.0];
+        let (mut a, mut b) = (vec![0.0; n], vec![0.0; n]);
+        p.acceleration(&q, &qd, &f, 0.81, &mut a);
+        p.acceleration_rows(&q, &qd, &f, 0.81, &mut b);
+        for (x, y) in a.iter().zip(&b) {
+            assert_eq!(x.to_bits(), y.to_bits());
+        }
+        // and the portable kernel too
+        p.acceleration_columns(&q, &qd, &f, 0.81, &mut a);
+        for (x, y) in a.iter().zip(&b) {
+            assert_eq!(x.to_bits(), y.to_bits());
         }
     }
 }

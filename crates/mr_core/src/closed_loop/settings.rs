@@ -32,6 +32,10 @@ pub struct Settings {
     /// The integrator over each step `dt`: `None` is the loop's own RK4 (one step per
     /// `dt`, the seed's, and the fastest); `Some` any [`Method`] of `crate::ode`.
     pub method: Option<Method>,
+    /// The factor of the plausibility bound on the structure's energy
+    /// ([`super::plausibility`]; `None`: no bound). By default
+    /// [`super::plausibility::DEFAULT_FACTOR`].
+    pub plausibility: Option<f64>,
 }
 
 impl Settings {
@@ -46,6 +50,7 @@ impl Settings {
             sensors: Sensors::default(),
             failures: Vec::new(),
             method: None,
+            plausibility: Some(super::plausibility::DEFAULT_FACTOR),
         }
     }
 
@@ -157,6 +162,15 @@ pub(crate) fn validate(plant: &Plant, dampers: &DamperSet, settings: &Settings) 
     }
     if let Some(m) = &settings.method {
         m.validate()?;
+    }
+    if let Some(f) = settings.plausibility {
+        if !(f.is_finite() && f > 0.0) {
+            return Err(MrError::Setting {
+                name: "plausibility",
+                value: f,
+                reason: "must be finite and > 0 (or None: no bound)",
+            });
+        }
     }
     Ok(())
 }

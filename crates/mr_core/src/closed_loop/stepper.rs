@@ -30,8 +30,10 @@ use super::damper_set::{Damper, DamperEval, DamperSet, Uniform};
 use super::failure::Failure;
 use super::ground::GroundMotion;
 use super::integrate::{check_finite, General, Stages};
+use super::interrupt::{self, POLL_STEPS};
 use super::outputs::{ClosedLoopResult, Recorder, Row};
 use super::plant::Plant;
+use super::plausibility::EnergyBound;
 use super::rhs::{Held, Rhs, Scratch};
 use super::sensor::SensorPath;
 use super::settings::{steps_per_sample, validate, Settings};
@@ -87,6 +89,10 @@ pub(crate) struct LoopState {
     pub(super) external: Vec<bool>,
     pub(super) any_external: bool,
     pub(super) cmd: Vec<f64>,
+    /// The plausibility bound of the run (`None`: none), and the steps to the next
+    /// poll (the bound and [`interrupt::requested`]).
+    pub(super) bound: Option<EnergyBound>,
+    pub(super) to_poll: usize,
 }
 
 /// Whole steps `dt` within the record (tolerating rounding of span / dt).
@@ -172,13 +178,21 @@ impl LoopState {
             k_max,
             rtht.is_some(),
             plant.total_mass(),
-        );
+        )?;
         let external: Vec<bool> = dampers
             .dampers()
             .iter()
             .map(|d| d.model.is_external())
             .collect();
+        // The bound holds for forces the loop knows; a caller's external device force
+        // is the caller's to bound.
+        let bound = match settings.plausibility {
+            Some(f) if !external.iter().any(|&e| e) => Some(EnergyBound::new(plant, f)),
+            _ => None,
+        };
         Ok(Self {
+            bound,
+            to_poll: POLL_STEPS,
             n,
             nd,
             dt,
@@ -364,12 +378,45 @@ impl LoopState {
             self.observe(sys, p, controller.as_deref_mut())?;
             self.started = true;
         }
-        for _ in 0..steps {
-            self.integrate(sys)?;
-            self.k += 1;
-            self.observe(sys, p, controller.as_deref_mut())?;
+        // In chunks between polls: the step loop itself carries no check.
+        let mut left = steps;
+        while left > 0 {
+            let chunk = left.min(self.to_poll);
+            for _ in 0..chunk {
+                self.integrate(sys)?;
+                self.k += 1;
+                self.observe(sys, p, controller.as_deref_mut())?;
+            }
+            left -= chunk;
+            self.to_poll -= chunk;
+            if self.to_poll == 0 {
+                self.to_poll = POLL_STEPS;
+                self.check_bound(p)?;
+                interrupt::check(self.t())?;
+            }
+        }
+        // The steps since the last poll are checked too: a run never ends implausible.
+        if steps > 0 && self.to_poll != POLL_STEPS {
+            self.check_bound(p)?;
         }
         Ok(())
+    }
+
+    /// The plausibility bound at the current step (every [`POLL_STEPS`] steps, with
+    /// the check whether the run is asked to stop, and at the end of an advance).
+    #[inline(never)]
+    fn check_bound(&self, p: &Problem) -> MrResult<()> {
+        let Some(b) = &self.bound else {
+            return Ok(());
+        };
+        let t = self.t();
+        b.check(
+            p.plant,
+            t,
+            t - self.t0,
+            p.ground.abs_integral_to(t),
+            &self.y,
+        )
     }
 
     /// Advance the state from the current step to the next.
