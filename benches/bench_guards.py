@@ -54,7 +54,7 @@ def latency(kind: str) -> float:
                          stderr=subprocess.PIPE, text=True)
     try:
         p.stdout.readline()
-        time.sleep(1.0)
+        time.sleep(2.0)
         t0 = time.perf_counter()
         p.send_signal(signal.SIGINT)
         out, _ = p.communicate(timeout=120)

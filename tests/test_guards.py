@@ -88,11 +88,11 @@ LONG_RUN = textwrap.dedent("""
     import sys, numpy as np, mrctl
     from mrctl import structures
     from mrctl.dampers import presets
-    t = 0.02 * np.arange(1_000_001)            # 20 000 s: 4e7 steps, minutes of work
+    t = 0.02 * np.arange(200_001)              # 4 000 s at dt 1e-4: 4e7 steps a case
     ag = 0.5 * np.sin(2 * np.pi * 1.5 * t)
     case = dict(structure=structures.presets.three_story(), dampers=[presets.rd1005()],
                 controller="passive-on", excitation=(t, ag), s_l=7.25, s_f=60.0,
-                decimate=0, with_uncontrolled=False)
+                dt=1e-4, decimate=0, with_uncontrolled=False)
     print("running", flush=True)
     try:
         if sys.argv[1] == "batch":
@@ -113,7 +113,7 @@ def test_ctrl_c_stops_the_run(kind):
                          stderr=subprocess.PIPE, text=True)
     try:
         assert p.stdout.readline().strip() == "running"
-        time.sleep(1.0)  # inside the core by now
+        time.sleep(2.0)  # inside the loop by now (the arguments are converted)
         t0 = time.perf_counter()
         p.send_signal(signal.SIGINT)
         out, err = p.communicate(timeout=60)
