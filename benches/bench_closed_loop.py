@@ -196,7 +196,8 @@ def timings(args):
                   f"El Centro x {SCALE:g}, dt {DT:g} s, {w['steps']} steps, best of "
                   f"{args.repeat}; numba is the same equations written flat "
                   "(benches/closed_loop_models.py); mrctl is the core call (histories: "
-                  "decimate=1)."),
+                  f"decimate=1); load average {os.getloadavg()[0]:.1f} on "
+                  f"{os.cpu_count()} cores."),
             machine=f"{os.cpu_count()} cores",
             date=time.strftime("%Y-%m-%d", time.gmtime()))
         print(f"wrote {path}")

@@ -117,7 +117,7 @@ def main() -> None:
             columns=list(rows[0]),
             note=("benches/bench_scaling.py: passive-on shear buildings with RD-1005 "
                   "dampers, El Centro x 0.4, dt 5e-4 s, indices only; numba is the same "
-                  "equations with dense matrices."),
+                  f"equations with dense matrices; load average {os.getloadavg()[0]:.1f}."),
             machine=f"{os.cpu_count()} cores",
             date=datetime.now(timezone.utc).strftime("%Y-%m-%d"))
         print(f"wrote {path.relative_to(HERE.parent)}")
