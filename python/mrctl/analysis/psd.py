@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy import signal as _signal
 
 from .._validate import is_integer, real, show
 from ..closed_loop import SimulationResult
@@ -98,6 +97,8 @@ def psd(x: ArrayLike, dt: float, *, nperseg: int | None = None, window: str = "h
     if noverlap is not None and not (is_integer(noverlap) and 0 <= int(noverlap) < seg):
         raise ParameterError(f"argument `noverlap` = {noverlap!r}: must be an integer in "
                              f"[0, {seg})", argument="noverlap")
+    from scipy import signal as _signal  # slow to import: on first use
+
     try:
         win = np.asarray(_signal.get_window(window, seg), dtype=np.float64)
     except (TypeError, ValueError) as exc:

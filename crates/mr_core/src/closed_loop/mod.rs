@@ -7,6 +7,8 @@
 //! ([`stepping`]), what a run keeps ([`outputs`]), the devices ([`damper_set`],
 //! [`devices`]), the plant, ground, sensors, failures, actuator, indices and batch;
 //! what a yielding structure's run reports of its stories ([`yielding`]).
+//! what keeps a run honest: the plausibility bound ([`plausibility`]) and stopping
+//! from outside ([`interrupt`]).
 
 pub mod actuator;
 pub mod batch;
@@ -17,8 +19,10 @@ pub mod failure;
 pub mod ground;
 pub mod indices;
 pub(crate) mod integrate;
+pub mod interrupt;
 pub mod outputs;
 pub mod plant;
+pub mod plausibility;
 pub(crate) mod rhs;
 pub mod sensor;
 pub mod settings;
