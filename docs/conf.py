@@ -30,13 +30,17 @@ extensions = [
     "sphinx.ext.viewcode",
     "numpydoc",
     "sphinx_gallery.gen_gallery",
+    "myst_parser",
     "equation_index",
     "benchmarks_page",
     "gallery_staging",
 ]
 
 templates_path = ["_templates"]
-exclude_patterns = ["_build", "README.md", "auto_examples/*.ipynb",
+# The manual (docs/manual/*.md) and the seed readings are Markdown, read by myst-parser.
+source_suffix = {".rst": "restructuredtext", ".md": "markdown"}
+myst_heading_anchors = 3
+exclude_patterns = ["_build", "README.md", "benchmarks/**", "auto_examples/*.ipynb",
                     "auto_examples/*.py", "auto_examples/*.zip"]
 default_role = "py:obj"  # `name` links where it resolves, plain code where not
 nitpicky = False
