@@ -49,6 +49,7 @@ QUICK_ARGS: dict[str, list[str]] = {
     "lmi_tables": ["--duration", "8"],
     "three_story_controllers": ["--duration", "8"],
     "jansen_dyke_comparison": ["--duration", "8"],
+    "yielding_six_story": ["--duration", "10"],
     "qft_three_story": ["--maxiter", "20", "--out", "{out}/nichols.png"],
     "rd1005_switching_voltage": ["--out", "{out}"],
     "suspension_figs512_514": ["--plot", "{out}/suspension.png"],

@@ -88,8 +88,6 @@ def test_huge_sweep_is_a_setting_error():
                      "--no-progress"), 2, "max_runs")
 
 
-@pytest.mark.xfail(reason="issue 16 item 1, next pass: the engine's history memory "
-                          "pre-check (a tiny --dt still aborts the process)", strict=False)
 def test_tiny_dt_does_not_abort():
     assert_error(run("simulate", "--structure", "three-story", "--controller", "passive-on",
                      "--record", "el-centro", "--dt", "1e-12"), 2)
