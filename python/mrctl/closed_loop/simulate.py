@@ -233,7 +233,7 @@ def simulate(
         Ground acceleration (m/s^2), linear between its samples.
     settings : mrctl.Settings, optional
         The run's settings (`mrctl.Settings`, whose docstring gives every setting and its
-        default: ``dt`` = 5e-4 s, ``v_max``, the RTHT scales ``s_l``, ``s_f``,
+        default: ``dt``, ``v_max``, the RTHT scales ``s_l``, ``s_f``,
         ``method``, sensors, failures, ...).
     **keywords
         Any setting by name (``dt=...``, ``method=...``, ``s_l=...``), replacing that

@@ -7,12 +7,12 @@ from typing import TYPE_CHECKING, Any, Iterator, Sequence
 
 import numpy as np
 import scipy.linalg as sla
-import scipy.signal
 from numpy.typing import NDArray
 
 from ..exceptions import ParameterError
 
 if TYPE_CHECKING:
+    import scipy.signal
     from .structure import Structure
 
 __all__ = ["StateSpace", "state_space", "OUTPUTS", "DEFAULT_OUTPUTS", "SIGNALS"]
@@ -105,7 +105,7 @@ class StateSpace:
         return control.ss(self.A, self.B, self.C, self.D, states=list(states),
                           inputs=list(inputs), outputs=list(outputs))
 
-    def to_scipy(self) -> scipy.signal.StateSpace:
+    def to_scipy(self) -> "scipy.signal.StateSpace":
         """This model as a continuous ``scipy.signal.StateSpace`` (``lti``); the signal
         order is that of `signal_names`.
 
@@ -116,6 +116,8 @@ class StateSpace:
         >>> sys.A.shape, sys.B.shape, sys.C.shape
         ((6, 6), (6, 2), (3, 6))
         """
+        import scipy.signal  # slow to import: on first use
+
         return scipy.signal.StateSpace(self.A, self.B, self.C, self.D)
 
     def output_slice(self, block: str) -> slice:
