@@ -4,8 +4,9 @@ locally and on a 2-worker Dask LocalCluster, and its wall time on 64 workers (si
 Study: the shipped 6-story case (``six-story-passive-on-el-centro``: two shear-mode MR
 dampers, RK4 at 2.5e-4 s with 4 substeps) under the FEMA P695 far-field set (44
 motions), Sa(T1) = 0.05, 0.10, ... 1.00 g, controllers uncontrolled, passive-off,
-passive-on and qft-clipped. ``STRUCTURE`` below is the one line to change for the
-yielding building.
+passive-on and qft-clipped, on the 6-story building made yielding
+(`mrctl.structures.presets.six_story_yielding`, bilinear stories, its stated assumptions)
+with the case's dampers and settings (``STRUCTURE`` below).
 
 A run costs about its number of steps, so on a machine where the full study takes hours
 the script runs a *sample* of it (``--records``: every k-th record of the set, spread over
@@ -41,10 +42,12 @@ LEVELS_G = np.round(np.arange(1, 21) * 0.05, 10)       # Sa(T1) = 0.05 ... 1.00 
 STORY_HEIGHT = 0.3  # m, assumed: the seed does not give the model's story height
 
 
-def STRUCTURE(case):  # noqa: N802 - the one line to switch to the yielding building
+def STRUCTURE(case):  # noqa: N802 - the case's dampers and settings, the yielding building
+    from mrctl import structures
     from mrctl.risk.case import case_model
 
-    return case_model(case)
+    _, dampers, settings = case_model(case)
+    return structures.presets.six_story_yielding(), dampers, settings
 
 
 def _spread(n_total: int, n: int) -> list[int]:

@@ -18,7 +18,7 @@ from mrctl.dampers import presets
 from mrctl.exceptions import SettingError
 
 ROOT = Path(__file__).resolve().parents[1]
-PKG = ROOT / "python" / "mrctl"
+PKG = Path(mrctl.__file__).resolve().parent  # the imported copy (editable or installed)
 ENTRY_POINTS = ("simulate", "simulate_batch", "controller_samples", "ClosedLoop")
 
 

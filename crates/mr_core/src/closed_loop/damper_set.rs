@@ -79,6 +79,13 @@ impl Damper {
         matches!(self, Damper::External(_))
     }
 
+    /// Whether the device can put energy into the structure: an active force
+    /// ([`Damper::IdealActuator`]) or the caller's ([`Damper::External`]); an MR damper
+    /// or an isolator only dissipates.
+    pub fn is_active(&self) -> bool {
+        matches!(self, Damper::External(_) | Damper::IdealActuator(_))
+    }
+
     /// Number of state components.
     pub fn state_len(&self) -> usize {
         dispatch!(self, m => m.initial_state().len())

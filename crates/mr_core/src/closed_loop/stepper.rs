@@ -202,14 +202,13 @@ impl LoopState {
             .iter()
             .map(|d| d.model.is_external())
             .collect();
-        // The bound holds for forces the loop knows; a caller's external device force
-        // is the caller's to bound.
+        // The bound holds for devices that dissipate; an active device (an ideal
+        // actuator, or a caller's external force) can put in more than the ground does.
+        // P-Delta lets gravity do work: a collapsing frame may grow past the bound
+        // physically. The bound is off in those cases.
+        let active = dampers.dampers().iter().any(|d| d.model.is_active());
         let bound = match settings.plausibility {
-            // P-Delta lets gravity do work: a collapsing frame may grow past the
-            // bound physically, so the bound is off there (and with external forces).
-            Some(f) if !external.iter().any(|&e| e) && !p_delta(plant) => {
-                Some(EnergyBound::new(plant, f))
-            }
+            Some(f) if !active && !p_delta(plant) => Some(EnergyBound::new(plant, f)),
             _ => None,
         };
         Ok(Self {
