@@ -72,3 +72,42 @@ def test_help_lists_every_command():
     # and a command runs through the lazy group
     res = CliRunner().invoke(cli, ["records", "--help"])
     assert res.exit_code == 0 and "records [OPTIONS]" in res.output
+
+
+def prefixes_loaded_after(code: str, prefixes: tuple[str, ...]) -> list[str]:
+    """The top-level names among ``prefixes`` of the modules a fresh interpreter has
+    imported after running ``code`` (``SystemExit`` of a command line ignored)."""
+    body = "\n".join("    " + line for line in code.splitlines())
+    probe = (f"try:\n{body}\nexcept SystemExit:\n    pass\nimport json, sys\n"
+             f"print(json.dumps(sorted({{p for p in {prefixes!r} for m in sys.modules "
+             f"if m == p or m.startswith(p + '.')}})))")
+    out = subprocess.run([sys.executable, "-c", probe], check=True, capture_output=True,
+                         text=True).stdout
+    return json.loads(out.splitlines()[-1])
+
+
+def test_help_loads_no_numerics():
+    # `mrctl --help` lists the commands from COMMANDS: no numpy, no case machinery
+    # (the --allow-path context variable lives in mrctl._files for that reason)
+    code = "from mrctl.cli.main import main\nmain(['--help'])"
+    assert prefixes_loaded_after(code, ("numpy", "scipy", "mrctl.cases",
+                                        "mrctl.closed_loop")) == []
+
+
+def test_simulate_of_a_preset_loads_no_scipy():
+    # the 3-story El Centro run of the command line builds its structure, record and
+    # passive controller with numpy alone: scipy.linalg (~0.2 s to import) is imported
+    # by the functions that need it (modal analysis, Riccati designs, baseline fit)
+    code = ("from mrctl.cli.main import main\n"
+            "main(['simulate', '--structure', 'three-story', '--controller', 'passive-on',"
+            " '--record', 'el-centro'])")
+    assert prefixes_loaded_after(code, ("scipy", "matplotlib", "pandas", "xarray",
+                                        "dask")) == []
+
+
+def test_scipy_linalg_still_there_when_needed():
+    # the deferred imports are real: a Riccati design and a modal analysis run
+    code = ("from mrctl.structures import presets\nfrom mrctl.controllers import lqg\n"
+            "s = presets.three_story()\nlqg.lqr_design(s, regulator='discrete', period=1e-3)\n"
+            "lqg.lqr_design(s)\ns.modes()")
+    assert prefixes_loaded_after(code, ("scipy",)) == ["scipy"]

@@ -10,6 +10,7 @@ symbolic links followed, inside one of the allowed folders.
 
 from __future__ import annotations
 
+import contextvars
 import errno
 import os
 import stat
@@ -20,7 +21,14 @@ from . import limits
 from .exceptions import (FileAccessError, FileMissingError, NotARegularFileError,
                          PathNotAllowedError, SizeLimitError)
 
-__all__ = ["read_file", "regular_file", "check_within", "file_kind"]
+__all__ = ["read_file", "regular_file", "check_within", "file_kind", "ALLOW_PATHS"]
+
+#: Folders the command line allows for this invocation (``mrctl --allow-path DIR``;
+#: `mrctl.cases.load` reads it): a context variable, so that one invocation's choice
+#: never leaks into the next. Here, not in `mrctl.cases`, so that the command line can
+#: set it without importing the case machinery (numpy, scipy, the controllers).
+ALLOW_PATHS: contextvars.ContextVar[tuple[str, ...]] = contextvars.ContextVar(
+    "mrctl_allow_paths", default=())
 
 
 def file_kind(mode: int) -> str:

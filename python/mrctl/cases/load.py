@@ -25,7 +25,6 @@ content. The case file itself is read under the same size and regular-file rules
 
 from __future__ import annotations
 
-import contextvars
 import math
 import os
 from dataclasses import dataclass, field
@@ -40,7 +39,7 @@ except ModuleNotFoundError:  # Python 3.10
 
 import numpy as np
 
-from .._files import check_within, read_file
+from .._files import ALLOW_PATHS, check_within, read_file
 from .._validate import show
 from ..closed_loop import Settings
 from ..exceptions import (CaseFileError, FileAccessError, FileMissingError, MrctlError,
@@ -49,11 +48,6 @@ from .schema import (ARRAY_TABLES, CHANNEL_DIMENSIONS, DIMENSIONS, REQUIRED_TABL
                      Field, any_unit_factor, split_quantity, unit_factor)
 
 __all__ = ["Case", "load_case", "parse_case", "allowed_folders", "ALLOW_PATHS"]
-
-#: Folders the command line allows for this invocation (``mrctl --allow-path DIR``): a
-#: context variable, so that one invocation's choice never leaks into the next.
-ALLOW_PATHS: contextvars.ContextVar[tuple[str, ...]] = contextvars.ContextVar(
-    "mrctl_allow_paths", default=())
 
 #: Deepest nesting of tables and arrays a case file may have (TOML parsers recurse).
 MAX_DEPTH = 64

@@ -23,7 +23,7 @@ from typing import Any, Sequence
 import click
 
 from .. import __version__
-from ..cases.load import ALLOW_PATHS
+from .._files import ALLOW_PATHS
 from ..exceptions import MrctlError, SimulationError
 from ._common import EXIT_RUNTIME, EXIT_USAGE, one_line
 

@@ -45,7 +45,6 @@ from dataclasses import dataclass
 from typing import Any, Mapping, Sequence
 
 import numpy as np
-import scipy.linalg as sla
 from numpy.typing import NDArray
 
 from ..exceptions import InfeasibleDesign, NonFiniteError, ParameterError, SettingError, \
@@ -303,6 +302,8 @@ def kalman_design(structure: Structure, period: float, *,
     C_m, D_m, channels, S = sensor_model(structure, sensors)
     Rd = _noise(noise, sensors, S_ag, gamma, period)
     Phi, Gamma, Qd = sampled_model(structure, period, S_ag)
+    import scipy.linalg as sla  # on first use: slow to import
+
     try:
         P = sla.solve_discrete_are(Phi.T, C_m.T, Qd, Rd)
     except (np.linalg.LinAlgError, ValueError) as e:

@@ -46,7 +46,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg as sla
 from numpy.typing import NDArray
 
 from ..exceptions import InfeasibleDesign, NonFiniteError, ParameterError, SettingError, \
@@ -128,6 +127,8 @@ def _weights(structure: Structure, q_drift: float, q_disp: float, r: float, Q: N
         ks = np.diag(story_stiffness(structure))
         Dr = np.asarray(structure.drift_matrix, float)
         Qq = q_drift * Dr.T @ ks @ ks @ Dr + q_disp * ks @ ks
+        import scipy.linalg as sla  # on first use: slow to import
+
         Q = sla.block_diag(Qq, np.zeros((n, n)))
     else:
         Q = np.asarray(Q, float)
@@ -257,6 +258,8 @@ def _sampled_cost(model: StructureModel, W: NDArray, period: float):
     scale = float(np.abs(W).max()) or 1.0
     big = np.zeros((2 * m, 2 * m))
     big[:m, :m], big[:m, m:], big[m:, m:] = -F.T, W / scale, F
+    import scipy.linalg as sla  # on first use: slow to import
+
     e = sla.expm(big * period)
     Wd = scale * (e[m:, m:].T @ e[:m, m:])
     Phi, Gamma, _ = _zoh(model, period)
@@ -288,6 +291,8 @@ def lqr_design(structure: Structure, *, q_drift: float = 1.0, q_disp: float = 0.
     model = structure_model(structure)
     Q, R, N_given = _weights(structure, q_drift, q_disp, r, Q, R, N)
     N = np.zeros(model.B.shape) if N_given is None else N_given
+    import scipy.linalg as sla  # on first use: slow to import
+
     if regulator == "continuous":
         try:
             P = sla.solve_continuous_are(model.A, model.B, Q, R,
@@ -324,6 +329,8 @@ def _zoh(model: StructureModel, period: float):
     nz, n_d = model.B.shape
     big = np.zeros((nz + n_d, nz + n_d))
     big[:nz, :nz], big[:nz, nz:] = model.A, model.B
+    import scipy.linalg as sla  # on first use: slow to import
+
     e = sla.expm(big * period)
     Phi, Gamma = e[:nz, :nz], e[:nz, nz:]
     vl = np.zeros((2 * nz, 2 * nz))

@@ -18,7 +18,6 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
-import scipy.linalg as sla
 from numpy.typing import ArrayLike
 
 from .. import _core
@@ -59,6 +58,8 @@ def lyapunov_matrix(structure: Structure, Q: ArrayLike | None = None) -> np.ndar
     True
     """
     n = structure.n_dof
+    import scipy.linalg as sla  # on first use: slow to import
+
     Q = sla.block_diag(structure.K, structure.M) if Q is None else _spd("Q", Q, 2 * n)
     A = structure_model(structure).A
     P = sla.solve_continuous_lyapunov(A.T, -Q)

@@ -46,7 +46,6 @@ from __future__ import annotations
 from typing import Any, Sequence
 
 import numpy as np
-import scipy.linalg as sla
 
 from ..dampers import BoucWen
 from ..exceptions import ParameterError
@@ -176,6 +175,8 @@ class QftController(LinearFeedback):
                 comp = qft_presets.design(name).loop_controller  # x_ri (m) -> u_d (N/m)
             A, B, C, D = comp.discretize(period, method)
             blocks.append((A, B * k_in, C, D * k_in))
+        import scipy.linalg as sla  # on first use: slow to import
+
         A = sla.block_diag(*(b[0] for b in blocks))
         B = sla.block_diag(*(b[1] for b in blocks))
         C = sla.block_diag(*(b[2] for b in blocks))

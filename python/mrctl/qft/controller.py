@@ -22,7 +22,6 @@ from dataclasses import dataclass, field
 from typing import Sequence
 
 import numpy as np
-import scipy.linalg
 from numpy.typing import ArrayLike, NDArray
 
 from .._validate import real
@@ -262,7 +261,8 @@ class Compensator:
         if self.order == 0:  # a pure gain: no state
             return (np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((1, 0)),
                     np.array([[self.num[-1] / self.den[-1]]]))
-        import scipy.signal  # slow to import: on first use
+        import scipy.linalg  # slow to import: on first use
+        import scipy.signal
 
         lead = self.den[0]
         A, B, C, D = scipy.signal.tf2ss(self.num / lead, self.den / lead)

@@ -29,7 +29,6 @@ from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.linalg import null_space
 
 from ..exceptions import ParameterError
 
@@ -143,6 +142,8 @@ def baseline_correct(
         C = np.vstack([basis[-1], dbasis[-1]])
         e = np.array([d[-1], v[-1]])
         c_p = np.linalg.lstsq(C, e, rcond=None)[0]
+        from scipy.linalg import null_space  # deferred: scipy.linalg costs ~0.2 s to import
+
         N = null_space(C)
         if N.shape[1]:
             z = np.linalg.lstsq(basis @ N, d - basis @ c_p, rcond=None)[0]

@@ -6,7 +6,6 @@ import numbers
 from typing import Any
 
 import numpy as np
-import scipy.linalg as sla
 from numpy.typing import ArrayLike, NDArray
 
 from .._validate import float_array
@@ -78,9 +77,10 @@ def symmetric(name: str, a: NDArray[np.float64]) -> NDArray[np.float64]:
 
 
 def positive_definite(name: str, a: NDArray[np.float64]) -> None:
-    """Check by Cholesky that the symmetric ``a`` is positive-definite."""
+    """Check by Cholesky that the symmetric ``a`` is positive-definite (numpy's: the
+    check runs in every `Structure` and scipy.linalg is slow to import)."""
     try:
-        sla.cholesky(a, lower=True)
+        np.linalg.cholesky(a)
     except np.linalg.LinAlgError:
         raise ParameterError(
             f"argument `{name}` must be positive-definite (its Cholesky factorization fails)",

@@ -5,7 +5,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg as sla
 from numpy.typing import ArrayLike, NDArray
 
 from ..exceptions import ParameterError
@@ -39,6 +38,8 @@ def undamped_modes(M: NDArray[np.float64],
     array([0.381966, 2.618034])
     """
     M, K = _mass_stiffness(M, K)
+    import scipy.linalg as sla  # on first use: slow to import
+
     try:
         w2, Phi = sla.eigh(K, M)
     except (ValueError, np.linalg.LinAlgError):  # overflowed entries
@@ -174,6 +175,8 @@ def modal_analysis(M: NDArray[np.float64], C: NDArray[np.float64], K: NDArray[np
     positive_semidefinite("C", C)
     L_s = as_vector("L_s", L_s, n)
     omega, Phi = undamped_modes(M, K)
+    import scipy.linalg as sla  # on first use: slow to import
+
     minv_k = sla.solve(M, K, assume_a="pos")
     minv_c = sla.solve(M, C, assume_a="pos")
     A = np.block([[np.zeros((n, n)), np.eye(n)], [-minv_k, -minv_c]])

@@ -6,7 +6,6 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Iterator, Sequence
 
 import numpy as np
-import scipy.linalg as sla
 from numpy.typing import NDArray
 
 from ..exceptions import ParameterError
@@ -196,6 +195,8 @@ def state_space(structure: "Structure", outputs: Sequence[str] = DEFAULT_OUTPUTS
     M, C, K, G, L, D_s = (structure.M, structure.C, structure.K, structure.G_s,
                           structure.L_s, structure.D_s)
     n, nd = structure.n_dof, structure.n_dampers
+    import scipy.linalg as sla  # on first use: slow to import
+
     with np.errstate(all="ignore"):
         minv = sla.cho_solve(sla.cho_factor(M), np.hstack([K, C, G, np.column_stack([L])]))
     if not np.all(np.isfinite(minv)):
