@@ -10,6 +10,14 @@ two are checked to agree on the peak drifts first. Prints ns per step, ns per st
 and floor, and the ratio numba / mrctl (> 1: mrctl faster); writes
 ``docs/benchmarks/scaling.json``. Not a test: nothing here asserts a time.
 
+Below the shear buildings, the other systems of the seed in the same table, each as its
+shipped case runs it (indices only): the base-isolated building of Figs. 5.3-5.4 (10
+stories on the friction isolator 4.3, relative coordinates, RK4 at 1e-4 s), against
+``closed_loop_models.simulate_isolated`` (numba, the same equations; agreement checked);
+the 3-story RTHT loop with the hydraulic actuator and compensator (4.23-4.35) and the
+suspension rig (4.36-4.54, 0 A under the 0.75-2 Hz chirp), mrctl alone, the reason
+printed beside them.
+
 Run: ``python benches/bench_scaling.py [--repeat 3] [--seconds 53.76]``.
 """
 
@@ -57,6 +65,80 @@ def best(fn, repeat):
         out = fn()
         t = min(t, time.perf_counter() - t0)
     return t, out
+
+
+#: Why the RTHT and suspension rows have no peer.
+NO_PEER = {
+    "rtht": "no peer: the actuator's and compensator's four third-order transfer "
+            "functions and the transition filter (4.23-4.35) beside the building; "
+            "tests/reference/rtht.py checks them (scipy solve_ivp), not written for speed",
+    "rig": "no peer: the rig's lever geometry (4.38-4.51) is the model; "
+           "tests/reference/suspension_rig.py checks it (scipy), not written for speed",
+}
+
+
+def _row(name: str, n: int | str, nd: int | str, ns_mr: float, ns_nb: float | None,
+         note: str = "") -> dict:
+    nb = "" if ns_nb is None else f"{ns_nb:10.0f}"
+    ratio = "" if ns_nb is None else f"{ns_nb / ns_mr:9.2f}"
+    per = f"{ns_mr / n:13.1f}" if isinstance(n, int) else ""
+    print(f"{name:>14}{nd!s:>8}{ns_mr:10.0f}{nb:>10}{ratio:>9}{per:>13}  {note}")
+    return {"floors": name, "dampers": nd, "mrctl (ns/step)": f"{ns_mr:.0f}",
+            "numba (ns/step)": "" if ns_nb is None else f"{ns_nb:.0f}",
+            "ratio (numba/mrctl)": "" if ns_nb is None else f"{ns_nb / ns_mr:.2f}",
+            "mrctl ns/step/floor": per.strip(), "note": note}
+
+
+def other_systems(repeat: int) -> list[dict]:
+    """The base-isolated building (with its numba peer), the RTHT loop and the
+    suspension rig, as their shipped cases / the report run them."""
+    from mrctl.cases import build, load_shipped
+    from mrctl.suspension import chirp_speed, preset
+
+    print("other systems of the seed (their own records and steps):")
+    rows = []
+    # Base-isolated building, passive configuration (the isolator alone).
+    a = build(load_shipped("base-isolated-passive-el-centro"))
+    s, rec, kw = a.structure, a.excitation, {**a.kwargs, "decimate": 0}
+    n, nd = s.n_dof, s.D_s.shape[0]
+    minv = np.linalg.inv(np.asarray(s.M))
+    iso = a.dampers[0].params
+    ag = np.asarray(rec.acc, dtype=float)
+    nb_args = (ag, rec.dt, kw["dt"], minv @ s.K, minv @ s.C,
+               minv @ np.asarray(s.G_s).reshape(n, nd), np.asarray(s.D_s).reshape(nd, n),
+               np.asarray(s.L_s, dtype=float), iso["mu_max"], iso["delta_mu"], iso["nu"],
+               iso["Q"], iso["v_s"])
+
+    def mr_iso():
+        return mrctl.simulate(s, a.dampers, a.controller, rec, **kw)
+    r = mr_iso()
+    pd_nb = nbm.simulate_isolated(*nb_args)
+    agree = float(np.max(np.abs(pd_nb - r.peaks["drift"])) / np.max(pd_nb))
+    if agree > 1e-8:
+        raise SystemExit(f"base-isolated: mrctl and numba disagree ({agree:.1e})")
+    t_mr = t_nb = np.inf
+    for _ in range(repeat):
+        t_mr = min(t_mr, best(mr_iso, 1)[0])
+        t_nb = min(t_nb, best(lambda: nbm.simulate_isolated(*nb_args), 1)[0])
+    rows.append(_row("base-isolated", n, "1 iso", 1e9 * t_mr / r.steps, 1e9 * t_nb / r.steps,
+                     f"10 stories + base, friction isolator 4.3, dt 1e-4 s; agree {agree:.0e}"))
+    # The 3-story RTHT loop (actuator, bumpless transfer, compensator).
+    a = build(load_shipped("three-story-passive-on-el-centro-rtht"))
+    kw = {**a.kwargs, "decimate": 0, "with_uncontrolled": False}
+
+    def mr_rtht():
+        return mrctl.simulate(a.structure, a.dampers, a.controller, a.excitation, **kw)
+    steps = mr_rtht().steps
+    t_mr = min(best(mr_rtht, 1)[0] for _ in range(repeat))
+    rows.append(_row("3-story RTHT", 3, 1, 1e9 * t_mr / steps, None, NO_PEER["rtht"]))
+    # The suspension rig at 0 A under the chirp of Fig. 5.12 (the report's run).
+    rig = preset()
+    t = np.arange(0.0, 20.0 + 5e-4, 1e-3)
+    w = chirp_speed(t, 0.75, 2.0)
+    t_mr = min(best(lambda: rig.simulate_wheel(t, w, 0.0), 1)[0] for _ in range(repeat))
+    rows.append(_row("suspension rig", "2 levers", 1, 1e9 * t_mr / (t.size - 1), None,
+                     NO_PEER["rig"]))
+    return rows
 
 
 def main() -> None:
@@ -109,12 +191,13 @@ def main() -> None:
                          "numba (ns/step)": f"{ns_nb:.0f}",
                          "ratio (numba/mrctl)": f"{ns_nb / ns_mr:.2f}",
                          "mrctl ns/step/floor": f"{ns_mr / n:.1f}"})
+    rows += other_systems(args.repeat)
     if not args.no_fragment:
         from benchmarks_page import write_fragment
 
         path = write_fragment(
             "scaling", "Cost per step against the number of floors and dampers", rows,
-            columns=list(rows[0]),
+            columns=[*rows[0], "note"],
             note=("benches/bench_scaling.py: passive-on shear buildings with RD-1005 "
                   "dampers, El Centro x 0.4, dt 5e-4 s, indices only; numba is the same "
                   f"equations with dense matrices; load average {os.getloadavg()[0]:.1f}."),

@@ -306,3 +306,68 @@ def simulate_general(ag, dt_record, dt, v, p, minv_k, minv_c, minv_g, d_s, s_l, 
         for r in range(m):
             y[r] += dt / 6.0 * (k1[r] + 2.0 * (k2[r] + k3[r]) + k4[r])
     return pd
+
+
+@njit(cache=False, nogil=True)
+def simulate_isolated(ag, dt_record, dt, minv_k, minv_c, minv_g, d_s, l_s, mu_max, delta_mu,
+                      nu, q_normal, v_s):
+    """A building on sliding friction isolators (seed 4.1-4.8 in relative coordinates),
+    peaks only: ``q'' = -M^-1 C q' - M^-1 K q + M^-1 G_s f - L_s a_g`` with the isolator
+    ``j``'s resisting force of 4.3, regularized as mrctl's device,
+    ``f = tanh(u / v_s) [mu_max - delta_mu exp(-nu |u|)] Q`` at the sliding velocity
+    ``u = (D_s q')_j``; no device state. Written from 4.3 (not from mrctl). Returns the
+    peak drifts ``(n,)`` (the first is the base's sliding displacement)."""
+    n, nd = minv_k.shape[0], d_s.shape[0]
+    m = 2 * n
+    last = ag.size - 1
+    n_steps = int(math.floor(last * dt_record / dt * (1 + 1e-12)))
+    y = np.zeros(m)
+    k1, k2, k3, k4, tmp = np.zeros(m), np.zeros(m), np.zeros(m), np.zeros(m), np.zeros(m)
+    fs = np.zeros(nd)
+    pd = np.zeros(n)
+
+    def rhs(t, y, out):
+        s = t / dt_record
+        i = min(int(s), last - 1)
+        a = s - i
+        g = ag[i] + a * (ag[i + 1] - ag[i])
+        for j in range(nd):
+            u = 0.0
+            for c in range(n):
+                u += d_s[j, c] * y[n + c]
+            sgn = math.tanh(u / v_s) if v_s > 0.0 else (1.0 if u > 0.0 else
+                                                           (-1.0 if u < 0.0 else 0.0))
+            fs[j] = sgn * (mu_max - delta_mu * math.exp(-nu * abs(u))) * q_normal
+        for r in range(n):
+            out[r] = y[n + r]
+            acc = -l_s[r] * g
+            for c in range(n):
+                acc -= minv_c[r, c] * y[n + c] + minv_k[r, c] * y[c]
+            for j in range(nd):
+                acc += minv_g[r, j] * fs[j]
+            out[n + r] = acc
+
+    h2 = 0.5 * dt
+    for k in range(n_steps + 1):
+        t = k * dt
+        prev = 0.0
+        for r in range(n):
+            d = abs(y[r] - prev)
+            prev = y[r]
+            if d > pd[r]:
+                pd[r] = d
+        if k == n_steps:
+            break
+        rhs(t, y, k1)
+        for r in range(m):
+            tmp[r] = y[r] + h2 * k1[r]
+        rhs(t + h2, tmp, k2)
+        for r in range(m):
+            tmp[r] = y[r] + h2 * k2[r]
+        rhs(t + h2, tmp, k3)
+        for r in range(m):
+            tmp[r] = y[r] + dt * k3[r]
+        rhs(t + dt, tmp, k4)
+        for r in range(m):
+            y[r] += dt / 6.0 * (k1[r] + 2.0 * (k2[r] + k3[r]) + k4[r])
+    return pd

@@ -45,8 +45,8 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "qft": ("qft", "Quantitative feedback theory (seed ch."),
     "records": ("records", "Ground-motion records: the bundled ones, and any file mrctl "
                            "reads."),
-    "reproduce": ("reproduce", "Reproduce the seed's tables and figures on the bundled data "
-                               "(under a minute)."),
+    "reproduce": ("reproduce", "Reproduce the seed's tables and figures on the bundled "
+                               "data."),
     "simulate": ("simulate", "Simulate a preset building with MR dampers under a ground "
                              "motion (RK4, Rust)."),
 }

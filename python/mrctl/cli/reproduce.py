@@ -42,7 +42,7 @@ __all__ = ["reproduce"]
               help="Progress bar over the sections on stderr.")
 def reproduce(out_dir: Path, only: tuple[str, ...], data_dir: Path | None,
               workers: int | None, as_json: bool, progress: bool) -> None:
-    """Reproduce the seed's tables and figures on the bundled data (under a minute).
+    """Reproduce the seed's tables and figures on the bundled data.
 
     Writes DIR/report.md and DIR/report.html: Tables 3.1, 5.2, 6.1, 6.2, 7.1, 7.2,
     7.3 and the peak responses of Figs. 5.3-5.4 computed by mrctl beside the seed's
@@ -50,7 +50,9 @@ def reproduce(out_dir: Path, only: tuple[str, ...], data_dir: Path | None,
     and PSDs (Figs. 7.5, 7.6). Every row says whether it runs the seed's controller as
     the seed defines it, a stated reconstruction, or cannot be reproduced. A part that
     needs the data folder or a controller not registered says so. Exit status 1 if a
-    section failed (the report is still written).
+    section failed (the report is still written). Prints the wall and CPU time, and
+    each section's wall time; the expensive fits are cached in DIR/.cache by their
+    inputs and mrctl's code, so a second run into DIR reuses them (same numbers).
 
     \b
     Examples:
@@ -82,15 +84,18 @@ def reproduce(out_dir: Path, only: tuple[str, ...], data_dir: Path | None,
     if as_json:
         click.echo(json.dumps({"out": str(result.out), "files": result.files,
                                "status": result.status, "runs": result.runs,
-                               "wall_s": result.wall_s}))
+                               "wall_s": result.wall_s, "cpu_s": result.cpu_s,
+                               "section_wall_s": result.section_wall_s}))
     else:
         click.echo(f"wrote {out_dir / 'report.md'}, report.html, report.json and "
-                   f"{len(result.files) - 3} figures in {result.wall_s:.1f} s "
-                   f"({len(result.runs)} runs, {sum(r['steps'] for r in result.runs)} RK4 "
-                   "steps)")
+                   f"{len(result.files) - 3} figures in {result.wall_s:.1f} s, "
+                   f"{result.cpu_s:.1f} s of CPU ({len(result.runs)} runs, "
+                   f"{sum(r['steps'] for r in result.runs)} RK4 steps); per section (wall "
+                   "s, sections overlap):")
         for s in sections():
             if s.id in result.status:
-                click.echo(f"  {s.id:<5} {result.status[s.id]:<10} {s.title}")
+                took = result.section_wall_s.get(s.id, float("nan"))
+                click.echo(f"  {s.id:<7} {result.status[s.id]:<10} {took:6.1f}  {s.title}")
     if result.failed:
         raise RuntimeFailure(f"section(s) {', '.join(result.failed)} failed; see "
                              f"{out_dir / 'report.md'}")

@@ -11,6 +11,7 @@ since Bouc-Wen fits have local minima; the best start is polished to convergence
 
 from __future__ import annotations
 
+import threading
 import time
 import warnings
 from dataclasses import dataclass, field
@@ -79,6 +80,7 @@ class Objective:
             self.norm.append(1.0 / (sd * np.sqrt(m.sum() * len(self.tests))))
         self.span = np.array([c.upper - c.lower for c in self.coords])
         self.nfev = 0
+        self._count = threading.Lock()  # residuals may run on several threads (`fit`)
 
     # --- variables
     def lower(self) -> NDArray[np.float64]:
@@ -110,7 +112,8 @@ class Objective:
         return predict(self.form.model(values), test, **self.form.sim_options())
 
     def residuals(self, theta: NDArray[np.float64]) -> NDArray[np.float64]:
-        self.nfev += 1
+        with self._count:
+            self.nfev += 1
         vals = self.values(theta)
         out = []
         try:
@@ -226,7 +229,8 @@ def fit(model: str | Form, tests: DamperTest | Sequence[DamperTest], *,
         bounds: Mapping[str, tuple[float, float]] | None = None,
         starts: int = 8, global_stage: str | None = None, de_maxiter: int = 30,
         seed: int = 0, max_nfev: int | None = None, start_nfev: int | None = None,
-        transient: float = 0.0, on_failure: str = "warn") -> FitResult:
+        transient: float = 0.0, on_failure: str = "warn",
+        workers: int | None = None) -> FitResult:
     """Fit a damper model to tests by bounded nonlinear least squares on force.
 
     Parameters
@@ -264,6 +268,11 @@ def fit(model: str | Form, tests: DamperTest | Sequence[DamperTest], *,
     on_failure : {"warn", "raise"}
         On non-convergence, warn (`FitWarning`) and return the best, or raise
         `ConvergenceError` with ``best`` (the `FitResult`) and ``status``.
+    workers : int, optional
+        Threads for the simulations (the Rust core releases the GIL): the starts run
+        side by side, and each least-squares step evaluates its finite-difference
+        Jacobian's columns in parallel (``least_squares(workers=...)``). The same
+        evaluations in the same arithmetic: the result does not depend on it. Default 1.
 
     Returns
     -------
@@ -327,15 +336,36 @@ def fit(model: str | Form, tests: DamperTest | Sequence[DamperTest], *,
                                     popsize=8, seed=seed, polish=False, init="latinhypercube",
                                     tol=1e-8, x0=th0)
         points.append(np.clip(de.x, lo + pad, hi - pad))
-    runs = []
-    for th in points:
-        r = least_squares(obj.residuals, th, bounds=(lo, hi), method="trf", x_scale=1.0,
-                          max_nfev=start_nfev, diff_step=1e-6)
-        runs.append(r)
-    start_costs = [float(r.cost) for r in runs]
-    best = runs[int(np.argmin(start_costs))]
-    final = least_squares(obj.residuals, best.x, bounds=(lo, hi), method="trf",
-                          max_nfev=max_nfev, diff_step=1e-6)
+    n_workers = 1 if workers is None else int(workers)
+    if n_workers < 1:
+        raise ParameterError(f"argument `workers` = {workers!r}: must be >= 1",
+                             argument="workers")
+    pool = None
+    if n_workers > 1:
+        from concurrent.futures import ThreadPoolExecutor
+
+        pool = ThreadPoolExecutor(max_workers=n_workers)
+    jac_map = None if pool is None else pool.map  # map-like: same order, same numbers
+
+    def start(th: NDArray[np.float64]) -> Any:
+        return least_squares(obj.residuals, th, bounds=(lo, hi), method="trf", x_scale=1.0,
+                             max_nfev=start_nfev, diff_step=1e-6, workers=jac_map)
+
+    try:
+        if pool is None or len(points) == 1:
+            runs = [start(th) for th in points]
+        else:  # the starts side by side, their Jacobians on the same threads
+            from concurrent.futures import ThreadPoolExecutor
+
+            with ThreadPoolExecutor(max_workers=min(n_workers, len(points))) as starts_pool:
+                runs = list(starts_pool.map(start, points))
+        start_costs = [float(r.cost) for r in runs]
+        best = runs[int(np.argmin(start_costs))]
+        final = least_squares(obj.residuals, best.x, bounds=(lo, hi), method="trf",
+                              max_nfev=max_nfev, diff_step=1e-6, workers=jac_map)
+    finally:
+        if pool is not None:
+            pool.shutdown()
     if final.cost > best.cost:  # never worse than a start
         final.x, final.cost, final.jac = best.x, best.cost, best.jac
     values = obj.values(final.x)

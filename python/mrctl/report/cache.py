@@ -1,6 +1,7 @@
 """A cache of expensive report results (fits), keyed by a hash of their inputs, kept in
 the output folder (``<out>/.cache/``): a second `mrctl reproduce` into the same folder
-reuses them, and gets the same numbers (the arrays are stored exactly)."""
+reuses them, and gets the same numbers (the arrays are stored exactly). The key holds
+the inputs and the code (`code_version`): other data or other code recompute."""
 
 from __future__ import annotations
 
@@ -11,15 +12,36 @@ from typing import Any, Callable
 
 import numpy as np
 
-__all__ = ["input_hash", "cached_arrays"]
+__all__ = ["input_hash", "cached_arrays", "code_version"]
+
+
+_CODE: list[str] = []
+
+
+def code_version() -> str:
+    """SHA-256 of mrctl's code as installed: every ``.py`` file of the package and the
+    compiled core (``_core*``), by relative path and bytes. Computed once per process
+    (about 0.05 s): a result cached by `input_hash` is recomputed after any change to
+    the code, not only to the version number."""
+    if not _CODE:
+        root = Path(__file__).resolve().parents[1]
+        h = hashlib.sha256()
+        files = sorted(p for p in root.rglob("*") if p.is_file() and (
+            p.suffix == ".py" or (p.parent == root and p.name.startswith("_core."))))
+        for p in files:
+            h.update(p.relative_to(root).as_posix().encode() + b"\0")
+            h.update(p.read_bytes())
+        _CODE.append(h.hexdigest())
+    return _CODE[0]
 
 
 def input_hash(*parts: Any) -> str:
     """SHA-256 of the parts: arrays by dtype, shape and bytes; the rest by ``repr``; with
-    mrctl's version, so that another version recomputes."""
+    mrctl's version and `code_version`, so that other code recomputes."""
     from .. import __version__
 
     h = hashlib.sha256(__version__.encode())
+    h.update(code_version().encode())
     for p in parts:
         if isinstance(p, np.ndarray):
             a = np.ascontiguousarray(p)

@@ -61,42 +61,81 @@ def synthetic_test():
                       "3 V").decimate(_DECIMATE)
 
 
-def _fit(form: str, test, options: dict):
+def _fit(form: str, test, options: dict, workers: int = 1):
     from ..identify import FitWarning, fit_model
 
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", FitWarning)
-        r = fit_model(form, test, seed=0, **options)
+        r = fit_model(form, test, seed=0, workers=workers, **options)
     return r, any(issubclass(w.category, FitWarning) for w in caught)
+
+
+def _synthetic_job(ctx: Context, d, label: str):
+    """The cached fit of row ``label`` on the synthetic test ``d``: a callable returning
+    `cached_arrays`' ``(arrays, meta, hit)``, ``arrays["f"]`` the fitted force."""
+    def compute():
+        from ..identify import narx_train
+
+        t0 = time.perf_counter()
+        if label == "Neural Network":
+            nx = narx_train.train_narx([d], **_NARX)
+            f = narx_train.simulate_parallel(nx.net, d, nx.memory)
+            how = "NARX 3.2.4 (10, 4 hidden; series-parallel training, parallel run)"
+        else:
+            form, opts = _MODELS[label]
+            r, warned = _fit(form, d, opts, ctx.workers)
+            f = r.predict(d)
+            how = f"`{form}`, {opts['starts']} start(s), status {r.status}" + \
+                (" (not converged: best kept)" if warned or r.status <= 0 else "")
+        return {"f": np.asarray(f, dtype=float)}, {"how": how,
+                                                   "wall": time.perf_counter() - t0}
+
+    key = input_hash(d.t, d.x, d.xdot, d.f, float(d.v[0]), label,
+                     _MODELS.get(label, _NARX), "seed 0")
+    return lambda: cached_arrays(ctx.out, "fit31", key, compute)
+
+
+def _real_job(ctx: Context, real, label: str):
+    """As `_synthetic_job`, row ``label`` fitted on the real test ``real``."""
+    form, opts = _MODELS[label]
+
+    def compute():
+        t0 = time.perf_counter()
+        r, warned = _fit(form, real, opts, ctx.workers)
+        how = f"`{form}`, status {r.status}" + \
+            (" (not converged: best kept)" if warned or r.status <= 0 else "")
+        return ({"f": np.asarray(r.predict(real), dtype=float)},
+                {"how": how, "wall": time.perf_counter() - t0})
+
+    key = input_hash(real.t, real.x, real.xdot, real.f, float(real.v[0]), form, opts,
+                     "seed 0")
+    return lambda: cached_arrays(ctx.out, "fit31-real", key, compute)
 
 
 @register("3.1", "Table 3.1: error norms of the damper models", order=31, process=True)
 def _table_3_1(ctx: Context) -> list[Block]:
-    from ..identify import narx_train
     from ..metrics import error_norms
 
     d = synthetic_test()
     last = d.t >= d.t[-1] - 1.0 / 4.0 - 1e-12  # the last cycle, as the seed's one cycle
+    folder = utfsm_folder(ctx.data)
+    real = None
+    if folder is not None:
+        from ..identify import load_utfsm
+
+        real = load_utfsm(folder / REAL_TEST)
+        if real.dt < 0.004:
+            real = real.decimate(5)
+    # Every fit (cached by its inputs) is started at once on the section's threads
+    # (ctx.map, ctx.workers), each fit's Jacobian on as many (`fit(workers=...)`); the
+    # fits are independent and deterministic, so the numbers do not depend on it.
+    jobs = [_synthetic_job(ctx, d, label) for label in seed.TABLE_3_1]
+    if real is not None:
+        jobs += [_real_job(ctx, real, label) for label in ("Bingham", "Bouc-Wen")]
+    done = ctx.map(lambda job: job(), jobs)
     rows = []
     for label, s in seed.TABLE_3_1.items():
-        def compute(label=label):
-            t0 = time.perf_counter()
-            if label == "Neural Network":
-                nx = narx_train.train_narx([d], **_NARX)
-                f = narx_train.simulate_parallel(nx.net, d, nx.memory)
-                how = "NARX 3.2.4 (10, 4 hidden; series-parallel training, parallel run)"
-            else:
-                form, opts = _MODELS[label]
-                r, warned = _fit(form, d, opts)
-                f = r.predict(d)
-                how = f"`{form}`, {opts['starts']} start(s), status {r.status}" + \
-                    (" (not converged: best kept)" if warned or r.status <= 0 else "")
-            return {"f": np.asarray(f, dtype=float)}, {"how": how,
-                                                       "wall": time.perf_counter() - t0}
-
-        key = input_hash(d.t, d.x, d.xdot, d.f, float(d.v[0]), label,
-                         _MODELS.get(label, _NARX), "seed 0")
-        arrays, meta, hit = cached_arrays(ctx.out, "fit31", key, compute)
+        arrays, meta, hit = done.pop(0)
         f = arrays["f"]
         # Norms in the seed's units (cm, s), so they compare with Table 3.1.
         n = error_norms(d.t[last], d.f[last], f[last], 100 * d.x[last], 100 * d.xdot[last])
@@ -120,8 +159,7 @@ def _table_3_1(ctx: Context) -> list[Block]:
                "seed E_xdot", "fit time (s)"], rows,
               caption="Fitted on data simulated from the prototype preset (cm, s units)"),
     ]
-    folder = utfsm_folder(ctx.data)
-    if folder is None:
+    if real is None:
         blocks.append(Missing(
             "the fits on a real damper test",
             f"the utfsm2022 sinusoidal tests are not bundled (licence of the data set's "
@@ -129,27 +167,11 @@ def _table_3_1(ctx: Context) -> list[Block]:
             "`mrctl reproduce --out DIR --data ../shared/data` (or MRCTL_DATA=DIR), or run "
             "`python examples/identify_utfsm.py` for the full table on every test"))
         return blocks
-    from ..identify import load_utfsm
     from ..identify.table import norms_in
 
-    real = load_utfsm(folder / REAL_TEST)
-    if real.dt < 0.004:
-        real = real.decimate(5)
     rrows = []
     for label in ("Bingham", "Bouc-Wen"):
-        form, opts = _MODELS[label]
-
-        def compute(form=form, opts=opts):
-            t0 = time.perf_counter()
-            r, warned = _fit(form, real, opts)
-            how = f"`{form}`, status {r.status}" + \
-                (" (not converged: best kept)" if warned or r.status <= 0 else "")
-            return ({"f": np.asarray(r.predict(real), dtype=float)},
-                    {"how": how, "wall": time.perf_counter() - t0})
-
-        key = input_hash(real.t, real.x, real.xdot, real.f, float(real.v[0]), form, opts,
-                         "seed 0")
-        arrays, meta, hit = cached_arrays(ctx.out, "fit31-real", key, compute)
+        arrays, meta, hit = done.pop(0)
         n = norms_in(real, arrays["f"], "cm-s")
         rrows.append([label, meta["how"], f"{n.E_t:.4f}", f"{n.E_x:.4f}", f"{n.E_xdot:.4f}",
                       *(f"{seed.TABLE_3_1[label][k]:.4f}" for k in ("E_t", "E_x", "E_xdot")),
