@@ -60,7 +60,8 @@ def run(out: Path, *extra: str) -> dict:
            "--out", str(out), "--no-progress", *extra]
     r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
-    proc = subprocess.run(cmd, capture_output=True, text=True)
+    proc = subprocess.run(cmd, capture_output=True, text=True, env={
+        k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"})
     wall = time.perf_counter() - t0
     r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
     if proc.returncode not in (0, 1):  # 1: a section failed, the report is written
@@ -80,6 +81,8 @@ def main() -> None:
     ap.add_argument("--data", default=None, help="the data folder (as mrctl reproduce)")
     ap.add_argument("--no-peer", action="store_true", help="skip the one-worker run")
     ap.add_argument("--no-fragment", action="store_true", help="do not write the docs file")
+    ap.add_argument("--docs", action="store_true",
+                    help="write the docs file (the default; kept for the --docs convention)")
     args = ap.parse_args()
     load = os.getloadavg()[0]
     print(f"mrctl reproduce, {os.cpu_count()} cores, load average {load:.1f}; seconds")

@@ -14,11 +14,11 @@ Below the shear buildings, the other systems of the seed in the same table, each
 shipped case runs it (indices only): the base-isolated building of Figs. 5.3-5.4 (10
 stories on the friction isolator 4.3, relative coordinates, RK4 at 1e-4 s), against
 ``closed_loop_models.simulate_isolated`` (numba, the same equations; agreement checked);
-the 3-story RTHT loop with the hydraulic actuator and compensator (4.23-4.35) and the
-suspension rig (4.36-4.54, 0 A under the 0.75-2 Hz chirp), mrctl alone, the reason
-printed beside them.
+the 3-story RTHT loop with the hydraulic actuator and compensator (4.23-4.35), against
+``closed_loop_models.simulate_rtht`` (likewise); the suspension rig (4.36-4.54, 0 A
+under the 0.75-2 Hz chirp), mrctl alone, the reason printed beside it.
 
-Run: ``python benches/bench_scaling.py [--repeat 3] [--seconds 53.76]``.
+Run: ``python benches/bench_scaling.py [--repeat 3] [--seconds 53.76] [--data DIR]``.
 """
 
 from __future__ import annotations
@@ -44,8 +44,9 @@ import mrctl  # noqa: E402
 from mrctl.dampers import presets  # noqa: E402
 from mrctl.structures import ModalDamping, shear_building  # noqa: E402
 
-RECORD = (HERE.parent / ".." / "shared" / "data" / "ground_motions" / "reference"
-          / "elcentro1940_NS_classic_dt0.02_mps2.txt")
+#: The classic El Centro NS record, in the data folder (``--data``, else MRCTL_DATA,
+#: else ../shared/data beside the repository).
+RECORD = Path("ground_motions") / "reference" / "elcentro1940_NS_classic_dt0.02_mps2.txt"
 DT_RECORD, SCALE, DT, V_ON, S_L, S_F = 0.02, 0.4, 5e-4, 5.0, 7.25, 60.0
 FLOORS = (3, 6, 10, 20, 40, 76)
 M_FLOOR, K_STORY = 20253.0, 5.661e6
@@ -67,13 +68,11 @@ def best(fn, repeat):
     return t, out
 
 
-#: Why the RTHT and suspension rows have no peer.
+#: Why the suspension row has no peer.
 NO_PEER = {
-    "rtht": "no peer: the actuator's and compensator's four third-order transfer "
-            "functions and the transition filter (4.23-4.35) beside the building; "
-            "tests/reference/rtht.py checks them (scipy solve_ivp), not written for speed",
-    "rig": "no peer: the rig's lever geometry (4.38-4.51) is the model; "
-           "tests/reference/suspension_rig.py checks it (scipy), not written for speed",
+    "rig": "no peer: the rig's lever geometry (4.38-4.51) is the model, a second port of "
+           "it only to time it is not reasonable; tests/reference/suspension_rig.py "
+           "checks it (scipy)",
 }
 
 
@@ -122,15 +121,27 @@ def other_systems(repeat: int) -> list[dict]:
         t_nb = min(t_nb, best(lambda: nbm.simulate_isolated(*nb_args), 1)[0])
     rows.append(_row("base-isolated", n, "1 iso", 1e9 * t_mr / r.steps, 1e9 * t_nb / r.steps,
                      f"10 stories + base, friction isolator 4.3, dt 1e-4 s; agree {agree:.0e}"))
-    # The 3-story RTHT loop (actuator, bumpless transfer, compensator).
+    # The 3-story RTHT loop (actuator, bumpless transfer, compensator), passive-on.
     a = build(load_shipped("three-story-passive-on-el-centro-rtht"))
     kw = {**a.kwargs, "decimate": 0, "with_uncontrolled": False}
+    rec = a.excitation
+    nb_args = (np.asarray(rec.acc, dtype=float), rec.dt, kw["dt"], kw["v_max"], nbm.pack(),
+               *nbm.rtht_blocks(), nbm.RTHT_K_T, nbm.RTHT_TAU_T)
 
     def mr_rtht():
-        return mrctl.simulate(a.structure, a.dampers, a.controller, a.excitation, **kw)
-    steps = mr_rtht().steps
-    t_mr = min(best(mr_rtht, 1)[0] for _ in range(repeat))
-    rows.append(_row("3-story RTHT", 3, 1, 1e9 * t_mr / steps, None, NO_PEER["rtht"]))
+        return mrctl.simulate(a.structure, a.dampers, a.controller, rec, **kw)
+    r = mr_rtht()
+    pd_nb = nbm.simulate_rtht(*nb_args)
+    agree = float(np.max(np.abs(pd_nb - r.peaks["drift"])) / np.max(pd_nb))
+    if agree > 1e-8:
+        raise SystemExit(f"RTHT: mrctl and numba disagree ({agree:.1e})")
+    t_mr = t_nb = np.inf
+    for _ in range(repeat):
+        t_mr = min(t_mr, best(mr_rtht, 1)[0])
+        t_nb = min(t_nb, best(lambda: nbm.simulate_rtht(*nb_args), 1)[0])
+    rows.append(_row("3-story RTHT", 3, 1, 1e9 * t_mr / r.steps, 1e9 * t_nb / r.steps,
+                     "actuator, bumpless transfer and compensator (4.23-4.35), passive-on; "
+                     f"agree {agree:.0e}"))
     # The suspension rig at 0 A under the chirp of Fig. 5.12 (the report's run).
     rig = preset()
     t = np.arange(0.0, 20.0 + 5e-4, 1e-3)
@@ -146,8 +157,13 @@ def main() -> None:
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--seconds", type=float, default=53.76, help="span of the record used")
     ap.add_argument("--no-fragment", action="store_true")
+    ap.add_argument("--docs", action="store_true",
+                    help="write the docs file (the default; kept for the --docs convention)")
+    ap.add_argument("--data", default=os.environ.get("MRCTL_DATA")
+                    or str(HERE.parent / ".." / "shared" / "data"),
+                    help="the data folder (default $MRCTL_DATA, else ../shared/data)")
     args = ap.parse_args()
-    ag = SCALE * np.loadtxt(RECORD)
+    ag = SCALE * np.loadtxt(Path(args.data) / RECORD)
     ag = ag[: int(round(args.seconds / DT_RECORD)) + 1]
     t = DT_RECORD * np.arange(ag.size)
     damper = presets.rd1005()

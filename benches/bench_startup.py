@@ -4,8 +4,10 @@ the 3-story El Centro run, each in a fresh interpreter, against the issue's goal
 Beside each: the bare interpreter (``python -c pass``, what no package can go under)
 and, for the import, every subpackage imported up front (what ``import mrctl`` cost
 before the subpackages became lazy). Wall time (best of ``--repeat``) and CPU time
-(user + system of the child, less sensitive to a busy machine). Writes
-``docs/benchmarks/startup.json``. Not a test: nothing here asserts a time.
+(user + system of the child, less sensitive to a busy machine). The children run with
+Python's bytecode cache on (``PYTHONDONTWRITEBYTECODE`` removed from their environment:
+an installed package has its ``.pyc`` files; the warm-up run writes them for a source
+tree). Writes ``docs/benchmarks/startup.json``. Not a test: nothing here asserts a time.
 
 Run: ``python benches/bench_startup.py [--repeat 5]``.
 """
@@ -38,11 +40,16 @@ CASES = [
 ]
 
 
+#: The children's environment: bytecode cached, as an installed package has it.
+ENV = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+
+
 def timed(cmd: list[str]) -> tuple[float, float]:
     """Wall and CPU (user + sys) seconds of one run of ``cmd``."""
     r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                   env=ENV)
     wall = time.perf_counter() - t0
     r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
     return wall, (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
@@ -57,6 +64,8 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--no-fragment", action="store_true", help="do not write the docs file")
+    ap.add_argument("--docs", action="store_true",
+                    help="write the docs file (the default; kept for the --docs convention)")
     args = ap.parse_args()
     load = os.getloadavg()[0]
     print(f"startup, best of {args.repeat} (load average {load:.1f} on "

@@ -371,3 +371,124 @@ def simulate_isolated(ag, dt_record, dt, minv_k, minv_c, minv_g, d_s, l_s, mu_ma
         for r in range(m):
             y[r] += dt / 6.0 * (k1[r] + 2.0 * (k2[r] + k3[r]) + k4[r])
     return pd
+
+
+@njit(cache=False, nogil=True)
+def simulate_rtht(ag, dt_record, dt, v, p, a_f, b_f, c_f, d_f, a_a, b_a, c_a, k_t, tau_t):
+    """The 3-story RTHT loop of `simulate` with the hydraulic actuator, the bumpless
+    transfer and the feed-forward compensator between the building and the damper
+    (seed 4.23-4.35, transfer functions as SPEC-NOTES 5 reads them; the same equations
+    as tests/reference/rtht.py, there solved by scipy), command ``v`` constant, peaks
+    only. The two compensator blocks ``G_ff,V0``, ``G_ff,Vmax`` are one state space
+    ``(a_f, b_f, c_f, d_f)`` of input ``x_d = x_1 / S_L`` and outputs ``y_0, y_1``; the
+    two actuator blocks ``G_V0``, ``G_Vmax`` one ``(a_a, b_a, c_a)`` of input
+    ``x_c = y_0 + (y_1 - y_0) v_t`` and outputs ``p_0, p_1``; the piston follows
+    ``x_p = p_0 + (p_1 - p_0) v_t`` (its velocity by the chain rule, the blocks being
+    strictly proper), ``v_t' = (k_t v - v_t) / tau_t`` (4.28-4.29). Returns the peak
+    drifts ``(3,)``."""
+    ca, cb, ka, kb, aa, ab, phi, beta, kappa, eta = p[0], p[1], p[2], p[3], p[4], p[5], \
+        p[6], p[7], p[8], p[9]
+    s_l, s_f = p[10], p[11]
+    cm = p[12:21].reshape(3, 3)
+    km = p[21:30].reshape(3, 3)
+    mass = p[30]
+    nf, na = a_f.shape[0], a_a.shape[0]
+    m = 9 + nf + na  # x (3), x' (3), z, v_f, v_t, compensator, actuator
+    last = ag.size - 1
+    n_steps = int(math.floor(last * dt_record / dt * (1 + 1e-12)))
+    y = np.zeros(m)
+    k1, k2, k3, k4, tmp = np.zeros(m), np.zeros(m), np.zeros(m), np.zeros(m), np.zeros(m)
+    pd = np.zeros(3)
+
+    def rhs(t, y, out):
+        s = t / dt_record
+        i = min(int(s), last - 1)
+        a = s - i
+        g = ag[i] + a * (ag[i + 1] - ag[i])
+        z, vf, vt = y[6], y[7], y[8]
+        dvt = (k_t * v - vt) / tau_t
+        x_d = y[0] / s_l
+        y0 = d_f[0] * x_d
+        y1 = d_f[1] * x_d
+        for r in range(nf):
+            acc = b_f[r] * x_d
+            for c in range(nf):
+                acc += a_f[r, c] * y[9 + c]
+            out[9 + r] = acc
+            y0 += c_f[0, r] * y[9 + r]
+            y1 += c_f[1, r] * y[9 + r]
+        x_c = y0 + (y1 - y0) * vt
+        p0 = p1 = r0 = r1 = 0.0
+        for r in range(na):
+            acc = b_a[r] * x_c
+            for c in range(na):
+                acc += a_a[r, c] * y[9 + nf + c]
+            out[9 + nf + r] = acc
+            p0 += c_a[0, r] * y[9 + nf + r]
+            p1 += c_a[1, r] * y[9 + nf + r]
+        for r in range(na):
+            r0 += c_a[0, r] * out[9 + nf + r]
+            r1 += c_a[1, r] * out[9 + nf + r]
+        x_p = p0 + (p1 - p0) * vt
+        xdot_p = r0 + (r1 - r0) * vt + (p1 - p0) * dvt
+        fs = (ca + cb * vf) * xdot_p + (ka + kb * vf) * x_p + (aa + ab * vf) * z
+        out[6] = -phi * abs(xdot_p) * z * abs(z) - beta * xdot_p * z * z + kappa * xdot_p
+        out[7] = -eta * (vf - v)
+        out[8] = dvt
+        for r in range(3):
+            out[r] = y[3 + r]
+            f = -s_f * fs if r == 0 else 0.0  # G_s = [-1, 0, 0]
+            for c in range(3):
+                f -= cm[r, c] * y[3 + c] + km[r, c] * y[c]
+            out[3 + r] = f / mass - g
+
+    h2 = 0.5 * dt
+    for k in range(n_steps + 1):
+        t = k * dt
+        prev = 0.0
+        for r in range(3):
+            d = abs(y[r] - prev)
+            prev = y[r]
+            if d > pd[r]:
+                pd[r] = d
+        if k == n_steps:
+            break
+        rhs(t, y, k1)
+        for r in range(m):
+            tmp[r] = y[r] + h2 * k1[r]
+        rhs(t + h2, tmp, k2)
+        for r in range(m):
+            tmp[r] = y[r] + h2 * k2[r]
+        rhs(t + h2, tmp, k3)
+        for r in range(m):
+            tmp[r] = y[r] + dt * k3[r]
+        rhs(t + dt, tmp, k4)
+        for r in range(m):
+            y[r] += dt / 6.0 * (k1[r] + 2.0 * (k2[r] + k3[r]) + k4[r])
+    return pd
+
+
+# The RTHT blocks (seed 4.23, 4.24, 4.30, 4.31 as SPEC-NOTES item 5 reads them): actuator
+# denominators at 0 V and V_max, compensator G_ff = G^-1 times a fast pole triple.
+RTHT_TAU_T, RTHT_K_T = 0.0048, 0.2  # s (4.29); 1/V = 1/V_max (SPEC-NOTES 6)
+_DEN_V0 = np.polymul([0.0062, 1.0], [2.639e-5, 0.0059, 1.0])
+_DEN_VMAX = np.polymul([0.0094, 1.0], [2.618e-5, 0.0058, 1.0])
+_DEN_FF_V0 = np.polymul([4.129e-4, 1.0], [1.173e-7, 3.909e-4, 1.0])
+_DEN_FF_VMAX = np.polymul([6.289e-4, 1.0], [1.164e-7, 3.857e-4, 1.0])
+
+
+def rtht_blocks():
+    """``(a_f, b_f, c_f, d_f, a_a, b_a, c_a)`` of `simulate_rtht`: the compensator pair
+    ``G_ff,V0 = den_V0 / den_ff,V0``, ``G_ff,Vmax`` and the actuator pair ``G_V0 =
+    1 / den_V0``, ``G_Vmax``, each realized by ``scipy.signal.tf2ss`` and stacked."""
+    from scipy import signal
+    from scipy.linalg import block_diag
+
+    f0 = signal.tf2ss(_DEN_V0, _DEN_FF_V0)
+    f1 = signal.tf2ss(_DEN_VMAX, _DEN_FF_VMAX)
+    g0 = signal.tf2ss([1.0], _DEN_V0)
+    g1 = signal.tf2ss([1.0], _DEN_VMAX)
+    return (block_diag(f0[0], f1[0]), np.concatenate([f0[1][:, 0], f1[1][:, 0]]),
+            block_diag(f0[2], f1[2]), np.array([f0[3][0, 0], f1[3][0, 0]]),
+            block_diag(g0[0], g1[0]), np.concatenate([g0[1][:, 0], g1[1][:, 0]]),
+            block_diag(g0[2], g1[2]))

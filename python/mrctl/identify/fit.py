@@ -11,6 +11,7 @@ since Bouc-Wen fits have local minima; the best start is polished to convergence
 
 from __future__ import annotations
 
+import inspect
 import threading
 import time
 import warnings
@@ -271,8 +272,9 @@ def fit(model: str | Form, tests: DamperTest | Sequence[DamperTest], *,
     workers : int, optional
         Threads for the simulations (the Rust core releases the GIL): the starts run
         side by side, and each least-squares step evaluates its finite-difference
-        Jacobian's columns in parallel (``least_squares(workers=...)``). The same
-        evaluations in the same arithmetic: the result does not depend on it. Default 1.
+        Jacobian's columns in parallel (``least_squares(workers=...)``, scipy >= 1.16).
+        The same evaluations in the same arithmetic: the result does not depend on it.
+        Default 1.
 
     Returns
     -------
@@ -294,6 +296,10 @@ def fit(model: str | Form, tests: DamperTest | Sequence[DamperTest], *,
                              argument="global_stage")
     if int(starts) < 1:
         raise ParameterError(f"argument `starts` = {starts!r}: must be >= 1", argument="starts")
+    if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int)
+                                or workers < 1):
+        raise ParameterError(f"argument `workers` = {workers!r}: an integer >= 1",
+                             argument="workers")
     levels = np.concatenate([d.v for d in tests])
     if voltage_dependent is None:
         voltage_dependent = bool(np.ptp(levels) > 1e-9)
@@ -337,19 +343,18 @@ def fit(model: str | Form, tests: DamperTest | Sequence[DamperTest], *,
                                     tol=1e-8, x0=th0)
         points.append(np.clip(de.x, lo + pad, hi - pad))
     n_workers = 1 if workers is None else int(workers)
-    if n_workers < 1:
-        raise ParameterError(f"argument `workers` = {workers!r}: must be >= 1",
-                             argument="workers")
     pool = None
+    lsq: dict[str, Any] = {}  # least_squares' workers (scipy >= 1.16) only when used
     if n_workers > 1:
         from concurrent.futures import ThreadPoolExecutor
 
         pool = ThreadPoolExecutor(max_workers=n_workers)
-    jac_map = None if pool is None else pool.map  # map-like: same order, same numbers
+        if "workers" in inspect.signature(least_squares).parameters:
+            lsq["workers"] = pool.map  # map-like: the same evaluations in the same order
 
     def start(th: NDArray[np.float64]) -> Any:
         return least_squares(obj.residuals, th, bounds=(lo, hi), method="trf", x_scale=1.0,
-                             max_nfev=start_nfev, diff_step=1e-6, workers=jac_map)
+                             max_nfev=start_nfev, diff_step=1e-6, **lsq)
 
     try:
         if pool is None or len(points) == 1:
@@ -362,7 +367,7 @@ def fit(model: str | Form, tests: DamperTest | Sequence[DamperTest], *,
         start_costs = [float(r.cost) for r in runs]
         best = runs[int(np.argmin(start_costs))]
         final = least_squares(obj.residuals, best.x, bounds=(lo, hi), method="trf",
-                              max_nfev=max_nfev, diff_step=1e-6, workers=jac_map)
+                              max_nfev=max_nfev, diff_step=1e-6, **lsq)
     finally:
         if pool is not None:
             pool.shutdown()
