@@ -76,3 +76,19 @@ def test_readme_time_of_reproduce_is_the_measured_one():
     text = (root / "README.md").read_text()
     a, b = text.index(bench.MARK[0]) + len(bench.MARK[0]), text.index(bench.MARK[1])
     assert text[a:b] == bench.readme_sentence(fragment)
+
+
+@pytest.mark.parametrize("given, expected", [(None, "1"), ("3", "3")])
+def test_reproduce_command_runs_one_blas_thread_unless_told(given, expected):
+    import os
+    import subprocess
+    import sys
+
+    env = {k: v for k, v in os.environ.items() if k != "OPENBLAS_NUM_THREADS"}
+    if given is not None:
+        env["OPENBLAS_NUM_THREADS"] = given
+    code = ("import os, mrctl.cli.main as m; m.cli.get_command(None, 'reproduce'); "
+            "print(os.environ['OPENBLAS_NUM_THREADS'])")
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True,
+                         text=True, check=True).stdout.split()
+    assert out[-1] == expected

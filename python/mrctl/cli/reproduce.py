@@ -3,14 +3,23 @@
 from __future__ import annotations
 
 import json
+import os
 import sys
 from pathlib import Path
 
 import click
 
-from ..report import reproduce as run_report
-from ..report import sections
-from ._common import RuntimeFailure
+# One BLAS thread for the report (set before numpy loads; an explicit setting wins): its
+# matrices are small, and idle BLAS threads spin beside the simulation threads, which
+# cost about 3 s of CPU of some 23 on 2 cores (benches/bench_reproduce.py). The worker
+# process of Table 3.1's fits always had one; the report's numbers are the same.
+if "numpy" not in sys.modules:
+    for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+        os.environ.setdefault(_var, "1")
+
+from ..report import reproduce as run_report  # noqa: E402
+from ..report import sections  # noqa: E402
+from ._common import RuntimeFailure  # noqa: E402
 
 __all__ = ["reproduce"]
 
