@@ -43,8 +43,8 @@ def readme_sentence(fragment: dict) -> str:
     """The README's sentence from the fragment: the first run's wall and CPU time."""
     first = fragment["rows"][0]
     return (f"took {first['wall (s)']} s wall ({first['cpu (s)']} s of CPU) on "
-            f"{fragment['machine']}, {fragment['date']}, measured by "
-            "`benches/bench_reproduce.py`")
+            f"{fragment['machine']} at load average {first['load average']}, "
+            f"{fragment['date']}, measured by `benches/bench_reproduce.py`")
 
 
 def write_readme(fragment: dict) -> None:
@@ -98,13 +98,15 @@ def main() -> None:
         if not args.no_peer:
             plan.append(("peer: new folder, --workers 1", tmp / "c", ("--workers", "1")))
         for name, out, extra in plan:
+            load_now = os.getloadavg()[0]
             r = run(out, *extra)
             ok = "met" if r["wall"] <= GOAL_S else "MISSED"
             print(f"{name:<44}{r['wall']:8.1f}{r['cpu']:8.1f}{GOAL_S:7.0f}  {ok:<7}"
                   f"{slowest(r['report'])}")
             rows.append({"run": name, "wall (s)": f"{r['wall']:.1f}",
                          "cpu (s)": f"{r['cpu']:.1f}", "goal (s)": f"<= {GOAL_S:g}",
-                         "met": ok, "slowest sections (wall s)": slowest(r["report"])})
+                         "met": ok, "load average": f"{load_now:.1f}",
+                         "slowest sections (wall s)": slowest(r["report"])})
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     if not args.no_fragment:
@@ -112,11 +114,11 @@ def main() -> None:
 
         path = write_fragment(
             "reproduce", "mrctl reproduce", rows,
-            columns=["run", "wall (s)", "cpu (s)", "goal (s)", "met",
+            columns=["run", "wall (s)", "cpu (s)", "goal (s)", "met", "load average",
                      "slowest sections (wall s)"],
-            note=(f"benches/bench_reproduce.py, load average {load:.1f} when it started: "
-                  "the wall time on a busy machine is longer than on an idle one, the CPU "
-                  "time (command and worker processes) is not."),
+            note=("benches/bench_reproduce.py; the load average is the machine's when each "
+                  "run started: on a busy machine the wall time is longer than on an idle "
+                  "one, the CPU time (command and worker processes) much less so."),
             machine=f"{os.cpu_count()} cores",
             date=datetime.now(timezone.utc).strftime("%Y-%m-%d"))
         write_readme(json.loads(path.read_text()))

@@ -216,7 +216,10 @@ def main() -> None:
             columns=[*rows[0], "note"],
             note=("benches/bench_scaling.py: passive-on shear buildings with RD-1005 "
                   "dampers, El Centro x 0.4, dt 5e-4 s, indices only; numba is the same "
-                  f"equations with dense matrices; load average {os.getloadavg()[0]:.1f}."),
+                  "equations with dense matrices; then the base-isolated building and the "
+                  "RTHT loop (numba peers of the same equations) and the suspension rig "
+                  "(mrctl alone: the note says why), each as its shipped case or the "
+                  f"report runs it; load average {os.getloadavg()[0]:.1f}."),
             machine=f"{os.cpu_count()} cores",
             date=datetime.now(timezone.utc).strftime("%Y-%m-%d"))
         print(f"wrote {path.relative_to(HERE.parent)}")
