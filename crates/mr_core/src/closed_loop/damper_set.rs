@@ -244,6 +244,23 @@ pub trait DamperEval {
         f_phys: &mut [f64],
         f: &mut [f64],
     );
+
+    /// [`DamperEval::evaluate`] for `ND` dampers at structure elongations (the loop
+    /// compiled for its sizes: every length a constant, the forces in registers).
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn evaluate_n<const ND: usize>(
+        &self,
+        s: &[f64],
+        x: &[f64; ND],
+        xdot: &[f64; ND],
+        v: &[f64],
+        ds: &mut [f64],
+        f_phys: &mut [f64; ND],
+        f: &mut [f64; ND],
+    ) {
+        self.evaluate(s, x, xdot, v, false, ds, f_phys, f);
+    }
 }
 
 impl DamperEval for DamperSet {
@@ -327,6 +344,33 @@ impl<M: DamperModel> DamperEval for Uniform<'_, M> {
             let u = DamperInput {
                 x: x[i] * g,
                 xdot: xdot[i] * g,
+                v: v[i],
+            };
+            let fi = Self::one(m, &s[i * k..(i + 1) * k], &u, &mut ds[i * k..(i + 1) * k]);
+            f_phys[i] = fi;
+            f[i] = s_f * fi;
+        }
+    }
+
+    #[inline(always)]
+    fn evaluate_n<const ND: usize>(
+        &self,
+        s: &[f64],
+        x: &[f64; ND],
+        xdot: &[f64; ND],
+        v: &[f64],
+        ds: &mut [f64],
+        f_phys: &mut [f64; ND],
+        f: &mut [f64; ND],
+    ) {
+        let k = Self::K;
+        let (dampers, v) = (&self.dampers[..ND], &v[..ND]);
+        let (s, ds) = (&s[..ND * k], &mut ds[..ND * k]);
+        for i in 0..ND {
+            let (m, inv_s_l, s_f) = dampers[i];
+            let u = DamperInput {
+                x: x[i] * inv_s_l,
+                xdot: xdot[i] * inv_s_l,
                 v: v[i],
             };
             let fi = Self::one(m, &s[i * k..(i + 1) * k], &u, &mut ds[i * k..(i + 1) * k]);

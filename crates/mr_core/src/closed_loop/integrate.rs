@@ -75,6 +75,32 @@ impl Stages {
         sys.stage(ag_end, tmp, k4);
         combine(y, h, k1, k2, k3, k4);
     }
+
+    /// [`Stages::finish`] of the loop compiled for its sizes (`L` state components,
+    /// [`Rhs::stage_fixed`]): the stages and the intermediate state on the stack, the
+    /// same arithmetic.
+    #[inline(always)]
+    pub fn finish_fixed<E: DamperEval, const N: usize, const ND: usize, const L: usize>(
+        &mut self,
+        sys: &Rhs<'_, E, N, ND>,
+        t: f64,
+        y: &mut [f64],
+        h: f64,
+    ) {
+        let y: &mut [f64; L] = (&mut y[..L]).try_into().expect("the state's length");
+        let k1: &[f64; L] = self.k1[..L].try_into().expect("the stage's length");
+        let (mut k2, mut k3, mut k4, mut tmp) = ([0.0; L], [0.0; L], [0.0; L], [0.0; L]);
+        let (mut fp, mut f) = ([0.0; ND], [0.0; ND]);
+        let h2 = 0.5 * h;
+        let (ag_half, ag_end) = (sys.ground.at(t + h2), sys.ground.at(t + h));
+        axpy(&mut tmp, y, h2, k1);
+        sys.stage_fixed(ag_half, &tmp, &mut k2, &mut fp, &mut f);
+        axpy(&mut tmp, y, h2, &k2);
+        sys.stage_fixed(ag_half, &tmp, &mut k3, &mut fp, &mut f);
+        axpy(&mut tmp, y, h, &k3);
+        sys.stage_fixed(ag_end, &tmp, &mut k4, &mut fp, &mut f);
+        combine(y, h, k1, &k2, &k3, &k4);
+    }
 }
 
 /// An integrator of `crate::ode` for [`super::Settings::method`].

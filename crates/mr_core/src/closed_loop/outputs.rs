@@ -263,18 +263,25 @@ impl Recorder {
         })
     }
 
-    /// Record one step: peaks and sums always, the histories on a kept step.
+    /// Record one step: peaks and sums always, the histories on a kept step. `N > 0`:
+    /// the loop compiled for `N` floors and `ND` dampers (the rows' lengths, every
+    /// loop over a row unrolled).
     #[inline(always)]
-    pub fn record(&mut self, r: &Row) {
+    pub fn record<const N: usize, const ND: usize>(&mut self, r: &Row) {
         let p = &mut self.res.peaks;
-        peak(&mut p.q, r.q);
-        peak(&mut p.qd, r.qd);
-        peak(&mut p.acc, r.acc);
-        add_squares(&mut p.acc_rms, r.acc);
-        peak(&mut p.drift, r.drift);
-        peak(&mut p.force, r.f);
-        peak(&mut p.force_physical, r.f_phys);
-        add_squares(&mut p.force_physical_rms, r.f_phys);
+        let (n, nd) = if N > 0 {
+            (N, ND)
+        } else {
+            (r.q.len(), r.f.len())
+        };
+        peak(&mut p.q[..n], &r.q[..n]);
+        peak(&mut p.qd[..n], &r.qd[..n]);
+        peak(&mut p.acc[..n], &r.acc[..n]);
+        add_squares(&mut p.acc_rms[..n], &r.acc[..n]);
+        peak(&mut p.drift[..n], &r.drift[..n]);
+        peak(&mut p.force[..nd], &r.f[..nd]);
+        peak(&mut p.force_physical[..nd], &r.f_phys[..nd]);
+        add_squares(&mut p.force_physical_rms[..nd], &r.f_phys[..nd]);
         self.samples += 1;
         if let Some(every) = self.every {
             let keep = self.to_keep == 0;
@@ -288,10 +295,10 @@ impl Recorder {
                     self.v_log.extend_from_slice(r.v);
                 }
                 let res = &mut self.res;
-                put(&mut res.q, r.q);
-                put(&mut res.qd, r.qd);
-                put(&mut res.acc, r.acc);
-                put(&mut res.force_physical, r.f_phys);
+                put(&mut res.q, &r.q[..n]);
+                put(&mut res.qd, &r.qd[..n]);
+                put(&mut res.acc, &r.acc[..n]);
+                put(&mut res.force_physical, &r.f_phys[..nd]);
                 if let Some((x_d, x_c, x_p)) = r.piston {
                     res.x_d.extend_from_slice(x_d);
                     res.x_c.extend_from_slice(x_c);

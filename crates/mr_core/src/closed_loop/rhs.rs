@@ -267,6 +267,119 @@ impl<'a, E: DamperEval, const N: usize, const ND: usize> Rhs<'a, E, N, ND> {
         self.structure(&y[..n], &y[n..2 * n], &y[o..], &sc.f, ag, dqd, ds_story);
     }
 
+    /// [`Rhs::stage`] of the loop compiled for its sizes (`N > 0` floors, `ND` dampers of
+    /// `E::K` states each, `L = 2 N + ND E::K`; linear structure, ideal actuator): the
+    /// same arithmetic on arrays, the forces `f_phys`, `f` into registers rather than
+    /// the scratch (no borrow, no bounds check, no store the next stage reloads).
+    #[inline(always)]
+    pub fn stage_fixed<const L: usize>(
+        &self,
+        ag: f64,
+        y: &[f64; L],
+        dy: &mut [f64; L],
+        f_phys: &mut [f64; ND],
+        f: &mut [f64; ND],
+    ) {
+        debug_assert!(N > 0 && L == 2 * N + ND * E::K);
+        let (q, rest) = y.split_at(N);
+        let (qd, s) = rest.split_at(N);
+        let (dq, rest) = dy.split_at_mut(N);
+        let (dqd, ds) = rest.split_at_mut(N);
+        if self.uncontrolled {
+            // Zero forces, frozen damper states (as `Rhs::damper_forces`).
+            *f_phys = [0.0; ND];
+            *f = [0.0; ND];
+            ds.iter_mut().for_each(|d| *d = 0.0);
+        } else {
+            let (mut x, mut xdot) = ([0.0; ND], [0.0; ND]);
+            self.plant
+                .elongations_sized(N, ND, q, qd, &mut x, &mut xdot);
+            self.dampers
+                .evaluate_n::<ND>(s, &x, &xdot, &self.v, ds, f_phys, f);
+            if self.any_lost {
+                for (i, &lost) in self.lost[..ND].iter().enumerate() {
+                    if lost {
+                        f_phys[i] = 0.0;
+                        f[i] = 0.0;
+                    }
+                }
+            }
+        }
+        for (a, &b) in dq.iter_mut().zip(qd) {
+            *a = b;
+        }
+        self.plant.acceleration_n::<N>(ND, q, qd, f, ag, dqd);
+    }
+
+    /// [`Rhs::first_stage`] of the loop compiled for its sizes ([`Rhs::stage_fixed`]).
+    #[inline(always)]
+    pub fn first_stage_fixed<const L: usize>(
+        &self,
+        t: f64,
+        y: &[f64],
+        k1: &mut [f64],
+        acc: &mut [f64],
+        f_phys: &mut [f64],
+        f: &mut [f64],
+    ) {
+        let ag = self.ground.at(t);
+        let y: &[f64; L] = y[..L].try_into().expect("the state's length");
+        let k1: &mut [f64; L] = (&mut k1[..L]).try_into().expect("the stage's length");
+        let (fp, ff): (&mut [f64; ND], &mut [f64; ND]) = (
+            (&mut f_phys[..ND]).try_into().expect("one force per damper"),
+            (&mut f[..ND]).try_into().expect("one force per damper"),
+        );
+        self.stage_fixed(ag, y, k1, fp, ff);
+        let acc = &mut acc[..N];
+        for (a, &b) in acc.iter_mut().zip(&k1[N..2 * N]) {
+            *a = b;
+        }
+        self.plant.absolute_acceleration(acc, ag);
+    }
+
+    /// [`Rhs::first_stage_fixed`] again after the held commands changed at `(t, y)`,
+    /// `k1`, `acc`, `f_phys`, `f` holding the values with the old commands: the
+    /// devices again, the structure only if their forces changed (a damper whose
+    /// filtered command sets its force, as the seed's RD-1005 with 4.22, takes the
+    /// new command into its state derivative only). The same bits as the whole stage.
+    #[inline(always)]
+    pub fn restage_fixed<const L: usize>(
+        &self,
+        t: f64,
+        y: &[f64],
+        k1: &mut [f64],
+        acc: &mut [f64],
+        f_phys: &mut [f64],
+        f: &mut [f64],
+    ) {
+        if self.uncontrolled {
+            // Nothing in the stage reads the commands.
+            return;
+        }
+        let yf: &[f64; L] = y[..L].try_into().expect("the state's length");
+        let (q, rest) = yf.split_at(N);
+        let (qd, s) = rest.split_at(N);
+        let (mut x, mut xdot) = ([0.0; ND], [0.0; ND]);
+        self.plant
+            .elongations_sized(N, ND, q, qd, &mut x, &mut xdot);
+        let (mut fp, mut ff) = ([0.0; ND], [0.0; ND]);
+        let ds = &mut k1[2 * N..L];
+        self.dampers
+            .evaluate_n::<ND>(s, &x, &xdot, &self.v, ds, &mut fp, &mut ff);
+        if self.any_lost {
+            for (i, &lost) in self.lost[..ND].iter().enumerate() {
+                if lost {
+                    fp[i] = 0.0;
+                    ff[i] = 0.0;
+                }
+            }
+        }
+        let same = |a: &[f64; ND], b: &[f64]| a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits());
+        if !(same(&fp, &f_phys[..ND]) && same(&ff, &f[..ND])) {
+            self.first_stage_fixed::<L>(t, y, k1, acc, f_phys, f);
+        }
+    }
+
     /// The first RK4 stage `k1 = f(t, y)` and, from the same evaluation, the outputs
     /// at `(t, y)`: absolute accelerations, physical and applied forces (the recorded
     /// outputs of a step are its first stage, so they cost no extra evaluation).

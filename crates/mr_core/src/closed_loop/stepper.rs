@@ -340,7 +340,7 @@ impl LoopState {
                     _ => None,
                 };
                 if let Some(u) = Uniform::collect(dampers, pick) {
-                    return self.advance_with::<_, 0, 0>(p, &u, controller, steps);
+                    return self.advance_with::<_, 0, 0, 0>(p, &u, controller, steps);
                 }
             )*};
         }
@@ -352,9 +352,9 @@ impl LoopState {
         };
         if let Some(u) = Uniform::collect(dampers, pick) {
             return match (p.plant.n(), p.plant.n_dampers()) {
-                (3, 1) => self.advance_with::<_, 3, 1>(p, &u, controller, steps),
-                (6, 2) => self.advance_with::<_, 6, 2>(p, &u, controller, steps),
-                _ => self.advance_with::<_, 0, 0>(p, &u, controller, steps),
+                (3, 1) => self.advance_with::<_, 3, 1, 8>(p, &u, controller, steps),
+                (6, 2) => self.advance_with::<_, 6, 2, 16>(p, &u, controller, steps),
+                _ => self.advance_with::<_, 0, 0, 0>(p, &u, controller, steps),
             };
         }
         uniform!(
@@ -368,13 +368,14 @@ impl LoopState {
             SuspensionTanh,
             FrictionIsolator
         );
-        self.advance_with::<_, 0, 0>(p, dampers, controller, steps)
+        self.advance_with::<_, 0, 0, 0>(p, dampers, controller, steps)
     }
 
     /// [`LoopState::advance`] with the devices evaluated through `eval`. `N > 0`: the
-    /// loop compiled for `N` floors and `ND` dampers (otherwise, or with the RTHT
-    /// actuator, this falls back to `N = 0`).
-    fn advance_with<E: DamperEval, const N: usize, const ND: usize>(
+    /// loop compiled for `N` floors and `ND` dampers, `L = 2 N + ND E::K` state
+    /// components (otherwise, or with the RTHT actuator or yielding stories, this
+    /// falls back to `N = 0`).
+    fn advance_with<E: DamperEval, const N: usize, const ND: usize, const L: usize>(
         &mut self,
         p: &Problem,
         eval: &E,
@@ -385,10 +386,12 @@ impl LoopState {
             && (p.plant.n() != N
                 || p.plant.n_dampers() != ND
                 || E::K == 0
+                || L != 2 * N + ND * E::K
+                || self.y.len() != L
                 || p.plant.stories().is_some()
                 || !matches!(p.settings.actuator, Actuator::Ideal))
         {
-            return self.advance_with::<E, 0, 0>(p, eval, controller, steps);
+            return self.advance_with::<E, 0, 0, 0>(p, eval, controller, steps);
         }
         let actuator = match &p.settings.actuator {
             Actuator::Ideal => None,
@@ -403,14 +406,14 @@ impl LoopState {
             p.settings.uncontrolled,
             std::mem::take(&mut self.held),
         );
-        let r = self.run(&mut sys, p, controller, steps);
+        let r = self.run::<E, N, ND, L>(&mut sys, p, controller, steps);
         self.held = sys.into_held();
         r
     }
 
     /// The step loop on the right-hand side `sys`.
     #[inline(always)]
-    fn run<E: DamperEval, const N: usize, const ND: usize>(
+    fn run<E: DamperEval, const N: usize, const ND: usize, const L: usize>(
         &mut self,
         sys: &mut Rhs<'_, E, N, ND>,
         p: &Problem,
@@ -418,7 +421,7 @@ impl LoopState {
         steps: usize,
     ) -> MrResult<()> {
         if !self.started {
-            self.observe(sys, p, controller.as_deref_mut())?;
+            self.observe::<E, N, ND, L>(sys, p, controller.as_deref_mut())?;
             self.started = true;
         }
         // In chunks between polls: the step loop itself carries no check.
@@ -426,9 +429,9 @@ impl LoopState {
         while left > 0 {
             let chunk = left.min(self.to_poll);
             for _ in 0..chunk {
-                self.integrate(sys)?;
+                self.integrate::<E, N, ND, L>(sys)?;
                 self.k += 1;
-                self.observe(sys, p, controller.as_deref_mut())?;
+                self.observe::<E, N, ND, L>(sys, p, controller.as_deref_mut())?;
             }
             left -= chunk;
             self.to_poll -= chunk;
@@ -464,21 +467,14 @@ impl LoopState {
 
     /// Advance the state from the current step to the next.
     #[inline(always)]
-    fn integrate<E: DamperEval, const N: usize, const ND: usize>(
+    fn integrate<E: DamperEval, const N: usize, const ND: usize, const L: usize>(
         &mut self,
         sys: &Rhs<'_, E, N, ND>,
     ) -> MrResult<()> {
         let t = self.t();
         let dt = self.dt;
         if self.k1_stale {
-            sys.first_stage(
-                t,
-                &self.y,
-                &mut self.stages.k1,
-                &mut self.acc,
-                &mut self.f_phys,
-                &mut self.f,
-            );
+            self.first_stage::<E, N, ND, L>(sys, t);
             self.k1_stale = false;
         }
         // The step as `t + dt - t`, like `Rk4::advance` over `[t, t + dt]`.
@@ -492,7 +488,11 @@ impl LoopState {
                     if !fresh {
                         sys.stage(sys.ground.at(t), y, &mut stages.k1);
                     }
-                    stages.finish(sys, t, y, h);
+                    if N > 0 {
+                        stages.finish_fixed::<E, N, ND, L>(sys, t, y, h);
+                    } else {
+                        stages.finish(sys, t, y, h);
+                    }
                     Ok(())
                 }
                 Some(g) => g.step(sys, t, y, h),
@@ -502,13 +502,31 @@ impl LoopState {
             (Some((ev, at)), Some(stories)) => ev.advance(stories, *at, t, &mut self.y, h, step)?,
             _ => step(t, &mut self.y, h, true)?,
         }
-        check_finite(t + h, &self.y)
+        check_finite(t + h, if L > 0 { &self.y[..L] } else { &self.y })
+    }
+
+    /// The first stage of the current step at time `t` and its outputs
+    /// ([`Rhs::first_stage`]; [`Rhs::first_stage_fixed`] in the loop compiled for
+    /// its sizes).
+    #[inline(always)]
+    fn first_stage<E: DamperEval, const N: usize, const ND: usize, const L: usize>(
+        &mut self,
+        sys: &Rhs<'_, E, N, ND>,
+        t: f64,
+    ) {
+        let (y, k1) = (&self.y, &mut self.stages.k1);
+        let (acc, f_phys, f) = (&mut self.acc, &mut self.f_phys, &mut self.f);
+        if N > 0 {
+            sys.first_stage_fixed::<L>(t, y, k1, acc, f_phys, f);
+        } else {
+            sys.first_stage(t, y, k1, acc, f_phys, f);
+        }
     }
 
     /// Failures, outputs, the controller's sample and the recorded row of the
     /// current step.
     #[inline(always)]
-    fn observe<E: DamperEval, const N: usize, const ND: usize>(
+    fn observe<E: DamperEval, const N: usize, const ND: usize, const L: usize>(
         &mut self,
         sys: &mut Rhs<'_, E, N, ND>,
         p: &Problem,
@@ -546,14 +564,7 @@ impl LoopState {
             }
         }
         // Outputs at (t, y) with the held command; again only if a sample changes it.
-        sys.first_stage(
-            t,
-            &self.y,
-            &mut self.stages.k1,
-            &mut self.acc,
-            &mut self.f_phys,
-            &mut self.f,
-        );
+        self.first_stage::<E, N, ND, L>(sys, t);
         let sampled = self.sampled;
         let record = sampled && !self.sensors.is_ideal();
         if record || (sampled && at_sample) {
@@ -598,15 +609,12 @@ impl LoopState {
                     sys.v[i] = c;
                 }
             }
-            if changed {
-                sys.first_stage(
-                    t,
-                    &self.y,
-                    &mut self.stages.k1,
-                    &mut self.acc,
-                    &mut self.f_phys,
-                    &mut self.f,
-                );
+            if changed && N > 0 {
+                let (y, k1) = (&self.y, &mut self.stages.k1);
+                let (acc, f_phys, f) = (&mut self.acc, &mut self.f_phys, &mut self.f);
+                sys.restage_fixed::<L>(t, y, k1, acc, f_phys, f);
+            } else if changed {
+                self.first_stage::<E, N, ND, L>(sys, t);
             }
             if self.any_external {
                 for (i, &e) in self.external.iter().enumerate() {
@@ -616,8 +624,9 @@ impl LoopState {
                 }
             }
         }
+        let n = if N > 0 { N } else { n };
         let (q, qd) = (&self.y[..n], &self.y[n..2 * n]);
-        p.plant.drifts(q, &mut self.drift);
+        p.plant.drifts(q, &mut self.drift[..n]);
         let shear = match p.plant.stories() {
             Some(stories) => {
                 stories.shears(q, &self.y[sys.story_offset..], &mut self.shear);
@@ -630,7 +639,7 @@ impl LoopState {
             .actuator
             .map(|_| (&sc.x_d[..], &sc.x_c[..], &sc.x_p[..]));
         let v = if self.any_external { &self.cmd } else { &sys.v };
-        self.recorder.record(&Row {
+        self.recorder.record::<N, ND>(&Row {
             q,
             qd,
             acc: &self.acc,

@@ -57,6 +57,9 @@ pub struct Backstepping {
     design_period: Option<f64>,
     period: f64,
     f_mr: f64,
+    /// What 5.42 takes from the parameters alone, computed once (the same bits as
+    /// within the law): the coefficients of `y_1` and `y_2`, `sum_j c_1j`, `sum_j k_1j`.
+    coef: [f64; 4],
 }
 
 impl Backstepping {
@@ -96,7 +99,14 @@ impl Backstepping {
         all_finite("k_row", &k_row)?;
         all_finite("c_row", &c_row)?;
         law.validate(1)?;
+        let coef = [
+            m_1 - k_row[0] + h_1 * h_2 * m_1,
+            h_1 * m_1 - c_row[0] + h_2 * m_1,
+            c_row.iter().sum::<f64>(),
+            k_row.iter().sum::<f64>(),
+        ];
         Ok(Self {
+            coef,
             m_1,
             k_row,
             c_row,
@@ -122,18 +132,17 @@ impl Backstepping {
 
     /// The force law 5.42 at the measurements `m` (N, as applied to the structure).
     pub fn force_law(&self, m: &Measurements) -> f64 {
-        let (h_1, h_2, m_1) = (self.h_1, self.h_2, self.m_1);
+        let [a_1, a_2, c_sum, k_sum] = self.coef;
         let y_1 = m.q[0] + m.xg;
         let y_2 = m.qd[0] + m.vg;
         let mut f_c = 0.0;
-        for j in 1..self.k_row.len() {
-            f_c += self.c_row[j] * (m.qd[j] + m.vg) + self.k_row[j] * (m.q[j] + m.xg);
+        let n = self.k_row.len();
+        let (c_row, k_row, q, qd) = (&self.c_row[..n], &self.k_row[..n], &m.q[..n], &m.qd[..n]);
+        for j in 1..n {
+            f_c += c_row[j] * (qd[j] + m.vg) + k_row[j] * (q[j] + m.xg);
         }
-        let f_g = self.c_row.iter().sum::<f64>() * m.vg + self.k_row.iter().sum::<f64>() * m.xg;
-        (m_1 - self.k_row[0] + h_1 * h_2 * m_1) * y_1
-            + (h_1 * m_1 - self.c_row[0] + h_2 * m_1) * y_2
-            - f_c
-            + f_g
+        let f_g = c_sum * m.vg + k_sum * m.xg;
+        a_1 * y_1 + a_2 * y_2 - f_c + f_g
     }
 }
 
