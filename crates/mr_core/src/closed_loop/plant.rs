@@ -82,6 +82,58 @@ pub struct Plant {
     influence_mass: f64,
 }
 
+/// The plant of a loop compiled for `N` floors and `ND` dampers as arrays (every
+/// length a constant, no bounds check, the rows of `q''` side by side in SIMD
+/// registers): `M^-1 K`, `M^-1 C` and `M^-1 G_s` column by column, `L_s` and the
+/// rows of `D_s`. Each row's sums run in the order of [`Plant::acceleration`]: the
+/// same bits.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Fixed<const N: usize, const ND: usize> {
+    k_t: [[f64; N]; N],
+    c_t: [[f64; N]; N],
+    g_t: [[f64; N]; ND],
+    l_s: [f64; N],
+    d_s: [[f64; N]; ND],
+}
+
+impl<const N: usize, const ND: usize> Fixed<N, ND> {
+    /// The elongations `x = D_s q` and rates `xdot = D_s q'` of the dampers.
+    #[inline(always)]
+    pub fn elongations(&self, q: &[f64], qd: &[f64]) -> ([f64; ND], [f64; ND]) {
+        let (q, qd) = (&q[..N], &qd[..N]);
+        let (mut x, mut xdot) = ([0.0; ND], [0.0; ND]);
+        for i in 0..ND {
+            let (mut a, mut b) = (0.0, 0.0);
+            for j in 0..N {
+                a += self.d_s[i][j] * q[j];
+                b += self.d_s[i][j] * qd[j];
+            }
+            x[i] = a;
+            xdot[i] = b;
+        }
+        (x, xdot)
+    }
+
+    /// `q'' = -M^-1 K q - M^-1 C q' + M^-1 G_s f - L_s a_g` into `qdd`.
+    #[inline(always)]
+    pub fn acceleration(&self, q: &[f64], qd: &[f64], f: &[f64; ND], ag: f64, qdd: &mut [f64]) {
+        let (q, qd) = (&q[..N], &qd[..N]);
+        let mut a: [f64; N] = std::array::from_fn(|i| -self.l_s[i] * ag);
+        for j in 0..N {
+            let (kj, cj, qj, qdj) = (&self.k_t[j], &self.c_t[j], q[j], qd[j]);
+            for i in 0..N {
+                a[i] -= kj[i] * qj + cj[i] * qdj;
+            }
+        }
+        for (gj, &fj) in self.g_t.iter().zip(f) {
+            for i in 0..N {
+                a[i] += gj[i] * fj;
+            }
+        }
+        qdd[..N].copy_from_slice(&a);
+    }
+}
+
 /// Check that `a` holds a row-major `rows x cols` matrix of finite values.
 fn check_matrix(name: &'static str, a: &[f64], rows: usize, cols: usize) -> MrResult<()> {
     if a.len() != rows * cols {
@@ -382,6 +434,20 @@ impl Plant {
     /// The influence vector `L_s`.
     pub fn l_s(&self) -> &[f64] {
         &self.l_s
+    }
+
+    /// The plant as arrays for `N` floors and `ND` dampers ([`Fixed`]; `N` and `ND`
+    /// must be the plant's, or both 0).
+    pub(crate) fn fixed<const N: usize, const ND: usize>(&self) -> Fixed<N, ND> {
+        debug_assert!(N == 0 || (N == self.n && ND == self.n_d));
+        let (n, nd) = (self.n, self.n_d);
+        Fixed {
+            k_t: std::array::from_fn(|j| std::array::from_fn(|i| self.minv_k[i * n + j])),
+            c_t: std::array::from_fn(|j| std::array::from_fn(|i| self.minv_c[i * n + j])),
+            g_t: std::array::from_fn(|j| std::array::from_fn(|i| self.minv_g[i * nd + j])),
+            l_s: std::array::from_fn(|i| self.l_s[i]),
+            d_s: std::array::from_fn(|i| std::array::from_fn(|j| self.d_s[i * n + j])),
+        }
     }
 
     /// Damper elongations `x = D_s q` and rates `xdot = D_s q'`.

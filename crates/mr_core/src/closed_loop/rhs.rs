@@ -12,7 +12,7 @@ use std::cell::RefCell;
 use super::actuator::RthtActuator;
 use super::damper_set::{DamperEval, DamperSet};
 use super::ground::GroundMotion;
-use super::plant::Plant;
+use super::plant::{Fixed, Plant};
 use crate::ode::OdeSystem;
 
 /// Scratch space of the right-hand side.
@@ -74,6 +74,8 @@ pub(crate) struct Rhs<'a, E: DamperEval, const N: usize, const ND: usize> {
     pub scratch: RefCell<Scratch>,
     /// Start of the stories' states in `y` (after the devices' and actuators').
     pub story_offset: usize,
+    /// `N > 0`: the plant as arrays ([`Rhs::stage_fixed`]).
+    fixed: Fixed<N, ND>,
 }
 
 /// Start of a yielding structure's story states in the loop state: after `q`, `q'`,
@@ -106,6 +108,7 @@ impl<'a, E: DamperEval, const N: usize, const ND: usize> Rhs<'a, E, N, ND> {
             any_lost: held.any_lost,
             scratch: RefCell::new(held.scratch),
             story_offset: story_offset(plant, set, actuator),
+            fixed: plant.fixed::<N, ND>(),
         }
     }
 
@@ -291,9 +294,7 @@ impl<'a, E: DamperEval, const N: usize, const ND: usize> Rhs<'a, E, N, ND> {
             *f = [0.0; ND];
             ds.iter_mut().for_each(|d| *d = 0.0);
         } else {
-            let (mut x, mut xdot) = ([0.0; ND], [0.0; ND]);
-            self.plant
-                .elongations_sized(N, ND, q, qd, &mut x, &mut xdot);
+            let (x, xdot) = self.fixed.elongations(q, qd);
             self.dampers
                 .evaluate_n::<ND>(s, &x, &xdot, &self.v, ds, f_phys, f);
             if self.any_lost {
@@ -308,7 +309,7 @@ impl<'a, E: DamperEval, const N: usize, const ND: usize> Rhs<'a, E, N, ND> {
         for (a, &b) in dq.iter_mut().zip(qd) {
             *a = b;
         }
-        self.plant.acceleration_n::<N>(ND, q, qd, f, ag, dqd);
+        self.fixed.acceleration(q, qd, f, ag, dqd);
     }
 
     /// [`Rhs::first_stage`] of the loop compiled for its sizes ([`Rhs::stage_fixed`]).
@@ -326,7 +327,9 @@ impl<'a, E: DamperEval, const N: usize, const ND: usize> Rhs<'a, E, N, ND> {
         let y: &[f64; L] = y[..L].try_into().expect("the state's length");
         let k1: &mut [f64; L] = (&mut k1[..L]).try_into().expect("the stage's length");
         let (fp, ff): (&mut [f64; ND], &mut [f64; ND]) = (
-            (&mut f_phys[..ND]).try_into().expect("one force per damper"),
+            (&mut f_phys[..ND])
+                .try_into()
+                .expect("one force per damper"),
             (&mut f[..ND]).try_into().expect("one force per damper"),
         );
         self.stage_fixed(ag, y, k1, fp, ff);
@@ -359,9 +362,7 @@ impl<'a, E: DamperEval, const N: usize, const ND: usize> Rhs<'a, E, N, ND> {
         let yf: &[f64; L] = y[..L].try_into().expect("the state's length");
         let (q, rest) = yf.split_at(N);
         let (qd, s) = rest.split_at(N);
-        let (mut x, mut xdot) = ([0.0; ND], [0.0; ND]);
-        self.plant
-            .elongations_sized(N, ND, q, qd, &mut x, &mut xdot);
+        let (x, xdot) = self.fixed.elongations(q, qd);
         let (mut fp, mut ff) = ([0.0; ND], [0.0; ND]);
         let ds = &mut k1[2 * N..L];
         self.dampers
@@ -374,7 +375,8 @@ impl<'a, E: DamperEval, const N: usize, const ND: usize> Rhs<'a, E, N, ND> {
                 }
             }
         }
-        let same = |a: &[f64; ND], b: &[f64]| a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits());
+        let same =
+            |a: &[f64; ND], b: &[f64]| a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits());
         if !(same(&fp, &f_phys[..ND]) && same(&ff, &f[..ND])) {
             self.first_stage_fixed::<L>(t, y, k1, acc, f_phys, f);
         }
