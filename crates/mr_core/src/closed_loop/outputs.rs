@@ -288,17 +288,26 @@ impl Recorder {
             self.to_keep = if keep { every } else { self.to_keep } - 1;
             if keep {
                 // t, the applied forces and the commands are filled in at the end.
-                let nd = r.v.len();
+                let v = &r.v[..nd];
                 let last = self.v_log.len().saturating_sub(nd);
-                if self.v_rows.is_empty() || !same_bits(&self.v_log[last..], r.v) {
+                if self.v_rows.is_empty() || !same_bits(&self.v_log[last..], v) {
                     self.v_rows.push(self.row);
-                    self.v_log.extend_from_slice(r.v);
+                    self.v_log.extend_from_slice(v);
                 }
                 let res = &mut self.res;
-                put(&mut res.q, &r.q[..n]);
-                put(&mut res.qd, &r.qd[..n]);
-                put(&mut res.acc, &r.acc[..n]);
-                put(&mut res.force_physical, &r.f_phys[..nd]);
+                let (q, qd, acc, fp) = (&r.q[..n], &r.qd[..n], &r.acc[..n], &r.f_phys[..nd]);
+                if N > 0 {
+                    // Constant lengths: each row an inlined copy, one capacity check.
+                    res.q.extend_from_slice(q);
+                    res.qd.extend_from_slice(qd);
+                    res.acc.extend_from_slice(acc);
+                    res.force_physical.extend_from_slice(fp);
+                } else {
+                    put(&mut res.q, q);
+                    put(&mut res.qd, qd);
+                    put(&mut res.acc, acc);
+                    put(&mut res.force_physical, fp);
+                }
                 if let Some((x_d, x_c, x_p)) = r.piston {
                     res.x_d.extend_from_slice(x_d);
                     res.x_c.extend_from_slice(x_c);

@@ -189,7 +189,13 @@ impl Controller for Backstepping {
         }
         let f = self.force_law(m);
         self.f_mr = f;
-        self.law.commands(&[f], m, &self.v_max, v_out);
+        if matches!(self.law, VoltageLaw::Clipped) {
+            // 5.48 inline, as `VoltageLaw::commands` gives it (the seed's law, sampled at
+            // every step: no call per sample).
+            v_out[0] = super::voltage_law::clipped(f, m.force[0], self.v_max[0]);
+        } else {
+            self.law.commands(&[f], m, &self.v_max, v_out);
+        }
         if !matches!(self.law, VoltageLaw::Direct) {
             let v = v_out[0];
             v_out[0] = if v.is_finite() {
