@@ -88,7 +88,7 @@ LONG_RUN = textwrap.dedent("""
     import sys, numpy as np, mrctl
     from mrctl import structures
     from mrctl.dampers import presets
-    t = 0.02 * np.arange(200_001)              # 4 000 s at dt 1e-4: 4e7 steps a case
+    t = 0.02 * np.arange(2_000_001)            # 40 000 s at dt 1e-4: 4e8 steps a case
     ag = 0.5 * np.sin(2 * np.pi * 1.5 * t)
     case = dict(structure=structures.presets.three_story(), dampers=[presets.rd1005()],
                 controller="passive-on", excitation=(t, ag), s_l=7.25, s_f=60.0,

@@ -311,6 +311,18 @@ impl<'a, M: DamperModel> Uniform<'a, M> {
         Some(Self { dampers })
     }
 
+    /// The dampers of `set` as `models` (one per damper, in order: each the same
+    /// model as the set's in another form).
+    pub fn with_models(set: &DamperSet, models: &'a [M]) -> Self {
+        debug_assert_eq!(models.len(), set.len());
+        let dampers = models
+            .iter()
+            .zip(&set.dampers)
+            .map(|(m, d)| (m, d.inv_s_l, d.s_f))
+            .collect();
+        Self { dampers }
+    }
+
     /// State derivative into `ds` and physical force of one damper at state `s`.
     #[inline(always)]
     fn one(m: &M, s: &[f64], u: &DamperInput, ds: &mut [f64]) -> f64 {

@@ -43,6 +43,7 @@ use super::rhs::{story_offset, Held, Rhs, Scratch};
 use super::sensor::SensorPath;
 use super::settings::{steps_per_sample, validate, Settings};
 use super::yielding::story_measures;
+use crate::dampers::bouc_wen::SquareFiltered;
 use crate::error::{MrError, MrResult};
 use crate::structures::{EventStepper, Layout};
 
@@ -351,6 +352,27 @@ impl LoopState {
             _ => None,
         };
         if let Some(u) = Uniform::collect(dampers, pick) {
+            // The seed's RD-1005 form (n = 2, filtered command) with its branches
+            // resolved once, for those sizes.
+            let sizes = (p.plant.n(), p.plant.n_dampers());
+            let square = match sizes {
+                (3, 1) | (6, 2) => dampers
+                    .dampers()
+                    .iter()
+                    .map(|d| match &d.model {
+                        Damper::BoucWen(m) => SquareFiltered::new(m),
+                        _ => None,
+                    })
+                    .collect::<Option<Vec<_>>>(),
+                _ => None,
+            };
+            if let Some(models) = &square {
+                let u = Uniform::with_models(dampers, models);
+                return match sizes {
+                    (3, 1) => self.advance_with::<_, 3, 1, 8>(p, &u, controller, steps),
+                    _ => self.advance_with::<_, 6, 2, 16>(p, &u, controller, steps),
+                };
+            }
             return match (p.plant.n(), p.plant.n_dampers()) {
                 (3, 1) => self.advance_with::<_, 3, 1, 8>(p, &u, controller, steps),
                 (6, 2) => self.advance_with::<_, 6, 2, 16>(p, &u, controller, steps),
@@ -479,6 +501,13 @@ impl LoopState {
         }
         // The step as `t + dt - t`, like `Rk4::advance` over `[t, t + dt]`.
         let h = (t + dt) - t;
+        if N > 0 && self.general.is_none() {
+            // The loop compiled for its sizes (no stories, so no events): the RK4
+            // step inline, without the closure call below.
+            self.stages
+                .finish_fixed::<E, N, ND, L>(sys, t, &mut self.y, h);
+            return check_finite(t + h, &self.y[..L]);
+        }
         let (stages, general) = (&mut self.stages, &mut self.general);
         // One step of the integrator from (t, y); `fresh`: from the observed state,
         // whose first stage is in `k1` already.

@@ -10,7 +10,7 @@
 //! k_b, alpha_a, alpha_b` here. Any real `n >= 1`. For `phi >= |beta|` the hysteretic
 //! variable is bounded by `(kappa / (phi + beta))^(1/n)` (Ikhouane & Rodellar 2007).
 
-use super::hysteresis::HystereticLaw;
+use super::hysteresis::{bouc_wen_zdot, HystereticLaw, Power};
 use super::{linear_law, DamperInput, DamperModel, VoltageFilter};
 use crate::error::{finite, non_negative, MrResult};
 
@@ -105,5 +105,104 @@ impl DamperModel for BoucWen {
         linear_law(self.c_a, self.c_b, vf) * u.xdot
             + linear_law(self.k_a, self.k_b, vf) * (u.x - self.x0)
             + linear_law(self.alpha_a, self.alpha_b, vf) * s[0]
+    }
+}
+
+/// A [`BoucWen`] with `n = 2` and the command filter (the seed's RD-1005, 4.20-4.22)
+/// for the closed loop's step: the same arithmetic as [`BoucWen`]'s, the exponent's
+/// and the filter's branches resolved once per run instead of at every evaluation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct SquareFiltered {
+    m: BoucWen,
+    eta: f64,
+}
+
+impl SquareFiltered {
+    /// `m` in this form, if its `n` is 2 and it filters its command.
+    pub fn new(m: &BoucWen) -> Option<Self> {
+        if m.n() != 2.0 {
+            return None;
+        }
+        Some(Self {
+            m: *m,
+            eta: m.eta()?,
+        })
+    }
+}
+
+impl DamperModel for SquareFiltered {
+    type State = [f64; 2];
+
+    fn state_names(&self) -> &'static [&'static str] {
+        self.m.state_names()
+    }
+
+    fn initial_state(&self) -> [f64; 2] {
+        self.m.initial_state()
+    }
+
+    #[inline(always)]
+    fn derivative(&self, s: &[f64; 2], u: &DamperInput, ds: &mut [f64; 2]) {
+        let l = &self.m.law;
+        ds[0] = bouc_wen_zdot(s[0], u.xdot, l.phi, l.beta, l.kappa, Power::Two);
+        ds[1] = -self.eta * (s[1] - u.v);
+    }
+
+    #[inline(always)]
+    fn force(&self, s: &[f64; 2], u: &DamperInput) -> f64 {
+        let (m, vf) = (&self.m, s[1]);
+        linear_law(m.c_a, m.c_b, vf) * u.xdot
+            + linear_law(m.k_a, m.k_b, vf) * (u.x - m.x0)
+            + linear_law(m.alpha_a, m.alpha_b, vf) * s[0]
+    }
+}
+
+#[cfg(test)]
+mod square_filtered_tests {
+    use super::*;
+
+    #[test]
+    fn the_square_filtered_form_gives_the_bits_of_the_model() {
+        // The RD-1005 (4.20-4.22, n = 2, eta = 57 1/s) over a spread of states and inputs.
+        let m = BoucWen::new(
+            33.27,
+            182.65,
+            754.41,
+            712.73,
+            1137.57,
+            1443.50,
+            0.0,
+            4209.8,
+            4205.2,
+            10246.0,
+            2.0,
+            Some(57.0),
+        )
+        .unwrap();
+        let f = SquareFiltered::new(&m).expect("n = 2 with a filter");
+        for i in 0..200 {
+            let a = i as f64;
+            let s = [(0.37 * a).sin() * 1.2, 2.5 + 2.5 * (0.11 * a).cos()];
+            let u = DamperInput {
+                x: 0.01 * (0.23 * a).sin(),
+                xdot: -0.2 * (0.71 * a).cos(),
+                v: if i % 3 == 0 { 5.0 } else { 0.0 },
+            };
+            let (mut d1, mut d2) = ([0.0; 2], [0.0; 2]);
+            m.derivative(&s, &u, &mut d1);
+            f.derivative(&s, &u, &mut d2);
+            assert_eq!(d1.map(f64::to_bits), d2.map(f64::to_bits));
+            assert_eq!(m.force(&s, &u).to_bits(), f.force(&s, &u).to_bits());
+        }
+        // Other exponents and an unfiltered command keep the general model.
+        let mut other = m;
+        other.law = HystereticLaw::new(4209.8, 4205.2, 10246.0, 1.5).unwrap();
+        assert!(SquareFiltered::new(&other).is_none());
+        let unfiltered = BoucWen::new(
+            33.27, 182.65, 754.41, 712.73, 1137.57, 1443.50, 0.0, 4209.8, 4205.2, 10246.0, 2.0,
+            None,
+        )
+        .unwrap();
+        assert!(SquareFiltered::new(&unfiltered).is_none());
     }
 }
