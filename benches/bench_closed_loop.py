@@ -202,7 +202,7 @@ def timings(args):
                   f"{os.cpu_count()} cores."),
             machine=f"{os.cpu_count()} cores",
             date=time.strftime("%Y-%m-%d", time.gmtime()))
-        print(f"wrote {path}")
+        print(f"wrote {path.relative_to(HERE.parent)}")  # no machine path in the docs
 
 
 def where(args):
