@@ -244,6 +244,23 @@ pub trait DamperEval {
         f_phys: &mut [f64],
         f: &mut [f64],
     );
+
+    /// [`DamperEval::evaluate`] for `ND` dampers at structure elongations (the loop
+    /// compiled for its sizes: every length a constant, the forces in registers).
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn evaluate_n<const ND: usize>(
+        &self,
+        s: &[f64],
+        x: &[f64; ND],
+        xdot: &[f64; ND],
+        v: &[f64],
+        ds: &mut [f64],
+        f_phys: &mut [f64; ND],
+        f: &mut [f64; ND],
+    ) {
+        self.evaluate(s, x, xdot, v, false, ds, f_phys, f);
+    }
 }
 
 impl DamperEval for DamperSet {
@@ -294,6 +311,18 @@ impl<'a, M: DamperModel> Uniform<'a, M> {
         Some(Self { dampers })
     }
 
+    /// The dampers of `set` as `models` (one per damper, in order: each the same
+    /// model as the set's in another form).
+    pub fn with_models(set: &DamperSet, models: &'a [M]) -> Self {
+        debug_assert_eq!(models.len(), set.len());
+        let dampers = models
+            .iter()
+            .zip(&set.dampers)
+            .map(|(m, d)| (m, d.inv_s_l, d.s_f))
+            .collect();
+        Self { dampers }
+    }
+
     /// State derivative into `ds` and physical force of one damper at state `s`.
     #[inline(always)]
     fn one(m: &M, s: &[f64], u: &DamperInput, ds: &mut [f64]) -> f64 {
@@ -327,6 +356,33 @@ impl<M: DamperModel> DamperEval for Uniform<'_, M> {
             let u = DamperInput {
                 x: x[i] * g,
                 xdot: xdot[i] * g,
+                v: v[i],
+            };
+            let fi = Self::one(m, &s[i * k..(i + 1) * k], &u, &mut ds[i * k..(i + 1) * k]);
+            f_phys[i] = fi;
+            f[i] = s_f * fi;
+        }
+    }
+
+    #[inline(always)]
+    fn evaluate_n<const ND: usize>(
+        &self,
+        s: &[f64],
+        x: &[f64; ND],
+        xdot: &[f64; ND],
+        v: &[f64],
+        ds: &mut [f64],
+        f_phys: &mut [f64; ND],
+        f: &mut [f64; ND],
+    ) {
+        let k = Self::K;
+        let (dampers, v) = (&self.dampers[..ND], &v[..ND]);
+        let (s, ds) = (&s[..ND * k], &mut ds[..ND * k]);
+        for i in 0..ND {
+            let (m, inv_s_l, s_f) = dampers[i];
+            let u = DamperInput {
+                x: x[i] * inv_s_l,
+                xdot: xdot[i] * inv_s_l,
                 v: v[i],
             };
             let fi = Self::one(m, &s[i * k..(i + 1) * k], &u, &mut ds[i * k..(i + 1) * k]);

@@ -263,35 +263,51 @@ impl Recorder {
         })
     }
 
-    /// Record one step: peaks and sums always, the histories on a kept step.
+    /// Record one step: peaks and sums always, the histories on a kept step. `N > 0`:
+    /// the loop compiled for `N` floors and `ND` dampers (the rows' lengths, every
+    /// loop over a row unrolled).
     #[inline(always)]
-    pub fn record(&mut self, r: &Row) {
+    pub fn record<const N: usize, const ND: usize>(&mut self, r: &Row) {
         let p = &mut self.res.peaks;
-        peak(&mut p.q, r.q);
-        peak(&mut p.qd, r.qd);
-        peak(&mut p.acc, r.acc);
-        add_squares(&mut p.acc_rms, r.acc);
-        peak(&mut p.drift, r.drift);
-        peak(&mut p.force, r.f);
-        peak(&mut p.force_physical, r.f_phys);
-        add_squares(&mut p.force_physical_rms, r.f_phys);
+        let (n, nd) = if N > 0 {
+            (N, ND)
+        } else {
+            (r.q.len(), r.f.len())
+        };
+        peak(&mut p.q[..n], &r.q[..n]);
+        peak(&mut p.qd[..n], &r.qd[..n]);
+        peak(&mut p.acc[..n], &r.acc[..n]);
+        add_squares(&mut p.acc_rms[..n], &r.acc[..n]);
+        peak(&mut p.drift[..n], &r.drift[..n]);
+        peak(&mut p.force[..nd], &r.f[..nd]);
+        peak(&mut p.force_physical[..nd], &r.f_phys[..nd]);
+        add_squares(&mut p.force_physical_rms[..nd], &r.f_phys[..nd]);
         self.samples += 1;
         if let Some(every) = self.every {
             let keep = self.to_keep == 0;
             self.to_keep = if keep { every } else { self.to_keep } - 1;
             if keep {
                 // t, the applied forces and the commands are filled in at the end.
-                let nd = r.v.len();
+                let v = &r.v[..nd];
                 let last = self.v_log.len().saturating_sub(nd);
-                if self.v_rows.is_empty() || !same_bits(&self.v_log[last..], r.v) {
+                if self.v_rows.is_empty() || !same_bits(&self.v_log[last..], v) {
                     self.v_rows.push(self.row);
-                    self.v_log.extend_from_slice(r.v);
+                    self.v_log.extend_from_slice(v);
                 }
                 let res = &mut self.res;
-                put(&mut res.q, r.q);
-                put(&mut res.qd, r.qd);
-                put(&mut res.acc, r.acc);
-                put(&mut res.force_physical, r.f_phys);
+                let (q, qd, acc, fp) = (&r.q[..n], &r.qd[..n], &r.acc[..n], &r.f_phys[..nd]);
+                if N > 0 {
+                    // Constant lengths: each row an inlined copy, one capacity check.
+                    res.q.extend_from_slice(q);
+                    res.qd.extend_from_slice(qd);
+                    res.acc.extend_from_slice(acc);
+                    res.force_physical.extend_from_slice(fp);
+                } else {
+                    put(&mut res.q, q);
+                    put(&mut res.qd, qd);
+                    put(&mut res.acc, acc);
+                    put(&mut res.force_physical, fp);
+                }
                 if let Some((x_d, x_c, x_p)) = r.piston {
                     res.x_d.extend_from_slice(x_d);
                     res.x_c.extend_from_slice(x_c);
