@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 import numbers
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -72,7 +72,7 @@ def real(name: str, value: Any, *, positive: bool = False, nonnegative: bool = F
     try:
         x = float(v)
     except OverflowError:
-        x = math.inf if v > 0 else -math.inf  # an int beyond the float range
+        x = math.inf if cast(int, v) > 0 else -math.inf  # an int beyond the float range
     if finite and not math.isfinite(x):
         raise error(f"argument `{name}` = {show(value)}: must be finite", argument=name,
                     value=value)
@@ -150,7 +150,7 @@ def seed(name: str, value: Any) -> int:
     ParameterError
         Anything else (a float, a string, a negative integer), naming ``name``.
     """
-    if isinstance(value, numbers.Integral) and not is_bool(value) and value >= 0:
+    if isinstance(value, numbers.Integral) and not is_bool(value) and int(value) >= 0:
         return int(value)
     raise ParameterError(f"argument `{name}` = {value!r}: must be an integer >= 0",
                          argument=name, value=value)

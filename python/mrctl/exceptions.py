@@ -6,6 +6,8 @@ there is one; simulation errors carry the time ``t`` at which they happened.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Any
+
 __all__ = [
     "MrctlError",
     "ParameterError",
@@ -36,11 +38,20 @@ __all__ = [
 class MrctlError(Exception):
     """Base of every mrctl exception; attributes are given as keywords."""
 
+    argument: object
+
     def __init__(self, message: str, **attrs: object) -> None:
         super().__init__(message)
         self.argument = attrs.pop("argument", None)
         for key, value in attrs.items():
             setattr(self, key, value)
+
+    if TYPE_CHECKING:
+        # The keyword attributes (``t``, ``state``, ``status``, ``case``, ...) are set at
+        # run time: tell the type checker that they exist.
+        def __getattr__(self, name: str) -> Any: ...
+
+        def __setattr__(self, name: str, value: Any) -> None: ...
 
 
 class ParameterError(MrctlError, ValueError):

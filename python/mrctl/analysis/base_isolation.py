@@ -186,8 +186,8 @@ def base_isolated_cases(record: Any, *, theorem: int = 2, dt: float = 1e-4,
     passive = presets.base_isolated("relative", dampers=[(0, 1)])
     law = controllers.make("adaptive-backstepping", hybrid, [iso, mr], v_max=v_max,
                            theorem=theorem, **options)
-    kw = dict(dt=dt, v_max=v_max, decimate=decimate, with_uncontrolled=False,
-              ground_motion="baseline")
+    kw: dict[str, Any] = dict(dt=dt, v_max=v_max, decimate=decimate, with_uncontrolled=False,
+                              ground_motion="baseline")
     if uncontrolled is None:
         uncontrolled = simulate(hybrid, [iso, mr], "uncontrolled", corrected, **kw)
     runs = {
@@ -218,7 +218,7 @@ def base_isolated_cases(record: Any, *, theorem: int = 2, dt: float = 1e-4,
              "mr_hybrid": float(runs["hybrid"].peaks["force"][1])}
     iso_qd = np.asarray(runs["passive"].qd)[:, 0]
     return BaseIsolationResult(
-        record=record.name, floors=tuple(hybrid.floor_names), peaks=peaks,
+        record=record.name, floors=tuple(hybrid.floor_names or ()), peaks=peaks,
         reduction=reduction, hybrid_vs_passive=vs_passive, peak_force=force,
         mean_command=float(np.mean(np.asarray(runs["hybrid"].v)[:, 1])),
         Q=float(iso.params["Q"]), histories=histories, runs=runs,

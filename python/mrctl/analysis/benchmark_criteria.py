@@ -49,6 +49,7 @@ from typing import Any, Iterable, Mapping
 
 import numpy as np
 
+from .._typing import FloatArray
 from ..closed_loop import SimulationResult
 from ..exceptions import ParameterError, ShapeError
 from ..structures import Structure
@@ -162,7 +163,7 @@ def benchmark_criteria(result: SimulationResult, uncontrolled: SimulationResult,
                              argument="weight")
     ML = np.asarray(structure.M, dtype=float).T @ np.asarray(structure.L_s, dtype=float)
 
-    def responses(r: SimulationResult):
+    def responses(r: SimulationResult) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
         t = np.asarray(r.t, dtype=float)
         ratio = np.asarray(r.drift, dtype=float) / h
         acc = np.asarray(r.acc, dtype=float)

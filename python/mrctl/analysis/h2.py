@@ -72,7 +72,9 @@ def h2_cost(x: SimulationResult | ArrayLike, u: ArrayLike | None = None,
         if u is not None or t is not None:
             raise ParameterError("with a SimulationResult, `u` and `t` come from the run",
                                  argument="u" if u is not None else "t")
-        t_, xs, us = x.t, np.hstack([x.q, x.qd]), x.force
+        t_: ArrayLike = x.t
+        xs: ArrayLike = np.hstack([x.q, x.qd])
+        us: ArrayLike = x.force
     else:
         if u is None or t is None:
             raise ParameterError("with an array `x`, `u` and `t` are required",

@@ -48,7 +48,7 @@ class IndicesTable:
             cells = [str(r["name"])]
             for j in INDICES:
                 v = r[j]
-                cells.append("-" if v is None else _DISPLAY[j][2].format(_DISPLAY[j][1] * v))
+                cells.append("-" if v is None else _DISPLAY[j][2].format(_DISPLAY[j][1] * float(v)))
             body.append(cells)
         return head, body
 
@@ -64,8 +64,10 @@ class IndicesTable:
         """A plain text table with aligned columns (J3 in cm), then `NOTE`."""
         head, body = self._cells()
         widths = [max(len(row[k]) for row in [head] + body) for k in range(len(head))]
-        fmt = lambda row: "  ".join(c.ljust(w) if k == 0 else c.rjust(w)  # noqa: E731
-                                    for k, (c, w) in enumerate(zip(row, widths))).rstrip()
+        def fmt(row: list[str]) -> str:
+            return "  ".join(c.ljust(w) if k == 0 else c.rjust(w)
+                             for k, (c, w) in enumerate(zip(row, widths))).rstrip()
+
         return "\n".join([fmt(head)] + [fmt(r) for r in body] + [NOTE])
 
     def __str__(self) -> str:

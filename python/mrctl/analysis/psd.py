@@ -12,6 +12,8 @@ resolution is ``1 / (nperseg * dt)``.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
@@ -121,7 +123,7 @@ def psd(x: ArrayLike, dt: float, *, nperseg: int | None = None, window: str = "h
 
 
 def output_psd(result: SimulationResult, output: str = "acc", index: int | None = None,
-               **kw) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+               **kw: Any) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Welch PSD of one history of a closed-loop run (Fig. 7.5: ``"acc"``, 7.6: ``"q"``).
 
     Parameters

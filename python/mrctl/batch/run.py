@@ -27,6 +27,7 @@ from .sweep import RunSpec, Sweep, runs
 
 if TYPE_CHECKING:
     import pandas as pd
+    import xarray as xr
 
 __all__ = ["StudyResult", "run_study", "run_chunk"]
 
@@ -67,13 +68,13 @@ class StudyResult:
         df.attrs["metadata"] = dict(self.metadata)
         return df
 
-    def to_xarray(self):
+    def to_xarray(self) -> xr.Dataset:
         """The study as an `xarray.Dataset` over ``run`` (layout in `mrctl.io.study_file`)."""
         from ..io import study_to_xarray
 
         return study_to_xarray(self)
 
-    def save(self, path) -> None:
+    def save(self, path: str | os.PathLike[str]) -> None:
         """Save to ``path`` (netCDF-4); `mrctl.load` reads it back (`mrctl.io`)."""
         from ..io import save
 
@@ -95,8 +96,8 @@ def run_chunk(case: Case, specs: Sequence[RunSpec], threads: int = 1) -> list[di
     return simulate_batch(_cases(case, specs), threads=threads)
 
 
-def _chunks(specs: list[RunSpec], size: int) -> list[list[RunSpec]]:
-    return [specs[i:i + size] for i in range(0, len(specs), size)]
+def _chunks(specs: Sequence[RunSpec], size: int) -> list[list[RunSpec]]:
+    return [list(specs[i:i + size]) for i in range(0, len(specs), size)]
 
 
 def run_study(case: Case, sweep: Sweep | None = None, *, client: Any = None,
@@ -178,8 +179,9 @@ def run_study(case: Case, sweep: Sweep | None = None, *, client: Any = None,
     return out
 
 
-def _run_dask(case, specs, client, scheduler, chunk_size, progress, timeout,
-              security=None) -> StudyResult:
+def _run_dask(case: Case, specs: Sequence[RunSpec], client: Any, scheduler: str | None,
+              chunk_size: int | None, progress: Callable[[int], None] | None, timeout: float,
+              security: Any = None) -> StudyResult:
     try:
         from dask.distributed import Client, as_completed
     except ImportError:  # pragma: no cover - dask is a declared extra

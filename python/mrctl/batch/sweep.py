@@ -120,7 +120,7 @@ def runs(case: Case, sweep: Sweep) -> list[RunSpec]:
     recs: Sequence[str] = sweep.records or (case.data["excitation"].get("record")
                                             or case.data["excitation"]["file"],)
     ctls: Sequence[str] = sweep.controllers or (case.data["controller"]["name"],)
-    out = []
+    out: list[RunSpec] = []
     for s, (kf, cf) in enumerate(sweep.draws()):
         for r in recs:
             for c in ctls:

@@ -27,13 +27,15 @@ The key reference and the units rule are in `mrctl.cases.schema`.
 
 from __future__ import annotations
 
+import sys
 from importlib import resources
 from pathlib import Path
+from typing import cast
 
-try:
+if sys.version_info >= (3, 11):
     import tomllib
-except ModuleNotFoundError:  # Python 3.10
-    import tomli as tomllib  # type: ignore[no-redef]
+else:  # Python 3.10
+    import tomli as tomllib
 
 from .. import controllers
 from ..closed_loop import Settings
@@ -102,7 +104,7 @@ def _fits_three_story(name: str) -> bool:
     if key not in _FITS:
         try:
             controllers.make(name, structure_presets.three_story(), [presets.rd1005()],
-                             v_max=float(Settings.v_max))
+                             v_max=float(cast(float, Settings.v_max)))  # default: a float
             _FITS[key] = True
         except (MrctlError, TypeError, ValueError):
             _FITS[key] = False

@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 
 from .. import controllers, devices, records, structures
-from ..closed_loop import Settings
+from ..closed_loop import Settings, SimulationResult
 from ..dampers import Damper
 from ..dampers import presets as damper_presets
 from ..exceptions import CaseFileError, MrctlError
@@ -65,7 +65,7 @@ class SimulationArgs:
         return dict(structure=self.structure, dampers=self.dampers, controller=self.controller,
                     excitation=self.excitation, settings=self.settings)
 
-    def run(self):
+    def run(self) -> SimulationResult:
         """Run `mrctl.simulate` on these arguments."""
         from ..closed_loop import simulate
         return simulate(self.structure, self.dampers, self.controller, self.excitation,

@@ -29,14 +29,15 @@ import contextvars
 import math
 import os
 from dataclasses import dataclass, field
+import sys
 from importlib import resources
 from pathlib import Path
 from typing import Any, Iterable, Mapping
 
-try:
+if sys.version_info >= (3, 11):
     import tomllib
-except ModuleNotFoundError:  # Python 3.10
-    import tomli as tomllib  # type: ignore[no-redef]
+else:  # Python 3.10
+    import tomli as tomllib
 
 import numpy as np
 
@@ -86,7 +87,8 @@ class Case:
 
     def replace(self, table: str, **values: Any) -> Case:
         """A copy with ``data[table]`` updated by ``values`` (already SI)."""
-        data = {k: (dict(v) if isinstance(v, dict) else list(v)) for k, v in self.data.items()}
+        data: dict[str, Any] = {k: (dict(v) if isinstance(v, dict) else list(v))
+                                for k, v in self.data.items()}
         data.setdefault(table, {}).update(values)
         return Case(self.path, data)
 
@@ -127,7 +129,7 @@ def _quantity(path: str, key: str, value: Any, dim: str) -> float:
     return number * factor
 
 
-def _array(path: str, key: str, value: Any, dim: str) -> list:
+def _array(path: str, key: str, value: Any, dim: str) -> list[Any]:
     if not isinstance(value, dict):
         raise _err(path, key, f"an array with units is written {{value = [...], unit = "
                               f"\"...\"}} (units: {DIMENSIONS[dim]})")

@@ -179,6 +179,7 @@ def batch(case: str | None, sweep_items: tuple[str, ...], scheduler: str | None,
         except OSError as e:
             raise RuntimeFailure(f"cannot write {out_path}: {e.strerror or e}") from None
     specs = study.specs
+    out: dict[str, Any]
     out = {"case": c.name, "path": c.path, "runs": len(specs), "samples": sweep.samples,
            "seed": sweep.seed, "stiffness": sweep.stiffness, "damping": sweep.damping,
            "records": sorted({s.record for s in specs}, key=[s.record for s in specs].index),

@@ -39,7 +39,7 @@ def _quantity(text: str | None, im, option: str, length: bool = False) -> float 
         if length:
             parts = split_quantity(text)
             f = UNITS["length"].get(parse_unit(parts[1])) if parts and parts[1] else None
-            if f is None or not parts[0] > 0:
+            if parts is None or f is None or not parts[0] > 0:
                 raise ValueError(f"{text!r}: a length > 0 with its unit (m, cm, mm, in)")
             return parts[0] * f
         return im_quantity(text, im, option)
@@ -143,6 +143,7 @@ def ida(case: str, records_: str | None, n_records: int | None, im: str | None,
                 raise click.UsageError(f"--hunt-fill {hunt!r}: expected FIRST,STEP,INCREMENT "
                                        "UNIT, e.g. '0.1,0.1,0.05 g'") from None
             one = _quantity(f"1 {unit}", measure, "--hunt-fill")
+            assert one is not None  # "1 UNIT" is a quantity
             spec.hunt_fill = HuntFill(first * one, step * one, inc * one, runs=runs)
             spec.levels = None
         if spec.levels is None and spec.hunt_fill is None:
@@ -163,8 +164,8 @@ def ida(case: str, records_: str | None, n_records: int | None, im: str | None,
         if k is not None:
             recs = recs.subset(n=k)
         store_dir = store or spec.store
-        n_runs = (len(ctls) * len(recs) * (len(spec.levels) if spec.levels is not None
-                                           else spec.hunt_fill.runs))
+        n_runs = len(ctls) * len(recs) * (len(spec.levels) if spec.levels is not None
+                                          else spec.hunt_fill.runs if spec.hunt_fill else 0)
         kw: dict[str, Any] = dict(im=measure, story_heights=heights,
                                   collapse_drift=spec.collapse_drift, settings=settings,
                                   store=store_dir, threads=threads)

@@ -117,12 +117,14 @@ def check(name: str, positive_z0: bool, plot_path: Path | None, as_json: bool) -
 
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
+        from matplotlib.figure import Figure
 
         try:
             ax = _qft.nichols_plot(bl, d.loop_controller, d.plant, gain_limits_db=(-60.0, 80.0))
             ax.set_title(f"{name} ({d.equation}): QFT bounds and L0")
-            ax.figure.savefig(plot_path, dpi=110)
-            plt.close(ax.figure)
+            fig = ax.figure if isinstance(ax.figure, Figure) else ax.figure.figure
+            fig.savefig(plot_path, dpi=110)
+            plt.close(fig)
         except OSError as e:
             raise RuntimeFailure(f"cannot write --plot {plot_path}: {one_line(e)}") from None
         out["plot"] = str(plot_path)

@@ -143,7 +143,7 @@ def _from_case(spec: str, controller: str | None, record: str | None, given: lis
                    "pga_m_s2": rec.pga},
         **result.summary(), "units": _UNITS,
     }
-    return out, tuple(args.structure.floor_names)
+    return out, tuple(args.structure.floor_names or ())
 
 
 @click.command()
@@ -233,8 +233,8 @@ def simulate(case_spec: str | None, structure: str | None, controller: str | Non
         given = [opt for name, opt in _CASE_EXCLUSIVE.items()
                  if ctx.get_parameter_source(name) not in (
                      click.core.ParameterSource.DEFAULT, None)]
-        out, floors = _from_case(case_spec, controller, record_spec, given)
-        _emit(out, floors, as_json)
+        case_out, floors = _from_case(case_spec, controller, record_spec, given)
+        _emit(case_out, floors, as_json)
         return
     for value, opt in ((structure, "--structure"), (controller, "--controller"),
                        (record_spec, "--record")):
@@ -280,7 +280,7 @@ def simulate(case_spec: str | None, structure: str | None, controller: str | Non
                    "npts": rec.npts, "pga_m_s2": rec.pga},
         **result.summary(), "units": _UNITS,
     }
-    _emit(out, building.floor_names, as_json)
+    _emit(out, tuple(building.floor_names or ()), as_json)
 
 
 def _emit(out: dict[str, Any], floors: tuple[str, ...], as_json: bool) -> None:

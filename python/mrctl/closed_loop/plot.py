@@ -48,11 +48,12 @@ def colors(n: int) -> list[tuple[float, float, float, float]]:
         raise ParameterError(f"argument `n` = {n!r}: must be an integer >= 0", argument="n")
     n = int(n)
     if n <= 10:
-        return [to_rgba(c) for c in matplotlib.colormaps["tab10"].colors[:n]]
+        tab10 = matplotlib.colormaps["tab10"]  # a ListedColormap: cmap(i) is its colour i
+        return [to_rgba(tab10(i)) for i in range(n)]
     if n <= 20:
-        tab20 = matplotlib.colormaps["tab20"].colors
+        tab20 = matplotlib.colormaps["tab20"]
         order = list(range(0, 20, 2)) + list(range(1, 20, 2))
-        return [to_rgba(tab20[i]) for i in order[:n]]
+        return [to_rgba(tab20(i)) for i in order[:n]]
     hsv = matplotlib.colormaps["hsv"]
     return [to_rgba(hsv(i / n)) for i in range(n)]
 
@@ -151,7 +152,8 @@ def hysteresis(r: SimulationResult, ax: Any = None, structure: Structure | None 
     return ax
 
 
-def _named(results) -> list[tuple[str, SimulationResult]]:
+def _named(results: Mapping[str, SimulationResult] | Sequence[SimulationResult]
+           ) -> list[tuple[str, SimulationResult]]:
     if isinstance(results, Mapping):
         items = [(str(k), v) for k, v in results.items()]
     else:

@@ -3,10 +3,17 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+import os
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
+
+if TYPE_CHECKING:
+    import pandas as pd
+    import xarray as xr
+
+    from ..structures import Structure
 
 __all__ = ["SimulationResult"]
 
@@ -79,7 +86,7 @@ class SimulationResult:
             "wall_s": float(self.wall_s),
         }
 
-    def to_dataframe(self):
+    def to_dataframe(self) -> pd.DataFrame:
         """The histories as a pandas DataFrame indexed by time ``t`` (s).
 
         Columns ``q_i``, ``qd_i``, ``acc_i``, ``drift_i`` per floor (m, m/s, m/s^2, m)
@@ -111,7 +118,7 @@ class SimulationResult:
         df.attrs["units"] = {"t": "s", **units}
         return df
 
-    def to_xarray(self):
+    def to_xarray(self) -> xr.Dataset:
         """The result as an `xarray.Dataset`: histories over ``(t, floor)`` and
         ``(t, damper)``, indices, peaks, units in each variable's ``attrs``
         (layout in `mrctl.io.result_file`)."""
@@ -119,14 +126,15 @@ class SimulationResult:
 
         return result_to_xarray(self)
 
-    def save(self, path) -> None:
+    def save(self, path: str | os.PathLike[str]) -> None:
         """Save to ``path`` (netCDF-4 with units, settings and the mrctl version);
         `mrctl.load` reads it back, arrays bit for bit (`mrctl.io`)."""
         from ..io import save
 
         save(self, path)
 
-    def plot(self, ax=None, hysteresis: bool = False, structure=None, s_l=None):
+    def plot(self, ax: Any = None, hysteresis: bool = False, structure: Structure | None = None,
+             s_l: float | None = None) -> Any:
         """First-floor drift (cm) and damper force (N) against time; with
         ``hysteresis`` also the loop of force against damper elongation (from
         ``structure``'s D_s, or the RTHT piston). Returns the axes

@@ -68,7 +68,7 @@ def _per_device(name: str, value: Any, positive: bool) -> float | list[float]:
     return float(a) if a.ndim == 0 else a.tolist()
 
 
-def _sensor_values(name: str, spec: Any, allow_fraction: bool) -> dict | None:
+def _sensor_values(name: str, spec: Any, allow_fraction: bool) -> dict[str, Any] | None:
     """Channel group -> list of per-channel values (a float is one for all channels)."""
     if spec is None:
         return None
@@ -104,20 +104,22 @@ def _delay(delay: Any) -> tuple[int, int]:
         raise SettingError("argument `delay` must be {'samples': k} or {'steps': k}",
                            argument="delay")
     (unit, k), = delay.items()
-    if isinstance(k, bool) or not isinstance(k, numbers.Real) or int(k) != k or k < 0:
+    if isinstance(k, bool) or not isinstance(k, numbers.Real) or not float(k).is_integer() \
+            or k < 0:
         raise SettingError(f"argument `delay` = {k!r}: must be an integer >= 0",
                            argument="delay")
-    return (int(k), 0) if unit == "samples" else (0, int(k))
+    n = int(float(k))
+    return (n, 0) if unit == "samples" else (0, n)
 
 
-def _failures(failures: Any, n_devices: int | None) -> list | None:
+def _failures(failures: Any, n_devices: int | None) -> list[tuple[Any, ...] | None] | None:
     """One ``None``, ``("stuck", t_f, v)`` or ``("lost", t_f)`` per device."""
     if failures is None:
         return None
     if isinstance(failures, Mapping):
         if n_devices is None:
             return None  # checked again with the structure's size
-        items: list = [None] * n_devices
+        items: list[Any] = [None] * n_devices
         for i, f in failures.items():
             if not (isinstance(i, int) and 0 <= i < n_devices):
                 raise ShapeError(f"argument `failures` has damper index {i!r}; the structure "
@@ -128,7 +130,7 @@ def _failures(failures: Any, n_devices: int | None) -> list | None:
     if n_devices is not None and len(failures) != n_devices:
         raise ShapeError(f"argument `failures` has {len(failures)} items, expected "
                          f"{n_devices} (one per damper)", argument="failures")
-    out = []
+    out: list[tuple[Any, ...] | None] = []
     for i, f in enumerate(failures):
         if f is None:
             out.append(None)
@@ -305,7 +307,8 @@ class Settings:
         if self.measured is not None:
             unknown = set(self.measured) - set(CHANNELS)
             if isinstance(self.measured, str) or unknown:
-                raise SettingError(f"argument `measured` has {sorted(unknown or {self.measured})}"
+                bad = sorted(unknown) if unknown else [str(self.measured)]
+                raise SettingError(f"argument `measured` has {bad}"
                                    f": expected channel groups among {', '.join(CHANNELS)}",
                                    argument="measured")
         if self.ground_motion not in GROUND_MOTIONS:

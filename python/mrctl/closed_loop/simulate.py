@@ -11,6 +11,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import _core
+from .._typing import FloatArray
 from ..dampers import Damper
 from ..exceptions import DivergenceError, ParameterError, SettingError, ShapeError
 from ..records import Record
@@ -33,7 +34,8 @@ def use_registry(make: Callable[..., Any] | None) -> None:
     _registry = make
 
 
-def _excitation(excitation: Record | tuple[ArrayLike, ArrayLike]):
+def _excitation(excitation: Record | tuple[ArrayLike, ArrayLike]
+                ) -> tuple[FloatArray, FloatArray]:
     if isinstance(excitation, Record):
         return np.asarray(excitation.t, float), np.asarray(excitation.acc, float)
     try:
@@ -49,7 +51,7 @@ def _excitation(excitation: Record | tuple[ArrayLike, ArrayLike]):
     return t, ag
 
 
-def _ground(excitation, ground_motion: str) -> dict:
+def _ground(excitation: Any, ground_motion: str) -> dict[str, Any]:
     """The ``vg``, ``xg`` of the run for ``ground_motion``."""
     if ground_motion == "exact":
         return {"vg": None, "xg": None}
@@ -60,7 +62,7 @@ def _ground(excitation, ground_motion: str) -> dict:
     return {"vg": g.velocity, "xg": g.displacement}
 
 
-def _check_measured(controller, measured) -> None:
+def _check_measured(controller: Any, measured: Sequence[str] | None) -> None:
     """Raise before the run when the controller reads a channel the sensors lack."""
     if measured is None:
         return
@@ -90,7 +92,9 @@ def resolve(controller: Any, structure: Structure, dampers: Sequence[Damper],
             from .. import _controller_registry
 
             use_registry(_controller_registry())
-        controller = _registry(controller, structure, dampers,
+        make = _registry
+        assert make is not None  # set by use_registry
+        controller = make(controller, structure, dampers,
                                v_max=float(np.max(settings.v_max)),
                                context={"s_l": settings.s_l, "s_f": settings.s_f,
                                         "dt": settings.dt})
@@ -174,9 +178,9 @@ def named(e: DivergenceError, names: Sequence[str]) -> DivergenceError:
     return new
 
 
-def summary(out: dict) -> tuple[dict, dict]:
+def summary(out: dict[str, Any]) -> tuple[dict[str, float], dict[str, Any]]:
     """Indices and per-floor / per-damper peaks of a core result."""
-    indices = {k: float(out[k]) for k in ("J1", "J2", "J3", "J4", "J5", "J6") if k in out}
+    indices: dict[str, float] = {k: float(out[k]) for k in ("J1", "J2", "J3", "J4", "J5", "J6") if k in out}
     peaks = {"drift": out["peak_drift"], "q": out["peak_q"], "qd": out["peak_qd"],
              "acc": out["peak_acc"], "force": out["peak_force"],
              "force_physical": out["peak_force_physical"]}
@@ -186,7 +190,7 @@ def summary(out: dict) -> tuple[dict, dict]:
     return indices, peaks
 
 
-def result(out: dict, structure: Structure, wall: float,
+def result(out: dict[str, Any], structure: Structure, wall: float,
            settings: Settings | None = None) -> SimulationResult:
     """The `SimulationResult` of a core result with histories, keeping ``settings``
     (as `Settings.to_dict`)."""

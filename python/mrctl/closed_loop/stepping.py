@@ -12,7 +12,7 @@ caller each period, held over it; the caller reads what the device sees (``x_p``
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Sequence
+from typing import Any, Callable, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -61,7 +61,7 @@ class LoopOutputs:
     xdot_p: NDArray[np.float64]
 
 
-def _outputs(d: dict) -> LoopOutputs:
+def _outputs(d: dict[str, Any]) -> LoopOutputs:
     return LoopOutputs(**{k: d[k] for k in LoopOutputs.__dataclass_fields__})
 
 
@@ -115,7 +115,7 @@ class ClosedLoop:
         run = run_args(structure, self.devices, self.controller, excitation, s)
         self._cl = _core.ClosedLoop(run, ag0=float(ag0))
 
-    def _call(self, fn, *args):
+    def _call(self, fn: Callable[..., Any], *args: Any) -> Any:
         try:
             return fn(*args)
         except DivergenceError as e:

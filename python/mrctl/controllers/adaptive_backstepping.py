@@ -3,7 +3,7 @@
 
 from __future__ import annotations
 
-from typing import Any, Sequence
+from typing import Any, Literal, Sequence
 
 import numpy as np
 
@@ -126,15 +126,13 @@ class AdaptiveBackstepping(Controller):
 
     name = "adaptive-backstepping"
 
-    def __init__(self, *, model: BoucWen, m0: float, c0: float, k0: float,
-                 theta0: Sequence[float], theorem: int = 2, h1: float = 1.5,
-                 h2: float = 86.3, lam: float = 1.0,
+    def __init__(self, *, model: BoucWen, m0: float, c0: float, k0: float, theta0: Sequence[float],
+                 theorem: int = 2, h1: float = 1.5, h2: float = 86.3, lam: float = 1.0,
                  r: Sequence[float] = (10.0, 1.0, 10.0, 1.0),
                  isolator: FrictionIsolator | None = None, isolator_index: int | None = 0,
-                 mr_index: int = 1, D_d: float = 0.25, D_v: float = 0.4,
-                 s0: float | None = None, damper_velocity: str = "relative",
-                 base: int = 0, first: int = 1, period: float | None = None,
-                 eps: float = 1e-6) -> None:
+                 mr_index: int = 1, D_d: float = 0.25, D_v: float = 0.4, s0: float | None = None,
+                 damper_velocity: Literal["relative", "absolute"] = "relative", base: int = 0,
+                 first: int = 1, period: float | None = None, eps: float = 1e-6) -> None:
         if not isinstance(model, BoucWen):
             raise ParameterError("argument `model` must be a mrctl.dampers.BoucWen",
                                  argument="model")
@@ -225,10 +223,12 @@ class AdaptiveBackstepping(Controller):
 
 
 @register("adaptive-backstepping")
-def _adaptive_backstepping(structure, dampers, *, v_max=5.0, period=None, theorem=2,
-                           h1=1.5, h2=86.3, lam=1.0, r=(10.0, 1.0, 10.0, 1.0),
-                           theta0=None, D_d=0.25, D_v=0.4, s0=None,
-                           damper_velocity="relative", eps=1e-6):
+def _adaptive_backstepping(structure: Any, dampers: Any, *, v_max: float = 5.0,
+                           period: float | None = None, theorem: Any = 2, h1: Any = 1.5,
+                           h2: Any = 86.3, lam: Any = 1.0, r: Any = (10.0, 1.0, 10.0, 1.0),
+                           theta0: Any = None, D_d: Any = 0.25, D_v: Any = 0.4, s0: Any = None,
+                           damper_velocity: Any = "relative",
+                           eps: Any = 1e-6) -> AdaptiveBackstepping:
     """Adaptive backstepping (Theorems 1, 2) designed for a base-isolated ``structure``.
 
     The MR damper is the first `mrctl.dampers.BoucWen` of ``dampers`` and the isolator

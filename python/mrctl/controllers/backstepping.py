@@ -41,9 +41,10 @@ seconds with the ideal force; they also raise the demand.
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _core
 from ..dampers import BoucWen
@@ -96,9 +97,10 @@ class Backstepping(Controller):
     ('force', 'q', 'qd', 'vg', 'xg')
     """
 
-    def __init__(self, m_1: float, k_row, c_row, *, h1: float = H1, h2: float = H2,
-                 law: str = "clipped", model: BoucWen | None = None, eps: float = 1e-6,
-                 period: float | None = None, name: str = "clipped-backstepping") -> None:
+    def __init__(self, m_1: float, k_row: ArrayLike, c_row: ArrayLike, *, h1: float = H1,
+                 h2: float = H2, law: Literal["clipped", "model-based", "direct"] = "clipped",
+                 model: BoucWen | None = None, eps: float = 1e-6, period: float | None = None,
+                 name: str = "clipped-backstepping") -> None:
         self.m_1 = _positive("m_1", m_1)
         self.h1 = _positive("h1", h1)
         self.h2 = _positive("h2", h2)
@@ -127,7 +129,8 @@ class Backstepping(Controller):
             model=None if model is None else model._model, eps=self.eps, period=self.period)
 
 
-def _design(structure, dampers, law: str, name: str, *, period, h1, h2, eps) -> Backstepping:
+def _design(structure: Any, dampers: Any, law: Literal["clipped", "model-based"], name: str, *,
+            period: float | None, h1: float, h2: float, eps: float) -> Backstepping:
     M = np.asarray(structure.M, float)
     D_s = np.asarray(structure.D_s, float)
     first = np.zeros(M.shape[0])
@@ -150,7 +153,8 @@ def _design(structure, dampers, law: str, name: str, *, period, h1, h2, eps) -> 
 
 
 @register("clipped-backstepping")
-def _clipped_backstepping(structure, dampers, *, v_max=5.0, period=None, h1=H1, h2=H2):
+def _clipped_backstepping(structure: Any, dampers: Any, *, v_max: float = 5.0,
+                          period: float | None = None, h1: Any = H1, h2: Any = H2) -> Any:
     """Backstepping 5.42 with the clipped law 5.48; gains ``h1, h2`` (1/s), default the
     seed's 1e-3, 1e-6."""
     return _design(structure, dampers, "clipped", "clipped-backstepping", period=period,
@@ -158,8 +162,9 @@ def _clipped_backstepping(structure, dampers, *, v_max=5.0, period=None, h1=H1, 
 
 
 @register("model-backstepping")
-def _model_backstepping(structure, dampers, *, v_max=5.0, period=None, h1=H1, h2=H2,
-                        eps=1e-6):
+def _model_backstepping(structure: Any, dampers: Any, *, v_max: float = 5.0,
+                        period: float | None = None, h1: Any = H1, h2: Any = H2,
+                        eps: Any = 1e-6) -> Any:
     """Backstepping 5.42 through the Bouc-Wen inversion 5.49 (online ``z`` observer, RTHT
     scales of the run); gains ``h1, h2`` (1/s), default the seed's 1e-3, 1e-6; ``eps``
     (N/V) the guard of the denominator."""
@@ -168,8 +173,9 @@ def _model_backstepping(structure, dampers, *, v_max=5.0, period=None, h1=H1, h2
 
 
 @register("suspension-backstepping")
-def _suspension_backstepping(structure, dampers=None, *, v_max=1.0, period=None, h1=None,
-                             h2=None, alpha_eq=None):
+def _suspension_backstepping(structure: Any, dampers: Any = None, *, v_max: float = 1.0,
+                             period: float | None = None, h1: Any = None, h2: Any = None,
+                             alpha_eq: Any = None) -> Any:
     """Backstepping 5.60 for the suspension rig (``structure`` a
     `mrctl.suspension.SuspensionRig`; run it with ``rig.simulate(..., controller=c)``);
     gains and period default to `mrctl.suspension.backstepping`'s ``H1, H2, PERIOD``."""

@@ -71,7 +71,8 @@ class BangBang(Controller):
 
 
 @register("bang-bang")
-def _bang_bang(structure, dampers, *, v_max=5.0, period=None, energy="relative"):
+def _bang_bang(structure: Any, dampers: Any, *, v_max: float = 5.0, period: float | None = None,
+               energy: Any = "relative") -> BangBang:
     """Decentralized bang-bang (McClamroch & Gavin 1995). Option: ``energy``
     (``"relative"``, Jansen & Dyke 2000's choice, or ``"absolute"``)."""
     return BangBang(structure, energy=energy, period=period)

@@ -95,18 +95,21 @@ class Scheduled(Controller):
 
 
 @register("uncontrolled")
-def _uncontrolled(structure, dampers, *, v_max=5.0, period=None):
+def _uncontrolled(structure: Any, dampers: Any, *, v_max: float = 5.0,
+                  period: float | None = None) -> Uncontrolled:
     """The bare structure: no damper force at all."""
     return Uncontrolled()
 
 
 @register("passive-off")
-def _passive_off(structure, dampers, *, v_max=5.0, period=None):
+def _passive_off(structure: Any, dampers: Any, *, v_max: float = 5.0,
+                 period: float | None = None) -> Passive:
     """Every damper at 0 V."""
     return Passive(0.0, period=period)
 
 
 @register("passive-on")
-def _passive_on(structure, dampers, *, v_max=5.0, period=None):
+def _passive_on(structure: Any, dampers: Any, *, v_max: float = 5.0,
+                period: float | None = None) -> Passive:
     """Every damper at ``v_max``."""
     return Passive(v_max, period=period)

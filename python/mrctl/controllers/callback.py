@@ -80,6 +80,7 @@ class Callback(Controller):
                                  argument="fn")
         spec: list[tuple[str, int | None]] = []
         for item in outputs:
+            index: Any
             key, index = (item, None) if isinstance(item, str) else tuple(item)
             if key not in GROUPS:
                 raise SettingError(f"argument `outputs` has {key!r}: expected one of "

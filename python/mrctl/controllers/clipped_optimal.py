@@ -77,7 +77,8 @@ class ClippedOptimal(LinearFeedback):
         self.design: LqgDesign = design
 
 
-def _f_max(dampers, v_max, f_max, s_f, xdot_ref):
+def _f_max(dampers: Sequence[Any], v_max: float, f_max: Any, s_f: float,
+           xdot_ref: float) -> Any:
     if f_max is not None:
         return f_max
     try:
@@ -87,8 +88,10 @@ def _f_max(dampers, v_max, f_max, s_f, xdot_ref):
 
 
 @register("clipped-optimal")
-def _clipped_optimal(structure, dampers, *, v_max=5.0, period=None, q_drift=1.0,
-                     q_disp=0.0, r=1.0, Q=None, R=None, gamma=25.0):
+def _clipped_optimal(structure: Any, dampers: Any, *, v_max: float = 5.0,
+                     period: float | None = None, q_drift: Any = 1.0, q_disp: Any = 0.0,
+                     r: Any = 1.0, Q: Any = None, R: Any = None,
+                     gamma: Any = 25.0) -> ClippedOptimal:
     """Clipped-optimal control: LQG (`lqg_design`) + ``v = V_max H((f_c - f) f)``.
 
     Options: ``q_drift`` (1), ``q_disp`` (0), ``r`` (1), ``Q``, ``R``, ``gamma`` (25);
@@ -99,9 +102,11 @@ def _clipped_optimal(structure, dampers, *, v_max=5.0, period=None, q_drift=1.0,
 
 
 @register("modified-clipped-optimal")
-def _modified_clipped_optimal(structure, dampers, *, v_max=5.0, period=None, f_max=None,
-                              s_f=1.0, xdot_ref=XDOT_REF, q_drift=1.0, q_disp=0.0, r=1.0,
-                              Q=None, R=None, gamma=25.0):
+def _modified_clipped_optimal(structure: Any, dampers: Any, *, v_max: float = 5.0,
+                              period: float | None = None, f_max: Any = None, s_f: Any = 1.0,
+                              xdot_ref: Any = XDOT_REF, q_drift: Any = 1.0, q_disp: Any = 0.0,
+                              r: Any = 1.0, Q: Any = None, R: Any = None,
+                              gamma: Any = 25.0) -> ClippedOptimal:
     """Modified clipped-optimal control (Yoshida & Dyke 2004).
 
     Options as ``clipped-optimal``, plus ``f_max`` (N, applied; default the Bouc-Wen

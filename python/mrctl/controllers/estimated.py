@@ -104,8 +104,9 @@ class Estimated(Controller):
 
 
 @register("estimated")
-def _estimated(structure, dampers, *, v_max=5.0, period=None, inner="lyapunov",
-               inner_options=None, sensors=None, noise=None, S_ag=1.0, gamma=25.0):
+def _estimated(structure: Any, dampers: Any, *, v_max: float = 5.0, period: float | None = None,
+               inner: Any = "lyapunov", inner_options: Any = None, sensors: Any = None,
+               noise: Any = None, S_ag: Any = 1.0, gamma: Any = 25.0) -> Estimated:
     """A state law on a Kalman estimate. Options: ``inner`` (one of
     `STATE_LAWS`, default ``"lyapunov"``), ``inner_options`` (its own options),
     ``sensors`` (default every floor's acceleration), ``noise``, ``S_ag``, ``gamma``;

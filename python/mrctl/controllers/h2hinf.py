@@ -156,7 +156,7 @@ class H2Hinf(LinearFeedback):
         self.design = "given" if given else design
 
 
-def _period(period, dt):
+def _period(period: float | None, dt: float | None) -> float:
     """The controller period: ``period``, else 5e-4 s or the run's ``dt`` if longer;
     ``dt`` is checked here, before the design, not after it."""
     if dt is not None:
@@ -167,8 +167,9 @@ def _period(period, dt):
 
 
 @register("h2hinf-model")
-def _h2hinf_model(structure, dampers, *, v_max=5.0, period=None, dt=None, design="mixed",
-                  K=None, eps=1e-6):
+def _h2hinf_model(structure: Any, dampers: Any, *, v_max: float = 5.0, period: float | None = None,
+                  dt: float | None = None, design: Any = "mixed", K: Any = None,
+                  eps: Any = 1e-6) -> H2Hinf:
     """Mixed H2/Hinf (7.3) with the Bouc-Wen inversion 7.29.
 
     Options: ``design`` ("mixed" | "hinf" | "seed" (7.31)), ``K`` (a 1 x 3 gain instead),
@@ -179,8 +180,10 @@ def _h2hinf_model(structure, dampers, *, v_max=5.0, period=None, dt=None, design
 
 
 @register("h2hinf-clipped")
-def _h2hinf_clipped(structure, dampers, *, v_max=5.0, period=None, dt=None, design="mixed",
-                    K=None, f_max=None, s_f=1.0, xdot_ref=XDOT_REF):
+def _h2hinf_clipped(structure: Any, dampers: Any, *, v_max: float = 5.0,
+                    period: float | None = None, dt: float | None = None, design: Any = "mixed",
+                    K: Any = None, f_max: Any = None, s_f: Any = 1.0,
+                    xdot_ref: Any = XDOT_REF) -> H2Hinf:
     """Mixed H2/Hinf (7.3) with the modified clipped algorithm (Yoshida & Dyke 2004).
 
     Options as ``h2hinf-model``, plus ``f_max`` (N, applied; default the Bouc-Wen

@@ -4,13 +4,15 @@ al. 1974) and ``groundhook`` (Valasek et al. 1997); the laws are
 
 from __future__ import annotations
 
+from typing import Any
+
 from ..exceptions import ParameterError
 from ._registry import register
 
 __all__: list[str] = []
 
 
-def _hook(name: str, structure, c, period):
+def _hook(name: str, structure: Any, c: float | None, period: float | None) -> Any:
     from ..suspension import hooks
     from ..suspension.rig import SuspensionRig
 
@@ -23,7 +25,8 @@ def _hook(name: str, structure, c, period):
 
 
 @register("skyhook")
-def _skyhook(structure, dampers=None, *, v_max=1.0, period=None, c=None):
+def _skyhook(structure: Any, dampers: Any = None, *, v_max: float = 1.0,
+             period: float | None = None, c: Any = None) -> Any:
     """Skyhook on the rig's body (``structure`` a `mrctl.suspension.SuspensionRig`):
     on-off by default, continuous with ``c`` (N s/m; `mrctl.suspension.hooks.C_SKY` is
     mrctl's suggested value); period default 1 ms."""
@@ -31,7 +34,8 @@ def _skyhook(structure, dampers=None, *, v_max=1.0, period=None, c=None):
 
 
 @register("groundhook")
-def _groundhook(structure, dampers=None, *, v_max=1.0, period=None, c=None):
+def _groundhook(structure: Any, dampers: Any = None, *, v_max: float = 1.0,
+                period: float | None = None, c: Any = None) -> Any:
     """Groundhook on the rig's wheel (``structure`` a `mrctl.suspension.SuspensionRig`):
     on-off by default, continuous with ``c`` (N s/m); period default 1 ms."""
     return _hook("groundhook", structure, c, period)

@@ -46,10 +46,11 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 import scipy.linalg as sla
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from ..exceptions import InfeasibleDesign, NonFiniteError, ParameterError, SettingError, \
     ShapeError
+from .._typing import FloatArray
 from ..structures import Structure
 
 __all__ = ["SENSORS", "FORCE_INPUTS", "KalmanDesign", "kalman_design", "estimator_matrices",
@@ -91,7 +92,7 @@ class KalmanDesign:
         Sampling period (s).
     """
 
-    sensors: list
+    sensors: list[tuple[str, int]]
     L: NDArray[np.float64]
     P: NDArray[np.float64]
     P_post: NDArray[np.float64]
@@ -101,7 +102,7 @@ class KalmanDesign:
     D_m: NDArray[np.float64]
     Q_d: NDArray[np.float64]
     R_d: NDArray[np.float64]
-    channels: list
+    channels: list[tuple[str, int]]
     S: NDArray[np.float64]
     force: str
     period: float
@@ -111,7 +112,7 @@ class KalmanDesign:
         """Estimator poles: the eigenvalues of ``Phi (I - L C_m)`` (inside the unit
         circle)."""
         nz = self.Phi.shape[0]
-        return np.linalg.eigvals(self.Phi @ (np.eye(nz) - self.L @ self.C_m))
+        return np.linalg.eigvals(self.Phi @ (np.eye(nz) - self.L @ self.C_m)).astype(np.complex128)
 
 
 def _sensors(sensors: Any, n: int, n_d: int) -> list[tuple[str, int]]:
@@ -143,7 +144,8 @@ def _sensors(sensors: Any, n: int, n_d: int) -> list[tuple[str, int]]:
     return out
 
 
-def sensor_model(structure: Structure, sensors: Sequence[tuple[str, int]]):
+def sensor_model(structure: Structure, sensors: Sequence[tuple[str, int]]
+                 ) -> tuple[FloatArray, FloatArray, list[tuple[str, int]], FloatArray]:
     """``(C_m, D_m, channels, S)`` of ``sensors`` (see `KalmanDesign`).
 
     Examples
@@ -191,7 +193,8 @@ def sensor_model(structure: Structure, sensors: Sequence[tuple[str, int]]):
     return np.array(rows_c), np.array(rows_d), channels, S
 
 
-def sampled_model(structure: Structure, period: float, S_ag: float = 1.0):
+def sampled_model(structure: Structure, period: float,
+                  S_ag: float = 1.0) -> tuple[FloatArray, FloatArray, FloatArray]:
     """``(Phi, Gamma, Q_d)``: the model sampled at ``period`` with the forces held and
     the process noise covariance of a white ground acceleration of intensity ``S_ag``
     (Van Loan 1978)."""
@@ -315,7 +318,9 @@ def kalman_design(structure: Structure, period: float, *,
                         S=S, force=force, period=float(period))
 
 
-def estimator_matrices(kf: KalmanDesign, K: NDArray | None = None):
+def estimator_matrices(kf: KalmanDesign, K: ArrayLike | None = None
+                       ) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray,
+                                  list[tuple[str, int]]]:
     """The filter as a discrete system from the loop's measured outputs to the state
     estimate: ``(A, B, C, D, outputs)`` with output ``zhat`` and inputs ``outputs``
     (``kf.channels``, then the damper forces if measured).

@@ -8,7 +8,7 @@ ch. 6 (discretized by Tustin or ZOH) and the static H2/Hinf gains of ch. 7.
 
 from __future__ import annotations
 
-from typing import Any, Sequence
+from typing import Any, Literal, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -17,6 +17,9 @@ from .. import _core
 from ..dampers import BoucWen, Damper
 from ..exceptions import NonFiniteError, ParameterError, SettingError, ShapeError
 from .base import Controller
+
+#: The laws of `LinearFeedback` (see its docstring).
+Law = Literal["clipped", "modified-clipped", "bouc-wen-inverse", "magnitude", "direct"]
 
 __all__ = ["LinearFeedback", "OUTPUT_NAMES", "LAWS"]
 
@@ -104,7 +107,7 @@ class LinearFeedback(Controller):
     """
 
     def __init__(self, outputs: Sequence[tuple[str, int]], A: ArrayLike, B: ArrayLike,
-                 C: ArrayLike, D: ArrayLike, *, law: str, period: float,
+                 C: ArrayLike, D: ArrayLike, *, law: Law, period: float,
                  f_max: float | Sequence[float] | None = None,
                  models: Sequence[Damper] | None = None, eps: float = 1e-6,
                  alpha_a: float | Sequence[float] | None = None,
@@ -202,7 +205,7 @@ class LinearFeedback(Controller):
 
     @classmethod
     def from_lti(cls, sys: Any, period: float, method: str = "tustin", *,
-                 law: str, outputs: Sequence[tuple[str, int]] | None = None,
+                 law: Law, outputs: Sequence[tuple[str, int]] | None = None,
                  prewarp: float | None = None, **kwargs: Any) -> "LinearFeedback":
         """From a python-control or scipy.signal linear system ``sys`` (inputs the
         measured ``outputs``, outputs one desired force or command per damper).

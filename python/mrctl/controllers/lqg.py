@@ -44,13 +44,15 @@ The compensator from ``[acc; force]`` to ``f_c`` is returned as a discrete
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import scipy.linalg as sla
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from ..exceptions import InfeasibleDesign, NonFiniteError, ParameterError, SettingError, \
     ShapeError
+from .._typing import FloatArray
 from ..structures import Structure
 from .kalman import KalmanDesign, estimator_matrices, kalman_design
 
@@ -113,8 +115,9 @@ def story_stiffness(structure: Structure) -> NDArray[np.float64]:
     return np.abs(np.diag(Dinv.T @ structure.K @ Dinv))
 
 
-def _weights(structure: Structure, q_drift: float, q_disp: float, r: float, Q: NDArray | None,
-             R: NDArray | None, N: NDArray | None):
+def _weights(structure: Structure, q_drift: float, q_disp: float, r: float,
+             Q: ArrayLike | None, R: ArrayLike | None,
+             N: ArrayLike | None) -> tuple[FloatArray, FloatArray, FloatArray | None]:
     """The validated ``(Q, R, N)`` (``N`` None when not given)."""
     n, n_d = structure.n_dof, structure.n_dampers
     if Q is None:
@@ -170,12 +173,12 @@ def _weights(structure: Structure, q_drift: float, q_disp: float, r: float, Q: N
             raise ParameterError("argument `N`: the cost z'Qz + 2z'Nf + f'Rf must be "
                                  "nonnegative (Q - N R^-1 N^T positive semidefinite)",
                                  argument="N")
-    return Q, R, N
+    return np.asarray(Q, float), np.asarray(R, float), N
 
 
 def lqr_gain(structure: Structure, *, q_drift: float = 1.0, q_disp: float = 0.0,
-             r: float = 1.0, Q: NDArray | None = None, R: NDArray | None = None,
-             N: NDArray | None = None) -> tuple[NDArray[np.float64], NDArray[np.float64],
+             r: float = 1.0, Q: ArrayLike | None = None, R: ArrayLike | None = None,
+             N: ArrayLike | None = None) -> tuple[FloatArray, FloatArray,
                                                 NDArray[np.float64]]:
     """The continuous LQR gain ``K`` (``f_c = -K z``) and its weights ``(K, Q, R)``.
 
@@ -245,7 +248,8 @@ class LqrDesign:
     poles: NDArray[np.complex128] | None = None
 
 
-def _sampled_cost(model: StructureModel, W: NDArray, period: float):
+def _sampled_cost(model: StructureModel, W: NDArray[np.float64],
+                  period: float) -> tuple[FloatArray, FloatArray, FloatArray]:
     """``(Phi, Gamma, W_d)``: the ZOH model and ``W_d = int_0^T e^{F^T t} W e^{F t} dt``
     with ``F = [[A, B], [0, 0]]`` (Van Loan 1978, Theorem 1). ``W_d`` is linear in
     ``W``: it is computed for ``W / max|W|`` (so the weights' scale does not drive the
@@ -264,8 +268,8 @@ def _sampled_cost(model: StructureModel, W: NDArray, period: float):
 
 
 def lqr_design(structure: Structure, *, q_drift: float = 1.0, q_disp: float = 0.0,
-               r: float = 1.0, Q: NDArray | None = None, R: NDArray | None = None,
-               N: NDArray | None = None, regulator: str = "continuous",
+               r: float = 1.0, Q: ArrayLike | None = None, R: ArrayLike | None = None,
+               N: ArrayLike | None = None, regulator: str = "continuous",
                period: float | None = None) -> LqrDesign:
     """The LQR of ``structure`` with its Riccati solution and poles.
 
@@ -299,7 +303,8 @@ def lqr_design(structure: Structure, *, q_drift: float = 1.0, q_disp: float = 0.
             K = np.linalg.solve(R, model.B.T @ P)
         else:
             K = np.linalg.solve(R, model.B.T @ P + N.T)
-        return LqrDesign(K=K, P=P, Q=Q, R=R, N=N, poles=np.linalg.eigvals(model.A - model.B @ K))
+        return LqrDesign(K=K, P=P, Q=Q, R=R, N=N, poles=np.linalg.eigvals(model.A - model.B @ K)
+                         .astype(np.complex128))
     if period is None or not (np.isfinite(period) and period > 0):
         raise SettingError(f"argument `period` = {period!r}: the discrete regulator needs a "
                            "finite period > 0", argument="period")
@@ -315,10 +320,10 @@ def lqr_design(structure: Structure, *, q_drift: float = 1.0, q_disp: float = 0.
     K = np.linalg.solve(Rd + Gamma.T @ P @ Gamma, Gamma.T @ P @ Phi + Nd.T)
     return LqrDesign(K=K, P=P, Q=Q, R=R, N=N, regulator="discrete", period=float(period),
                      Q_d=Qd, R_d=Rd, N_d=Nd, Phi=Phi, Gamma=Gamma,
-                     poles=np.linalg.eigvals(Phi - Gamma @ K))
+                     poles=np.linalg.eigvals(Phi - Gamma @ K).astype(np.complex128))
 
 
-def _zoh(model: StructureModel, period: float):
+def _zoh(model: StructureModel, period: float) -> tuple[FloatArray, FloatArray, FloatArray]:
     """``Phi, Gamma`` (ZOH of ``f``) and the process noise covariance ``Q_d`` of a
     unit-density white ``a_g`` over one period (Van Loan 1978)."""
     nz, n_d = model.B.shape
@@ -336,7 +341,7 @@ def _zoh(model: StructureModel, period: float):
 
 
 def kalman_gain(structure: Structure, period: float, *,
-                gamma: float = 25.0) -> tuple[NDArray, NDArray, NDArray]:
+                gamma: float = 25.0) -> tuple[FloatArray, FloatArray, FloatArray]:
     """The discrete Kalman gain ``L`` of the current estimate from the floor
     accelerations, with ``Phi, Gamma`` of the sampled model: ``(L, Phi, Gamma)``.
 
@@ -391,7 +396,7 @@ class LqgDesign:
     B: NDArray[np.float64]
     C: NDArray[np.float64]
     D: NDArray[np.float64]
-    outputs: list
+    outputs: list[tuple[str, int]]
     K: NDArray[np.float64]
     L: NDArray[np.float64]
     Q: NDArray[np.float64]
@@ -405,23 +410,32 @@ class LqgDesign:
     @property
     def regulator_poles(self) -> NDArray[np.complex128]:
         """Poles of the regulated state feedback (see `LqrDesign.poles`)."""
+        if self.lqr is None:
+            raise ParameterError("this LqgDesign holds no regulator design (`lqr`)",
+                                 argument="lqr")
+        if self.lqr.poles is None:
+            raise ParameterError("this LqgDesign's regulator holds no poles", argument="lqr")
         return self.lqr.poles
 
     @property
     def estimator_poles(self) -> NDArray[np.complex128]:
         """Poles of the estimation error, ``eig(Phi (I - L C_m))``."""
+        if self.kalman is None:
+            raise ParameterError("this LqgDesign holds no filter design (`kalman`)",
+                                 argument="kalman")
         return self.kalman.poles
 
     @property
     def compensator_poles(self) -> NDArray[np.complex128]:
         """Poles of the discrete compensator, ``eig(A)``."""
-        return np.linalg.eigvals(self.A)
+        return np.linalg.eigvals(self.A).astype(np.complex128)
 
 
 def lqg_design(structure: Structure, period: float = 1e-3, *, q_drift: float = 1.0,
-               q_disp: float = 0.0, r: float = 1.0, Q: NDArray | None = None,
-               R: NDArray | None = None, gamma: float = 25.0, N: NDArray | None = None,
-               regulator: str = "continuous", sensors=None, noise=None, S_ag: float = 1.0,
+               q_disp: float = 0.0, r: float = 1.0, Q: ArrayLike | None = None,
+               R: ArrayLike | None = None, gamma: float = 25.0, N: ArrayLike | None = None,
+               regulator: str = "continuous", sensors: Any = None, noise: Any = None,
+               S_ag: float = 1.0,
                force: str = "measured") -> LqgDesign:
     """The LQG compensator of ``structure`` at ``period`` (see the module docstring).
 

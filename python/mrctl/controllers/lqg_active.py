@@ -67,9 +67,10 @@ class LqgActive(LinearFeedback):
 
 
 @register("lqg-active")
-def _lqg_active(structure, dampers, *, v_max=5.0, period=None, sensors=None, noise=None,
-                S_ag=1.0, gamma=25.0, q_drift=1.0, q_disp=0.0, r=1.0, Q=None, R=None, N=None,
-                regulator="continuous"):
+def _lqg_active(structure: Any, dampers: Any, *, v_max: float = 5.0, period: float | None = None,
+                sensors: Any = None, noise: Any = None, S_ag: Any = 1.0, gamma: Any = 25.0,
+                q_drift: Any = 1.0, q_disp: Any = 0.0, r: Any = 1.0, Q: Any = None, R: Any = None,
+                N: Any = None, regulator: Any = "continuous") -> LqgActive:
     """The ideal active LQG (for `mrctl.devices.IdealActuator` devices; the command is
     the force, N). Options as `LqgActive`; the weights default to clipped-optimal's, the
     period to 1 ms.

@@ -26,6 +26,7 @@ from typing import Any
 import numpy as np
 import scipy.signal
 
+from .._typing import FloatArray
 from ..exceptions import NonFiniteError, ParameterError, SettingError, ShapeError
 
 __all__ = ["discrete_matrices", "continuous_matrices", "sampling_time", "input_signals",
@@ -38,7 +39,7 @@ METHODS = {"tustin": "bilinear", "zoh": "zoh"}
 DT_RTOL = 1e-9
 
 
-def _control():
+def _control() -> Any:  # the python-control module, or None (untyped)
     try:
         import control  # noqa: PLC0415 (optional dependency)
     except ImportError:  # pragma: no cover - exercised only without python-control
@@ -87,7 +88,7 @@ def sampling_time(sys: Any) -> float | bool:
         "or TransferFunction, or a scipy.signal lti/dlti", argument="sys")
 
 
-def _state_space(sys: Any) -> tuple[np.ndarray, ...]:
+def _state_space(sys: Any) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
     """``(A, B, C, D)`` of ``sys`` as float arrays, in its own time domain."""
     if _is_control(sys):
         ctl = _control()

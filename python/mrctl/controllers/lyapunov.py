@@ -113,7 +113,8 @@ class Lyapunov(Controller):
 
 
 @register("lyapunov")
-def _lyapunov(structure, dampers, *, v_max=5.0, period=None, Q=None, P=None):
+def _lyapunov(structure: Any, dampers: Any, *, v_max: float = 5.0, period: float | None = None,
+              Q: Any = None, P: Any = None) -> Lyapunov:
     """Lyapunov control (Jansen & Dyke 2000). Options: ``Q`` (default ``diag(K, M)``)
     or ``P``."""
     return Lyapunov(structure, Q=Q, P=P, period=period)

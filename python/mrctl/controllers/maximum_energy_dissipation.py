@@ -15,6 +15,8 @@ bang-bang law with the absolute energy is `mrctl.controllers.BangBang`.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from .. import _core
@@ -55,7 +57,8 @@ class MaximumEnergyDissipation(Controller):
 
 
 @register("maximum-energy-dissipation")
-def _maximum_energy_dissipation(structure, dampers, *, v_max=5.0, period=None):
+def _maximum_energy_dissipation(structure: Any, dampers: Any, *, v_max: float = 5.0,
+                                period: float | None = None) -> MaximumEnergyDissipation:
     """Maximum energy dissipation (Jansen & Dyke 2000): each damper on while it
     dissipates the relative vibratory energy. No options."""
     return MaximumEnergyDissipation(structure, period=period)

@@ -125,8 +125,9 @@ class ModulatedHomogeneousFriction(Controller):
 
 
 @register("modulated-homogeneous-friction")
-def _modulated_homogeneous_friction(structure, dampers, *, v_max=5.0, period=None,
-                                    g_n=None, zeta=DEFAULT_ZETA):
+def _modulated_homogeneous_friction(structure: Any, dampers: Any, *, v_max: float = 5.0,
+                                    period: float | None = None, g_n: Any = None,
+                                    zeta: Any = DEFAULT_ZETA) -> ModulatedHomogeneousFriction:
     """Modulated homogeneous friction (Inaudi 1997; Jansen & Dyke 2000). Options:
     ``g_n`` (N/m per damper) or ``zeta`` (default 0.1: ``g_n = pi zeta k_i / 2``, k_i
     the stiffness across damper i; a design choice of mrctl)."""

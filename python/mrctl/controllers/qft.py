@@ -181,6 +181,7 @@ class QftController(LinearFeedback):
         C = sla.block_diag(*(b[2] for b in blocks))
         D = sla.block_diag(*(b[3] for b in blocks))
         signed_force = law == "clipped" and names == ("three-story-g1",)  # 6.29: F_mr
+        kw: dict[str, Any]
         if law == "model":
             self.voltage_law = "magnitude-inverse"
             kw = dict(law="magnitude", alpha_a=alpha_a, alpha_b=alpha_b)
@@ -197,15 +198,16 @@ class QftController(LinearFeedback):
         self.input_unit = unit
 
 
-def _period(period, dt):
+def _period(period: float | None, dt: float | None) -> float:
     if period is not None:
         return period
     return DEFAULT_PERIOD if dt is None else max(dt, DEFAULT_PERIOD)
 
 
 @register("qft-clipped")
-def _qft_clipped(structure, dampers, *, v_max=5.0, period=None, dt=None, design=None,
-                 method="tustin", input_unit=None):
+def _qft_clipped(structure: Any, dampers: Any, *, v_max: float = 5.0, period: float | None = None,
+                 dt: float | None = None, design: Any = None, method: Any = "tustin",
+                 input_unit: Any = None) -> QftController:
     """Clipped QFT (6.3): the force of 6.29 (3-story) with ``v = V_max H((f_c - f) f)``,
     or z_0 U_d of 6.20/6.21 (6-story; 6.37 with ``design="G2"``) with the clipped law on
     magnitudes ``v = V_max H(|f_c| - |f|)``, from the floor displacement.
@@ -219,8 +221,9 @@ def _qft_clipped(structure, dampers, *, v_max=5.0, period=None, dt=None, design=
 
 
 @register("qft-model")
-def _qft_model(structure, dampers, *, v_max=5.0, period=None, dt=None, design=None,
-               method="tustin", input_unit=None):
+def _qft_model(structure: Any, dampers: Any, *, v_max: float = 5.0, period: float | None = None,
+               dt: float | None = None, design: Any = None, method: Any = "tustin",
+               input_unit: Any = None) -> QftController:
     """Model-based QFT (6.3): ``U_d`` of 6.37 (3-story) or 6.20/6.21 (6-story) from the
     floor displacement, ``v = (|U_d| - alpha_mra) / alpha_mrb`` (6.9, 6.31 inverted on
     the magnitude), clipped to ``[0, V_max]``.

@@ -141,9 +141,10 @@ class SlidingMode(Controller):
 
 
 @register("sliding-mode")
-def _sliding_mode(structure, dampers, *, v_max=5.0, period=None, law=None, f_sw=None,
-                  a_ref=3.0, tau=0.01, q_drift=1.0, q_disp=0.0, r=1.0, Q=None, R=None,
-                  eps=1e-6):
+def _sliding_mode(structure: Any, dampers: Any, *, v_max: float = 5.0, period: float | None = None,
+                  law: Any = None, f_sw: Any = None, a_ref: Any = 3.0, tau: Any = 0.01,
+                  q_drift: Any = 1.0, q_disp: Any = 0.0, r: Any = 1.0, Q: Any = None, R: Any = None,
+                  eps: Any = 1e-6) -> SlidingMode:
     """Sliding mode control. Options: ``law`` (default ``"bouc-wen-inverse"`` for
     Bouc-Wen dampers, else ``"clipped"``), ``f_sw``, ``a_ref`` (3 m/s^2), ``tau``
     (10 ms), the LQR weights ``q_drift`` (1), ``q_disp`` (0), ``r`` (1), ``Q``, ``R``,

@@ -82,7 +82,7 @@ class Damper:
             self._model = self._core_class(**params)
         except (TypeError, OverflowError) as exc:  # a value of the wrong type
             items = params.items()
-            bad = ([k for k, v in items if v is not None and not isinstance(v, numbers.Real)]
+            bad: list[str | None] = ([k for k, v in items if v is not None and not isinstance(v, numbers.Real)]
                    or [k for k, v in items if v is None] or [None])
             raise ParameterError(
                 f"{type(self).__name__}: argument `{bad[0]}`: {exc}", argument=bad[0]
@@ -196,6 +196,6 @@ class Damper:
         return f"{type(self).__name__}({inner})"
 
     def __eq__(self, other: object) -> bool:
-        return type(other) is type(self) and other.params == self.params  # type: ignore[attr-defined]
+        return type(other) is type(self) and other.params == self.params
 
     __hash__ = None  # type: ignore[assignment]

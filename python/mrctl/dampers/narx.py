@@ -138,7 +138,9 @@ class NARX:
     ) -> None:
         weights = {name: _array(name, a, 2) for name, a in (("W1", W1), ("W2", W2), ("W3", W3))}
         biases = {name: _array(name, a, 1) for name, a in (("b1", b1), ("b2", b2), ("b3", b3))}
-        vec = lambda name, a: None if a is None else as_history(name, a).tolist()  # noqa: E731
+        def vec(name: str, a: ArrayLike | None) -> list[float] | None:
+            return None if a is None else as_history(name, a).tolist()
+
         self._model = _core.NARX(
             **weights,
             **biases,
@@ -147,10 +149,10 @@ class NARX:
             hidden_sizes=_ints("hidden_sizes", hidden_sizes),
             input_gain=vec("input_gain", input_gain),
             input_offset=vec("input_offset", input_offset),
-            input_ymin=_float("input_ymin", input_ymin),
+            input_ymin=real("input_ymin", input_ymin, finite=False),
             output_gain=_float("output_gain", output_gain),
             output_offset=_float("output_offset", output_offset),
-            output_ymin=_float("output_ymin", output_ymin),
+            output_ymin=real("output_ymin", output_ymin, finite=False),
             sample_period=_float("sample_period", sample_period),
         )
 

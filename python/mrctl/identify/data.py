@@ -326,7 +326,8 @@ def one_line(message: object) -> str:
 
 
 def load(path: str | Path, columns: str | Sequence[str],
-         units: str | Sequence[str] | Mapping[str, str], *, voltage: float | None = None, current: float | None = None,
+         units: str | Sequence[str] | Mapping[str, str], *, voltage: float | None = None,
+         current: float | None = None,
          velocity_cutoff: float | None = 80.0, name: str | None = None,
          meta: Mapping[str, Any] | None = None) -> DamperTest:
     """Read a damper test from CSV or whitespace-separated text.
@@ -368,7 +369,8 @@ def load(path: str | Path, columns: str | Sequence[str],
         Bad columns, time, values, or a test with zero motion (see `DamperTest`).
     """
     path = Path(path)
-    roles, where = [], []
+    roles: list[str] = []
+    where: list[str | int] = []
     for k, item in enumerate(_parse_list(columns, "columns")):
         role, _, col = item.partition("=")
         role = role.strip()
@@ -400,15 +402,15 @@ def load(path: str | Path, columns: str | Sequence[str],
 
     header, table = _read_table(path)
     data: dict[str, NDArray[np.float64]] = {}
-    for role, col in zip(roles, where):
-        if isinstance(col, str) and not col.lstrip("-").isdigit():
-            if header is None or col not in header:
-                raise ParameterError(f"argument `columns`: no column named {col!r} in {path}"
+    for role, at in zip(roles, where):
+        if isinstance(at, str) and not at.lstrip("-").isdigit():
+            if header is None or at not in header:
+                raise ParameterError(f"argument `columns`: no column named {at!r} in {path}"
                                      + (f" (header: {', '.join(header)})" if header else
                                         " (the file has no header)"), argument="columns")
-            j = header.index(col)
+            j = header.index(at)
         else:
-            j = int(col)
+            j = int(at)
         if not 0 <= j < table.shape[1]:
             raise ShapeError(f"argument `columns`: column {j} of `{role}` is beyond the "
                              f"{table.shape[1]} columns of {path}", argument="columns")
@@ -420,7 +422,8 @@ def load(path: str | Path, columns: str | Sequence[str],
             raise ShapeError(f"column `{role}` of {path} has {int((~bad).sum())} values for "
                              f"{a.size} rows: mismatched column lengths", argument="columns")
         data[role] = a * factors[role]
-    command, v = "voltage", None
+    command = "voltage"
+    v: NDArray[np.float64] | float | None = None
     if "v" in data:
         v = data["v"]
     elif "i" in data:
@@ -444,6 +447,8 @@ def load(path: str | Path, columns: str | Sequence[str],
         xdot = central_difference_velocity(data["t"], data["x"], velocity_cutoff)
         info["velocity"] = (f"central differences after a {velocity_cutoff} Hz zero-phase "
                             "Butterworth low-pass" if velocity_cutoff else "central differences")
+    if not isinstance(v, np.ndarray):  # a constant command all along the test
+        v = np.full(data["t"].shape, float(v))
     return DamperTest(t=data["t"], x=data["x"], xdot=xdot, f=data["f"], v=v, command=command,
                       name=name or path.name, meta={**info, **(meta or {})})
 

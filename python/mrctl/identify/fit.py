@@ -201,7 +201,9 @@ class FitResult:
 
     def as_dict(self) -> dict[str, Any]:
         """A JSON-able summary (SI units)."""
-        clean = lambda d: {k: (None if v is None else float(v)) for k, v in d.items()}  # noqa
+        def clean(d: Mapping[str, float | None]) -> dict[str, float | None]:
+            return {k: (None if v is None else float(v)) for k, v in d.items()}
+
         return {
             "model": self.model_name, "params": clean(self.params),
             "stderr": clean(self.stderr), "coordinates": clean(self.coordinates),
@@ -296,13 +298,14 @@ def fit(model: str | Form, tests: DamperTest | Sequence[DamperTest], *,
         if k not in known:
             raise ParameterError(f"argument `fixed`: {k!r} is not a coordinate of {form.name} "
                                  f"({', '.join(sorted(known))})", argument="fixed")
-    for k, (lo, hi) in (bounds or {}).items():
+    for k, (b_lo, b_hi) in (bounds or {}).items():
         idx = [c.name for c in coords].index(k) if k in [c.name for c in coords] else None
-        if idx is None or not lo < hi:
-            raise ParameterError(f"argument `bounds`: bad entry {k!r}: ({lo}, {hi})",
+        if idx is None or not b_lo < b_hi:
+            raise ParameterError(f"argument `bounds`: bad entry {k!r}: ({b_lo}, {b_hi})",
                                  argument="bounds")
         c = coords[idx]
-        coords[idx] = Coord(c.name, lo, float(np.clip(c.guess, lo, hi)), hi, c.log and lo > 0,
+        coords[idx] = Coord(c.name, b_lo, float(np.clip(c.guess, b_lo, b_hi)), b_hi,
+                            c.log and b_lo > 0,
                             c.slope_of)
     coords = [c for c in coords if c.name not in fixed]
     if not coords:

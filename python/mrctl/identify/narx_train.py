@@ -20,11 +20,12 @@ clipped to the commands it was trained on. It also runs in Rust (the ``v`` chann
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Sequence
+from typing import Any, Callable, Sequence
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
+from .._typing import FloatArray
 from ..dampers import NARX
 from ..exceptions import ParameterError, TimeVectorError
 from ..metrics import ErrorNorms, error_norms
@@ -66,6 +67,11 @@ def _regressors(chans: Sequence[NDArray[np.float64]], y: NDArray[np.float64],
     return np.column_stack(cols), y[m:]
 
 
+def _normalized(a: FloatArray, gm: tuple[float, float]) -> FloatArray:
+    """``a`` mapped by the min-max map ``gm = (gain, offset)`` (`_minmax`) to [-1, 1]."""
+    return gm[0] * (a - gm[1]) - 1.0
+
+
 class _Mlp:
     """Weights of the 2-hidden-layer tanh network packed in one vector."""
 
@@ -90,7 +96,7 @@ class _Mlp:
                          if len(s) == 2 else np.zeros(s))
         return np.concatenate(parts)
 
-    def forward(self, w: NDArray[np.float64], X: NDArray[np.float64]):
+    def forward(self, w: FloatArray, X: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
         W1, b1, W2, b2, W3, b3 = self.unpack(w)
         a1 = np.tanh(X @ W1.T + b1)
         a2 = np.tanh(a1 @ W2.T + b2)
@@ -107,7 +113,9 @@ class _Mlp:
                           np.ones((n, 1))])
 
 
-def _levenberg_marquardt(fun, jac, w, max_iter, ftol=1e-10):
+def _levenberg_marquardt(fun: Callable[[FloatArray], FloatArray],
+                         jac: Callable[[FloatArray], FloatArray], w: FloatArray, max_iter: int,
+                         ftol: float = 1e-10) -> tuple[FloatArray, float, int]:
     """Levenberg-Marquardt on the normal equations, as MATLAB's ``trainlm`` (Hagan &
     Menhaj 1994, IEEE Trans. Neural Netw. 5(6):989-993): ``(J^T J + mu diag) dw =
     -J^T r``, ``mu`` divided by 3 on success and multiplied by 4 on failure. Returns
@@ -142,24 +150,35 @@ def _levenberg_marquardt(fun, jac, w, max_iter, ftol=1e-10):
     return w, cost, 0
 
 
-def _train_static(X, y, hidden, seed, max_nfev, ridge, max_rows, restarts=2):
-    mlp = _Mlp(X.shape[1], tuple(hidden))
+def _train_static(X: FloatArray, y: FloatArray, hidden: Sequence[int], seed: int, max_nfev: int,
+                  ridge: float, max_rows: int,
+                  restarts: int = 2) -> tuple[_Mlp, tuple[FloatArray, float, int]]:
+    h1, h2 = hidden
+    mlp = _Mlp(X.shape[1], (h1, h2))
     rng = np.random.default_rng(seed)
     if X.shape[0] > max_rows:  # a seeded subsample of the regression rows
         keep = np.sort(rng.choice(X.shape[0], size=max_rows, replace=False))
         X, y = X[keep], y[keep]
     lam = np.sqrt(ridge)
-    fun = lambda w: np.concatenate([mlp.forward(w, X)[0] - y, lam * w])  # noqa: E731
-    jac = lambda w: np.vstack([mlp.jac(w, X), lam * np.eye(w.size)])  # noqa: E731
-    best = None
+
+    def fun(w: FloatArray) -> FloatArray:
+        return np.concatenate([mlp.forward(w, X)[0] - y, lam * w])
+
+    def jac(w: FloatArray) -> FloatArray:
+        return np.vstack([mlp.jac(w, X), lam * np.eye(w.size)])
+
+    best: tuple[FloatArray, float, int] | None = None
     for _ in range(restarts):
         w, cost, status = _levenberg_marquardt(fun, jac, mlp.init(rng), max_nfev)
         if best is None or cost < best[1]:
             best = (w, cost, status)
+    assert best is not None  # restarts >= 1
     return mlp, best
 
 
-def _to_net(mlp: _Mlp, w, in_delays, fb_delays, in_map, out_map, dt) -> NARX:
+def _to_net(mlp: _Mlp, w: ArrayLike, in_delays: Sequence[int], fb_delays: Sequence[int],
+            in_map: Sequence[tuple[float, float]], out_map: tuple[float, float],
+            dt: float) -> NARX:
     W1, b1, W2, b2, W3, b3 = mlp.unpack(np.asarray(w, dtype=float))
     return NARX(W1, b1, W2, b2, W3, b3, input_delays=list(in_delays),
                 feedback_delays=list(fb_delays), hidden_sizes=list(mlp.h),
@@ -255,7 +274,7 @@ def train_narx(tests: Sequence[DamperTest], *, hidden: tuple[int, int] = (10, 4)
     allc = {k: np.concatenate([getattr(d, k) for d in tests]) for k in ("x", "xdot", "v", "f")}
     in_map = [_minmax(allc[k]) for k in ("x", "xdot", "v")]
     out_map = _minmax(allc["f"])
-    nrm = lambda a, gm: gm[0] * (a - gm[1]) - 1.0  # noqa: E731
+    nrm = _normalized
     Xs, ys = [], []
     for d in tests:
         X, y = _regressors([nrm(d.x, in_map[0]), nrm(d.xdot, in_map[1]), nrm(d.v, in_map[2])],
@@ -279,7 +298,7 @@ def train_narx(tests: Sequence[DamperTest], *, hidden: tuple[int, int] = (10, 4)
     if refine_nfev > 0:
         short = [d.window(None, d.t[min(d.n - 1, refine_window + memory)]) for d in tests]
 
-        def resid(wv):
+        def resid(wv: FloatArray) -> FloatArray:
             net = _to_net(mlp, wv, input_delays, feedback_delays, in_map, out_map, dt)
             out = []
             for d in short:
@@ -325,7 +344,7 @@ def train_inverse(tests: Sequence[DamperTest], *, hidden: tuple[int, int] = (10,
                              argument="tests")
     in_map = [_minmax(allc[k]) for k in ("x", "xdot", "f")]
     out_map = _minmax(allc["v"])
-    nrm = lambda a, gm: gm[0] * (a - gm[1]) - 1.0  # noqa: E731
+    nrm = _normalized
     Xs, ys = [], []
     for d in tests:
         X, y = _regressors([nrm(d.x, in_map[0]), nrm(d.xdot, in_map[1]), nrm(d.f, in_map[2])],

@@ -14,10 +14,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable, Mapping, Sequence
+from typing import TYPE_CHECKING, Callable, Mapping, Sequence
 
 import numpy as np
 from numpy.typing import NDArray
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 from ..metrics import ErrorNorms, error_norms
 from .data import DamperTest
@@ -114,7 +117,7 @@ def format_table(rows: Sequence[Row], title: str = "Table 3.1 (recomputed)") -> 
 
 
 def plot_loops(test: DamperTest, predictions: Mapping[str, NDArray[np.float64]],
-               path: str | Path | None = None, transient: float = 0.0):
+               path: str | Path | None = None, transient: float = 0.0) -> Figure:
     """Force-displacement and force-velocity loops of ``test`` and of each prediction.
 
     Returns the matplotlib figure; saves it to ``path`` if given (Agg backend).

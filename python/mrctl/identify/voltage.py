@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from typing import Any, Sequence
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ..exceptions import ParameterError
 from .data import DamperTest
@@ -80,7 +81,7 @@ def fit_each(model: str, tests: Sequence[DamperTest], **kw: Any) -> list[FitResu
     return [fit(model, d, voltage_dependent=False, **kw) for d in tests]
 
 
-def trends(per_test: Sequence[FitResult], levels: Sequence[float]) -> dict[str, Trend]:
+def trends(per_test: Sequence[FitResult], levels: ArrayLike) -> dict[str, Trend]:
     """A least-squares line through each coordinate against the command level."""
     lv = np.asarray(levels, dtype=float)
     out = {}

@@ -63,7 +63,7 @@ def _finite_json(value: Any) -> Any:
     return value
 
 
-def _float_hook(d: dict) -> Any:
+def _float_hook(d: dict[str, Any]) -> Any:
     return float(d["__float__"]) if set(d) == {"__float__"} else d
 
 

@@ -35,7 +35,7 @@ from __future__ import annotations
 import contextlib
 import os
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Iterator
+from typing import TYPE_CHECKING, Any, Final, Iterator
 
 from .. import limits
 from .._files import regular_file
@@ -50,10 +50,10 @@ __all__ = ["FORMAT_VERSION", "ENGINE", "header", "write_dataset", "read_dataset"
 #: Version of the file layout written by this mrctl (see the version history above).
 FORMAT_VERSION = 1
 #: The xarray engine used to write and read (netCDF-4 / HDF5 through h5py).
-ENGINE = "h5netcdf"
+ENGINE: Final = "h5netcdf"
 
 
-def _xarray():
+def _xarray() -> Any:  # the xarray module
     try:
         import xarray as xr
     except ImportError:  # pragma: no cover - a declared dependency
@@ -135,7 +135,8 @@ def file_info(ds_or_path: xr.Dataset | str | os.PathLike[str]) -> dict[str, Any]
     ResultFileError
         If the file has no mrctl header, or a format version newer than `FORMAT_VERSION`.
     """
-    ds = ds_or_path if hasattr(ds_or_path, "attrs") else read_dataset(ds_or_path)  # type: ignore[arg-type]
+    ds = (read_dataset(ds_or_path) if isinstance(ds_or_path, (str, os.PathLike))
+          else ds_or_path)
     where = ds.encoding.get("source", "dataset")
     attrs = ds.attrs
     if "mrctl_kind" not in attrs or "mrctl_format_version" not in attrs:

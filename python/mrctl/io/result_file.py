@@ -88,9 +88,9 @@ def result_to_xarray(r: SimulationResult) -> xr.Dataset:
     for name, value in r.indices.items():
         units, long = INDICES.get(name, ("1", name))
         data[name] = ((), np.float64(value), {"units": units, "long_name": long})
-    for name, value in r.peaks.items():
+    for name, peak in r.peaks.items():
         dim, units, long = HISTORIES.get(name, (f"peak_{name}_dim0", "1", name))
-        arr = np.asarray(value)
+        arr = np.asarray(peak)
         if arr.ndim != 1 or arr.shape[0] != {"floor": n, "damper": n_d}.get(dim, arr.shape[0]):
             dim = f"peak_{name}_dim0"
         data[f"peak_{name}"] = ((dim,), arr, {"units": units, "long_name": f"peak |{long}|"})

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import dataclasses
 import os
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, cast
 
 import numpy as np
 
@@ -93,8 +93,9 @@ def study_from_xarray(ds: xr.Dataset, format_version: int = 1) -> StudyResult:
         runs = ds["run"].values
         cols = {f.name: ds[f.name].values for f in dataclasses.fields(RunSpec)
                 if f.name != "run"}
-        specs = [RunSpec(int(runs[i]), **{k: (str(v[i]) if v.dtype.kind in "OUS"
-                                              else v[i].item()) for k, v in cols.items()})
+        specs = [RunSpec(int(runs[i]), **cast("dict[str, Any]", {
+                     k: (str(v[i]) if v.dtype.kind in "OUS" else v[i].item())
+                     for k, v in cols.items()}))
                  for i in range(runs.shape[0])]
         index_names = from_json(a["indices"])
         peak_names = from_json(a["peaks"])

@@ -19,7 +19,7 @@ the optimum that verifies is kept (docs/seed-readings.md #27).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Callable
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -42,6 +42,11 @@ _INFEASIBLE = ("PrimalInfeasible", "AlmostPrimalInfeasible", "DualInfeasible",
 _CONVERGED = ("Solved", "AlmostSolved")
 
 Array = NDArray[np.float64]
+# A verified design at a point: (K, gamma, verification); an attempt: (found, error).
+Found = tuple[Array, float, Verification]
+Attempt = Callable[[ConicSolution, "Variables | None"], tuple["Found | None", "Exception | None"]]
+AtLevel = Callable[[float], tuple[ConicSolution, "Variables | None", "Found | None",
+                                  "Exception | None"]]
 
 
 @dataclass(frozen=True, eq=False)
@@ -118,11 +123,13 @@ def _blend(a: Variables, b: Variables, lam: float) -> Variables:
                      J=lam * a.J + (1 - lam) * b.J)
 
 
-def _segment(attempt, sol, opt: Variables, hi: Variables, found, level_of, rtol: float):
+def _segment(attempt: Attempt, sol: ConicSolution, opt: Variables, hi: Variables,
+             found: Found, level_of: Callable[[Variables], float],
+             rtol: float) -> tuple[float, Found, Variables]:
     """The verified point nearest the optimum on the segment from the verified ``hi`` to
     the (unverified) optimum ``opt``, by bisection on the blend weight; ``(level,
     found, variables)`` of the best verified blend (``hi`` itself if none)."""
-    best = (level_of(hi), found, hi)
+    best: tuple[float, Found, Variables] = (level_of(hi), found, hi)
     lo_lam, hi_lam = 0.0, 1.0  # lam = 0: hi (verified); lam = 1: the optimum (not)
     while True:
         lam = 0.5 * (lo_lam + hi_lam)
@@ -137,12 +144,13 @@ def _segment(attempt, sol, opt: Variables, hi: Variables, found, level_of, rtol:
             return best
 
 
-def _bisect(at_level, lo: float, hi: float, found, hi_sol, hi_vs, rtol: float):
+def _bisect(at_level: AtLevel, lo: float, hi: float, found: Found, hi_sol: ConicSolution,
+            hi_vs: Variables, rtol: float) -> tuple[float, Found, ConicSolution, Variables]:
     """Least verified level in ``(lo, hi]`` (``hi`` verified), by bisection in log."""
     while hi / lo - 1.0 > rtol:
         mid = float(np.sqrt(lo * hi))
         s2, v2, f2, _ = at_level(mid)
-        if f2 is None:
+        if f2 is None or v2 is None:
             lo = mid
         else:
             hi, found, hi_sol, hi_vs = mid, f2, s2, v2
@@ -223,7 +231,10 @@ def mixed_h2_hinf_sof(A: ArrayLike, B1: ArrayLike, B2: ArrayLike, C1: ArrayLike,
     """
     if mode not in MODES:
         raise ParameterError(f"argument `mode` = {mode!r}: use one of {MODES}", argument="mode")
-    plant = Plant(A=A, B1=B1, B2=B2, C1=C1, D11=D11, D12=D12, C2=C2, D21=D21, S1=S1, S2=S2)
+    # Plant.__post_init__ validates the array_likes and stores them as float arrays.
+    mats: dict[str, Any] = dict(A=A, B1=B1, B2=B2, C1=C1, D11=D11, D12=D12, C2=C2, D21=D21,
+                                S1=S1, S2=S2)
+    plant = Plant(**mats)
     n, m, q, r, p = plant.dims
     x0v = None
     if x0 is not None:
@@ -263,9 +274,9 @@ def mixed_h2_hinf_sof(A: ArrayLike, B1: ArrayLike, B2: ArrayLike, C1: ArrayLike,
             errors.append(err)
     if not results:
         # Infeasibility is reported only if every scaling found the LMIs infeasible.
-        for err in errors:
-            if isinstance(err, DesignVerificationError):
-                raise err
+        for e in errors:
+            if isinstance(e, DesignVerificationError):
+                raise e
         # Prefer the solver's own infeasibility certificate to a margin search.
         certified = [e for e in errors if getattr(e, "status", "") in _INFEASIBLE]
         raise (certified or errors)[0]
@@ -283,7 +294,8 @@ def _design(plant: Plant, sc: Scaling, mode: str, x0v: Array | None, gamma: floa
     to_scaled_g = (sc.sw / sc.sc) ** 2  # g_s = g (s_w / s_c)^2
     fixed_g = None if gamma is None else float(gamma) ** 2 * to_scaled_g
 
-    def run(g_fix: float | None, j_fix: float | None, with_t: bool):
+    def run(g_fix: float | None, j_fix: float | None,
+            with_t: bool) -> tuple[ConicSolution, Variables | None]:
         layout = Layout(n, m, p, with_j=xs0 is not None and gamma is not None,
                         with_t=with_t)
 
@@ -303,6 +315,7 @@ def _design(plant: Plant, sc: Scaling, mode: str, x0v: Array | None, gamma: floa
             return L + t_of(x) * np.eye(L.shape[0])
 
         def h2(x: Array) -> Array:
+            assert R is not None  # mode == "mixed"
             L = R @ lmi_h2(data, unpack(x)) @ R.T
             return L + t_of(x) * np.eye(L.shape[0])
 
@@ -318,7 +331,9 @@ def _design(plant: Plant, sc: Scaling, mode: str, x0v: Array | None, gamma: floa
         if mode == "mixed":
             cons.append(MatrixInequality("7.27", h2, -1, margin))
         if layout.with_j:
-            cons.append(MatrixInequality("J0", lambda x: lmi_j0(data, unpack(x), xs0), +1,
+            x0s = xs0
+            assert x0s is not None  # with_j
+            cons.append(MatrixInequality("J0", lambda x: lmi_j0(data, unpack(x), x0s), +1,
                                          0.0))
         c = np.zeros(layout.size)
         if with_t:  # maximize the margin t <= 1: a well-centred point
@@ -332,7 +347,8 @@ def _design(plant: Plant, sc: Scaling, mode: str, x0v: Array | None, gamma: floa
         sol = solve_conic(c, cons, tol=tol)
         return sol, (unpack(sol.x) if np.all(np.isfinite(sol.x)) else None)
 
-    def attempt(sol: ConicSolution, vs: Variables | None):
+    def attempt(sol: ConicSolution, vs: Variables | None) -> tuple[Found | None,
+                                                                   Exception | None]:
         if vs is None:
             return None, None
         try:
@@ -361,7 +377,8 @@ def _design(plant: Plant, sc: Scaling, mode: str, x0v: Array | None, gamma: floa
         level1 = 1.0
     margins: list[float] = []
 
-    def at_level(level: float):
+    def at_level(level: float) -> tuple[ConicSolution, Variables | None, Found | None,
+                                        Exception | None]:
         """Margin-maximizing point at a fixed objective level, verified or not."""
         g_try, j_try = (level, None) if gamma is None else (fixed_g, level)
         s2, v2 = run(g_try, j_try, True)
@@ -414,6 +431,8 @@ def _design(plant: Plant, sc: Scaling, mode: str, x0v: Array | None, gamma: floa
                 lo = level
                 break
             hi, found, hi_sol, hi_vs = level, f2, s2, v2
+    # Either search ended at a verified level: its point and design are set.
+    assert found is not None and hi_vs is not None
     if lo is not None:
         hi, found, hi_sol, hi_vs = _bisect(at_level, lo, hi, found, hi_sol, hi_vs,
                                            level_rtol)

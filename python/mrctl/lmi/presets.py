@@ -30,7 +30,7 @@ bound cannot hold, every stabilized loop has ``||T(0)|| = ||Lambda_2 L_s|| = 112
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, cast
 
 import numpy as np
 import scipy.linalg as sla
@@ -45,6 +45,10 @@ if TYPE_CHECKING:
 __all__ = ["three_story_problem", "three_story_design", "ThreeStoryProblem", "gain_signals",
            "LAMBDA_1",
            "LAMBDA_2", "X0_SEED", "SEED_GAMMA", "SEED_K", "SEED_J0", "INCH"]
+
+_M = NDArray[np.float64]
+#: ``(A, B1, B2, C1, D11, D12, C2, D21, S1, S2)``.
+PlantMatrices = tuple[_M, _M, _M, _M, _M, _M, _M, _M, _M, _M]
 
 INCH = 0.0254  # m per inch
 
@@ -81,7 +85,7 @@ class ThreeStoryProblem:
     disturbance_names: tuple[str, ...]
     controlled_names: tuple[str, ...]
 
-    def matrices(self) -> tuple[NDArray[np.float64], ...]:
+    def matrices(self) -> PlantMatrices:
         """``(A, B1, B2, C1, D11, D12, C2, D21, S1, S2)``, the arguments of
         `mrctl.lmi.mixed_h2_hinf_sof`."""
         p = self.plant
@@ -98,7 +102,8 @@ def three_story_problem() -> ThreeStoryProblem:
     ((6, 1, 1, 6, 3), 'acceleration[floor 1] (m/s^2, absolute)')
     """
     s = structure_presets.three_story()
-    M, C, K, G, L = s.M, s.C, s.K, s.G_s, s.L_s
+    M, C, K, G = s.M, s.C, s.K, s.G_s
+    L = cast("NDArray[np.float64]", s.L_s)  # an array after Structure.__post_init__
     n = s.n_dof
     mk, mc, mg = (sla.cho_solve(sla.cho_factor(M), X) for X in (K, C, G))
     Z, I = np.zeros((n, n)), np.eye(n)
@@ -114,7 +119,7 @@ def three_story_problem() -> ThreeStoryProblem:
         S1=np.eye(2 * n),
         S2=np.eye(s.n_dampers),
     )
-    floors = s.floor_names
+    floors = cast("tuple[str, ...]", s.floor_names)
     return ThreeStoryProblem(
         plant=plant,
         x0=X0_SEED.copy(),

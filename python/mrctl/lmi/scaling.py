@@ -113,7 +113,7 @@ def auto_scaling(plant: Plant, states: str = "uniform") -> Scaling:
     ti = 1.0 / t
     su = _pow2(1.0 / np.maximum(np.linalg.norm(ti[:, None] * plant.B1, axis=0), 1e-300))
     so = _pow2(np.maximum(np.linalg.norm(plant.C2 * t, axis=1), 1e-300))
-    sw = float(_pow2(np.array([1.0 / max(np.linalg.norm(ti[:, None] * plant.B2, 2),
+    sw = float(_pow2(np.array([1.0 / max(float(np.linalg.norm(ti[:, None] * plant.B2, 2)),
                                          1e-300)]))[0])
     # y_c: balance the quadratic term X1 C1^T C1 X1 of 7.22 against the Lyapunov term
     # A X1 + X1 A^T for X1 ~ I: ||C1 T / s_c||^2 ~ the slowest decay rate of A.

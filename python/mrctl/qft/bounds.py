@@ -24,11 +24,12 @@ specifications: the most restrictive bound.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Sequence
+from typing import Any, Callable, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .._typing import FloatArray
 from ..exceptions import ParameterError, SettingError, ShapeError
 from .specs import (ControlEffort, InputDisturbance, OutputDisturbance, RobustStability,
                     Spec, Tracking)
@@ -75,7 +76,7 @@ def _pack(per_phase: list[NDArray[np.float64]]) -> NDArray[np.float64]:
     return out
 
 
-def _nan_reduce(f, a: NDArray[np.float64]) -> NDArray[np.float64]:
+def _nan_reduce(f: Callable[..., Any], a: NDArray[np.float64]) -> NDArray[np.float64]:
     empty = np.all(np.isnan(a), axis=1)
     filled = np.where(empty[:, None], 0.0, a)
     out = f(filled, axis=1)
@@ -88,7 +89,7 @@ def _db(k: NDArray[np.float64]) -> NDArray[np.float64]:
         return 20.0 * np.log10(k)
 
 
-def _quadratic_forbidden(a, b, c) -> NDArray[np.float64]:
+def _quadratic_forbidden(a: ArrayLike, b: ArrayLike, c: ArrayLike) -> NDArray[np.float64]:
     """Forbidden intervals (dB) of ``a k^2 + b k + c < 0`` over ``k > 0``: shape (..., 2, 2)."""
     a, b, c = np.broadcast_arrays(np.asarray(a, float), np.asarray(b, float), np.asarray(c, float))
     out = np.full(a.shape + (2, 2), np.nan)
@@ -132,7 +133,8 @@ def _quadratic_forbidden(a, b, c) -> NDArray[np.float64]:
     return out
 
 
-def _closed_form(spec: Spec, t: Template, P0: complex, phases_deg: NDArray[np.float64]) -> NDArray[np.float64]:
+def _closed_form(spec: Spec, t: Template, P0: complex,
+                 phases_deg: NDArray[np.float64]) -> NDArray[np.float64]:
     W = spec.weight(t.omega)
     ph = np.radians(phases_deg)
     alpha, beta = spec.alpha_beta(t.points, P0, ph)
@@ -145,7 +147,7 @@ def _closed_form(spec: Spec, t: Template, P0: complex, phases_deg: NDArray[np.fl
     return _pack([_merge(iv[j]) for j in range(phases_deg.size)])
 
 
-def _violation(spec, t: Template, P0: complex, phase_rad: NDArray[np.float64],
+def _violation(spec: Spec | Tracking, t: Template, P0: complex, phase_rad: NDArray[np.float64],
                gain_db: NDArray[np.float64]) -> NDArray[np.float64]:
     """Spec violation (dB, > 0 forbidden) at L_0 = 10^(g/20) e^{j phi}; broadcast phase x gain."""
     k = 10.0 ** (gain_db / 20.0)
@@ -159,7 +161,7 @@ def _violation(spec, t: Template, P0: complex, phase_rad: NDArray[np.float64],
         return (20 * np.log10(mag)).max(axis=-1) - 20 * np.log10(spec.weight(t.omega))
 
 
-def _bisection(spec, t: Template, P0: complex, phases_deg: NDArray[np.float64],
+def _bisection(spec: Spec | Tracking, t: Template, P0: complex, phases_deg: NDArray[np.float64],
                gain_range_db: tuple[float, float], scan_step_db: float) -> NDArray[np.float64]:
     g = np.arange(gain_range_db[0], gain_range_db[1] + 0.5 * scan_step_db, scan_step_db)
     ph = np.radians(phases_deg)
@@ -209,7 +211,7 @@ class Bound:
     phases: NDArray[np.float64]
     intervals: NDArray[np.float64]
     name: str
-    _parts: tuple = field(repr=False, default=())
+    _parts: tuple[tuple[Any, ...], ...] = field(repr=False, default=())
 
     @property
     def lower(self) -> NDArray[np.float64]:
@@ -266,13 +268,15 @@ class Bound:
         return self.margin_db(phase_deg, gain_db) >= 0
 
 
-def _compute(spec, t, P0, phases, gain_range_db, scan_step_db):
+def _compute(spec: Spec | Tracking, t: Template, P0: complex, phases: FloatArray,
+             gain_range_db: tuple[float, float] | None, scan_step_db: float) -> FloatArray:
     if getattr(spec, "closed_form", False) and gain_range_db is None:
+        assert isinstance(spec, Spec)  # Tracking has no closed form
         return _closed_form(spec, t, P0, phases)
     return _bisection(spec, t, P0, phases, gain_range_db or (-150.0, 150.0), scan_step_db)
 
 
-def _resolve_spec(spec, W):
+def _resolve_spec(spec: Any, W: Any) -> Spec | Tracking:
     if isinstance(spec, (Spec, Tracking)):
         if W is not None:
             raise ParameterError("give `W` only with a spec name or class, not with a spec "
@@ -292,10 +296,11 @@ def _resolve_spec(spec, W):
     if W is None:
         raise ParameterError("argument `W` is required with a spec name or class",
                              argument="W")
-    return cls(W)
+    return cls(W)  # type: ignore[abstract]  # a concrete spec: SPEC_NAMES, or the user's class
 
 
-def bounds(template: Template, nominal: complex | None = None, spec="stability", W=None,
+def bounds(template: Template, nominal: complex | None = None, spec: Any = "stability",
+           W: Any = None,
            phases_deg: ArrayLike | None = None, *, method: str = "auto",
            gain_range_db: tuple[float, float] = (-150.0, 150.0),
            scan_step_db: float = 0.25) -> Bound:
@@ -370,7 +375,8 @@ def bounds(template: Template, nominal: complex | None = None, spec="stability",
         if not (np.isfinite(scan_step_db) and 0 < scan_step_db <= (hi - lo)):
             raise SettingError(f"argument `scan_step_db` = {scan_step_db!r} must be in "
                                "(0, range]", argument="scan_step_db")
-        part = (spec, template, P0, (lo, hi), float(scan_step_db))
+        part: tuple[Any, Template, complex, tuple[float, float] | None, float] = (
+            spec, template, P0, (lo, hi), float(scan_step_db))
     else:
         part = (spec, template, P0, None, 0.0)
     iv = _compute(*part[:2], P0, ph, part[3], part[4])

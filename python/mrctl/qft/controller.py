@@ -19,7 +19,7 @@ space realization and its discretization (Tustin or zero-order hold, by
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Sequence
+from typing import Any, Sequence
 
 import numpy as np
 import scipy.linalg
@@ -103,12 +103,12 @@ class Compensator:
 
     # ------------------------------------------------------------------ builders
     @classmethod
-    def from_tf(cls, num: ArrayLike, den: ArrayLike, **kw) -> "Compensator":
+    def from_tf(cls, num: ArrayLike, den: ArrayLike, **kw: Any) -> "Compensator":
         """From polynomial coefficients (highest power first)."""
         return cls(np.asarray(num, float), np.asarray(den, float), **kw)
 
     @classmethod
-    def from_lti(cls, sys, **kw) -> "Compensator":
+    def from_lti(cls, sys: Any, **kw: Any) -> "Compensator":
         """From a continuous SISO python-control ``TransferFunction``/``StateSpace`` or
         scipy ``lti`` (its coefficients, or ``ss2tf`` of a state space; see
         `mrctl.controllers.lti_interop.siso_polynomials`).
@@ -126,10 +126,11 @@ class Compensator:
         return cls(num, den, **kw)
 
     @classmethod
-    def from_factors(cls, gain: float, real_zeros: Sequence[float] = (),
-                     real_poles: Sequence[float] = (), complex_zeros: Sequence[Sequence[float]] = (),
+    def from_factors(cls, gain: float, real_zeros: Sequence[float] | NDArray[np.float64] = (),
+                     real_poles: Sequence[float] | NDArray[np.float64] = (),
+                     complex_zeros: Sequence[Sequence[float]] = (),
                      complex_poles: Sequence[Sequence[float]] = (), integrators: int = 0,
-                     **kw) -> "Compensator":
+                     **kw: Any) -> "Compensator":
         """From the DC-normalized factors of the module docstring.
 
         Parameters
@@ -160,14 +161,15 @@ class Compensator:
             den = np.polymul(den, _complex_factor(pair, "complex_poles"))
         n_i = int(integrators)
         if n_i > 0:
-            den = np.polymul(den, np.r_[1.0, np.zeros(n_i)])
+            den = np.polymul(den, np.r_[1.0, np.zeros(n_i)]).astype(np.float64)
         elif n_i < 0:
-            num = np.polymul(num, np.r_[1.0, np.zeros(-n_i)])
+            num = np.polymul(num, np.r_[1.0, np.zeros(-n_i)]).astype(np.float64)
         return cls(num, den, **kw)
 
     def __mul__(self, other: "Compensator | float") -> "Compensator":
         if isinstance(other, Compensator):
-            return Compensator(np.polymul(self.num, other.num), np.polymul(self.den, other.den),
+            return Compensator(np.polymul(self.num, other.num).astype(np.float64),
+                               np.polymul(self.den, other.den).astype(np.float64),
                                name=f"{self.name}*{other.name}", input_unit=other.input_unit,
                                output_unit=self.output_unit)
         k = float(other)
@@ -204,11 +206,11 @@ class Compensator:
 
     def poles(self) -> NDArray[np.complex128]:
         """Roots of ``den``."""
-        return np.roots(self.den)
+        return np.roots(self.den).astype(np.complex128)
 
     def zeros(self) -> NDArray[np.complex128]:
         """Roots of ``num``."""
-        return np.roots(self.num)
+        return np.roots(self.num).astype(np.complex128)
 
     def is_stable(self) -> bool:
         """Whether every pole has a negative real part (poles at the origin are not)."""

@@ -11,12 +11,16 @@ bound frequency, as in Fig. 6.4-6.5 and 6.10-6.11 of the seed.
 
 from __future__ import annotations
 
-from typing import Sequence
+import os
+from typing import TYPE_CHECKING, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .bounds import Bound
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
 from .controller import Compensator
 from .plants import UncertainPlant
 from .templates import nichols_coordinates
@@ -48,7 +52,8 @@ def loop_frequencies(controller: Compensator, plant: UncertainPlant, omega_min: 
 
 def nichols_plot(bound_list: Sequence[Bound], controller: Compensator | None = None,
                  plant: UncertainPlant | None = None, omega: ArrayLike | None = None,
-                 ax=None, gain_limits_db: tuple[float, float] = (-60.0, 60.0), path=None):
+                 ax: Axes | None = None, gain_limits_db: tuple[float, float] = (-60.0, 60.0),
+                 path: str | os.PathLike[str] | None = None) -> Axes:
     """Draw the bounds (and ``L_0`` if ``controller`` and ``plant`` are given).
 
     Parameters
@@ -130,5 +135,8 @@ def nichols_plot(bound_list: Sequence[Bound], controller: Compensator | None = N
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=7, loc="best")
     if path is not None:
-        ax.figure.savefig(path, dpi=120)
+        from matplotlib.figure import Figure
+
+        fig = ax.figure if isinstance(ax.figure, Figure) else ax.figure.figure  # a subfigure's root
+        fig.savefig(path, dpi=120)
     return ax

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import itertools
 from dataclasses import dataclass, field
-from typing import Callable, Mapping, Sequence
+from typing import Any, Callable, Mapping, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -68,7 +68,7 @@ class IntervalSamples(np.ndarray):
         obj.lo, obj.hi = float(lo), float(hi)
         return obj
 
-    def __array_finalize__(self, obj) -> None:
+    def __array_finalize__(self, obj: Any) -> None:
         self.lo = getattr(obj, "lo", float("nan"))
         self.hi = getattr(obj, "hi", float("nan"))
 
@@ -268,7 +268,8 @@ def three_story_model(n: int = 5, structure_pct: float = 0.0,
     m1, c11, k11 = float(s.M[0, 0]), float(s.C[0, 0]), float(s.K[0, 0])
     r = RTHT_S_F / RTHT_S_L
 
-    def model(a1: float, a2: float, z0: float, c11: float, k11: float):
+    def model(a1: float, a2: float, z0: float, c11: float,
+              k11: float) -> tuple[list[float], list[float]]:
         return [RTHT_S_F * z0], [m1, c11 + a1 * r, k11 + a2 * r]
 
     params = {"a1": interval(754.41, 4318.06, n),  # N s/m (6.35 text)
@@ -306,7 +307,7 @@ def six_story(floor: int = 1, pct: float = 10.0, n: int = 5,
     i = floor - 1
     mi, cii, kii = float(s.M[i, i]), float(s.C[i, i]), float(s.K[i, i])
 
-    def model(a1: float, z0: float, c: float, k: float):
+    def model(a1: float, z0: float, c: float, k: float) -> tuple[list[float], list[float]]:
         return [z0], [mi, c + a1, k]
 
     params = {"a1": interval(0.0064 / CM, 0.0324 / CM, n),  # 0.0064 ... 0.0324 N s/cm
@@ -318,7 +319,8 @@ def six_story(floor: int = 1, pct: float = 10.0, n: int = 5,
                           input_unit="N/m (u_d)", output_unit="m")
 
 
-def _check_omegas(omegas: Sequence[float] | ArrayLike, argument: str = "omegas") -> NDArray[np.float64]:
+def _check_omegas(omegas: Sequence[float] | ArrayLike,
+                  argument: str = "omegas") -> NDArray[np.float64]:
     w = _finite_array(omegas, argument)
     if np.any(w <= 0):
         raise ParameterError(f"argument `{argument}` must hold positive frequencies (rad/s)",

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .._typing import FloatArray
 from ..exceptions import InfeasibleDesign, ParameterError, SettingError
 from .controller import Compensator
 from .plants import UncertainPlant, _check_omegas
@@ -75,7 +76,7 @@ class PrefilterResult:
         return bool(np.all(self.margin_db >= -1e-9))
 
 
-def _shape(x, nz, npl, ncz, ncp) -> Compensator:
+def _shape(x: FloatArray, nz: int, npl: int, ncz: int, ncp: int) -> Compensator:
     i = 0
     rz = -10.0 ** x[i:i + nz]; i += nz
     rp = -10.0 ** x[i:i + npl]; i += npl
@@ -166,14 +167,14 @@ def synthesize_prefilter(controller: Compensator, plant: UncertainPlant, spec: T
     if not fixed_k:
         box = box + [k_box]
 
-    def build(x):
+    def build(x: FloatArray) -> Compensator:
         return _shape(np.r_[x, dc_gain_db] if fixed_k else x, *counts)
 
-    def margin(x):
+    def margin(x: FloatArray) -> FloatArray:
         g = 20 * np.log10(np.abs(build(x).freqresp(w)))
         return np.minimum(g - lo_db, hi_db - g)
 
-    def cost(x):
+    def cost(x: FloatArray) -> float:
         m = margin(x)
         # Maximize the smallest margin; break ties towards the band's centre.
         return -float(m.min()) + 1e-3 * float(np.mean(np.abs(
@@ -182,7 +183,7 @@ def synthesize_prefilter(controller: Compensator, plant: UncertainPlant, spec: T
     # Enough margin to stop early: 40 % of the narrowest half-band, at most 0.5 dB.
     target = min(0.5, 0.4 * float(np.min(hi_db - lo_db)) / 2.0)
 
-    def done(xk, convergence=None):
+    def done(xk: FloatArray, convergence: float | None = None) -> bool:
         return bool(margin(xk).min() >= target)
 
     if box:

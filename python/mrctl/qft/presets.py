@@ -85,7 +85,7 @@ def _g1_3() -> Compensator:
 def _g2_3() -> Compensator:
     # 6.37: x_r1 in m -> U (u_d of 6.33, N/m; the seed says "Newton-meter").
     # (a s^2 + b s + 1) = (s^2/wn^2 + 2 zeta s/wn + 1) with wn = 1/sqrt(a), zeta = b wn / 2.
-    def pair(a, b):
+    def pair(a: float, b: float) -> tuple[float, float]:
         wn = 1.0 / np.sqrt(a)
         return (wn, 0.5 * b * wn)
     return Compensator.from_factors(
@@ -117,7 +117,7 @@ class SeedDesign:
     loop_controller: Compensator
     controller: Compensator
     plant: _plants.UncertainPlant
-    specs: tuple
+    specs: tuple[RobustStability | InputDisturbance, ...]
     omegas: np.ndarray = field(repr=False)
 
     def check(self) -> dict[str, SpecResult]:
@@ -125,7 +125,7 @@ class SeedDesign:
         return validate(self.loop_controller, self.plant, self.specs, self.omegas)
 
 
-def _six(floor: int, z0_signs=(-1, 1)) -> SeedDesign:
+def _six(floor: int, z0_signs: tuple[int, ...] = (-1, 1)) -> SeedDesign:
     g_cm = _g1_6_cm() if floor == 1 else _g2_6_cm()
     eq = "6.20" if floor == 1 else "6.21"
     # Loop units: x in m -> u_d in N/m: 100 cm/m in, 100 (N/m)/(N/cm) out.
@@ -142,7 +142,7 @@ def _six(floor: int, z0_signs=(-1, 1)) -> SeedDesign:
                       2 * np.pi * np.array(SIX_STORY_HZ))
 
 
-def _three(which: int, z0_signs=(-1, 1)) -> SeedDesign:
+def _three(which: int, z0_signs: tuple[int, ...] = (-1, 1)) -> SeedDesign:
     if which == 1:
         g = _g1_3()
         run = Compensator(g.num, g.den, name="three-story G1 (6.29)", input_unit="m",
@@ -202,7 +202,7 @@ PRESETS: dict[str, Callable[[], Compensator]] = {
     "three-story-g1": three_story_g1, "three-story-g2": three_story_g2}
 
 
-def design(name: str, z0_signs=(-1, 1)) -> SeedDesign:
+def design(name: str, z0_signs: tuple[int, ...] = (-1, 1)) -> SeedDesign:
     """The `SeedDesign` called ``name`` (keys of ``PRESETS``).
 
     ``z0_signs=(1,)`` keeps only z_0 > 0 in the plant sets that carry z_0 (the seed's

@@ -29,9 +29,12 @@ from __future__ import annotations
 import itertools
 from dataclasses import dataclass
 
+from typing import Any, Callable, NoReturn
+
 import numpy as np
 from numpy.typing import NDArray
 
+from .._typing import FloatArray
 from ..exceptions import SettingError
 from .controller import Compensator
 from .plants import UncertainPlant
@@ -137,7 +140,7 @@ class EdgeReport:
     intervals: dict[str, tuple[float, float]]
     discrete: tuple[dict[str, float], ...]
     edges: int
-    unstable: tuple[dict, ...]
+    unstable: tuple[dict[str, Any], ...]
 
 
 def _char(G: Compensator, plant: UncertainPlant, theta: dict[str, float]) -> NDArray[np.float64]:
@@ -148,17 +151,18 @@ def _char(G: Compensator, plant: UncertainPlant, theta: dict[str, float]) -> NDA
     return np.pad(a, (n - a.size, 0)) + np.pad(b, (n - b.size, 0))
 
 
-def _check_affine(f, names: list[str], lo: dict, hi: dict, rng: np.random.Generator) -> None:
+def _check_affine(f: Callable[[dict[str, float]], FloatArray], names: list[str],
+                  lo: dict[str, float], hi: dict[str, float], rng: np.random.Generator) -> None:
     d = len(names)
 
-    def at(u):
+    def at(u: FloatArray) -> FloatArray:
         return f({k: lo[k] + u[i] * (hi[k] - lo[k]) for i, k in enumerate(names)})
 
     verts = {v: at(np.array(v, float)) for v in itertools.product((0, 1), repeat=d)}
     scale = max(float(np.max(np.abs(p))) for p in verts.values())
     tol = _AFFINE_RTOL * scale
 
-    def fail(where: str):
+    def fail(where: str) -> NoReturn:
         raise SettingError(f"the characteristic polynomial is not affine in the interval "
                            f"parameters ({where}): the edge theorem does not apply; check "
                            "the grid with `closed_loop_stability` instead",
@@ -227,11 +231,11 @@ def robust_stability(controller: Compensator, plant: UncertainPlant) -> EdgeRepo
     combos = [dict(zip(disc_names, c)) for c in
               itertools.product(*(np.unique(plant.parameters[k]) for k in disc_names))]
     rng = np.random.default_rng(0)
-    unstable: list[dict] = []
+    unstable: list[dict[str, Any]] = []
     edges = 0
     d = len(names)
     for fixed in combos:
-        def f(theta, fixed=fixed):
+        def f(theta: dict[str, float], fixed: dict[str, float] = fixed) -> FloatArray:
             return _char(controller, plant, {**theta, **fixed})
 
         if d == 0:

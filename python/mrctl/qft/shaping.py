@@ -18,15 +18,17 @@ Yaniv 1993 and of the QFT toolbox's automatic loop shaping, Borghesani et al. 19
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Sequence
+from typing import Any, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .._typing import ComplexArray, FloatArray
 from ..exceptions import InfeasibleDesign, ParameterError, SettingError, ShapeError
 from .bounds import Bound, _merge
 from .controller import Compensator
 from .plants import UncertainPlant
+from .specs import Spec
 
 __all__ = ["LoopCheck", "check_loop", "StabilityReport", "closed_loop_stability",
            "ShapingResult", "auto_shape"]
@@ -105,16 +107,17 @@ def _roots_batch(polys: NDArray[np.float64]) -> NDArray[np.complex128]:
     comp[:, 0, :] = -c
     if d > 1:
         comp[:, np.arange(1, d), np.arange(d - 1)] = 1.0
-    return np.linalg.eigvals(comp)
+    return np.linalg.eigvals(comp).astype(np.complex128)
 
 
-def _char_roots(num_g, den_g, tfs) -> list[NDArray[np.complex128]]:
+def _char_roots(num_g: FloatArray, den_g: FloatArray,
+                tfs: Sequence[tuple[FloatArray, FloatArray]]) -> list[NDArray[np.complex128]]:
     polys = [_padd(np.convolve(den_g, d), np.convolve(num_g, n)) for n, d in tfs]
     size = max(p.size for p in polys)
     polys = [np.pad(p, (size - p.size, 0)) for p in polys]
     if all(p[0] != 0 for p in polys):
         return list(_roots_batch(np.array(polys)))
-    return [np.roots(p) for p in polys]
+    return [np.roots(p).astype(np.complex128) for p in polys]
 
 
 @dataclass(frozen=True)
@@ -122,7 +125,7 @@ class StabilityReport:
     """Closed-loop poles' largest real part per plant of the set (`closed_loop_stability`)."""
 
     max_real: NDArray[np.float64]
-    unstable: tuple[dict, ...]
+    unstable: tuple[dict[str, Any], ...]
 
     @property
     def stable(self) -> bool:
@@ -139,7 +142,8 @@ def closed_loop_stability(controller: Compensator, plant: UncertainPlant) -> Sta
     return StabilityReport(mr, tuple(plant.grid[i] for i in np.nonzero(mr >= 0)[0]))
 
 
-def _max_real(num, den, tfs) -> NDArray[np.float64]:
+def _max_real(num: FloatArray, den: FloatArray,
+              tfs: Sequence[tuple[FloatArray, FloatArray]]) -> NDArray[np.float64]:
     return np.array([r.real.max() if r.size else -np.inf for r in _char_roots(num, den, tfs)])
 
 
@@ -171,7 +175,7 @@ class ShapingResult:
     trivial: bool
 
 
-def _shape(x, nz, npl, ncz, ncp, n_int) -> Compensator:
+def _shape(x: FloatArray, nz: int, npl: int, ncz: int, ncp: int, n_int: int) -> Compensator:
     i = 0
     rz = -10.0 ** x[i:i + nz]; i += nz
     rp = -10.0 ** x[i:i + npl]; i += npl
@@ -180,20 +184,23 @@ def _shape(x, nz, npl, ncz, ncp, n_int) -> Compensator:
     return Compensator.from_factors(1.0, rz, rp, cz, cp, integrators=n_int)
 
 
-def _shape_forbidden(shapes, bl, P0) -> list[NDArray[np.float64]]:
+def _shape_forbidden(shapes: Sequence[Compensator], bl: Sequence[Bound],
+                     P0: ComplexArray) -> list[NDArray[np.float64]]:
     """Per shape: union over bound frequencies of the forbidden compensator gains (dB)."""
     w = np.array([b.omega for b in bl])
     SP = np.array([S.freqresp(w) for S in shapes]) * P0[None, :]  # (n_shapes, n_freq)
     ph = np.degrees(np.angle(SP))
     base = 20 * np.log10(np.abs(SP))
-    per = [[] for _ in shapes]
+    per: list[list[FloatArray]] = [[] for _ in shapes]
     for k, b in enumerate(bl):
         for j, iv in enumerate(b.at(ph[:, k])):
             per[j].append(iv - base[j, k])
     return [_merge(np.concatenate(p)) if p else np.empty((0, 2)) for p in per]
 
 
-def _admissible_gain(S: Compensator, forb, gain_floor_db, tfs_nom, stable_nominal=True):
+def _admissible_gain(S: Compensator, forb: FloatArray, gain_floor_db: float,
+                     tfs_nom: Sequence[tuple[FloatArray, FloatArray]],
+                     stable_nominal: bool = True) -> tuple[float | None, bool]:
     """Smallest admissible compensator gain (dB) for shape S, or None; and whether trivial."""
     # Allowed set: complement of forb, restricted to >= gain_floor_db.
     candidates = []
@@ -234,7 +241,7 @@ def auto_shape(bound_list: Sequence[Bound], plant: UncertainPlant, *, real_zeros
                integrators: int = 0, omega_range: tuple[float, float] | None = None,
                omega_hf: float | None = None, gain_floor_db: float = -400.0,
                maxiter: int = 60, popsize: int = 12, seed: int = 0,
-               validate_specs: Sequence = (), validate_omegas: ArrayLike | None = None
+               validate_specs: Sequence[Spec] = (), validate_omegas: ArrayLike | None = None
                ) -> ShapingResult:
     """Fixed-structure compensator meeting every bound with the least HF gain.
 
@@ -300,7 +307,7 @@ def auto_shape(bound_list: Sequence[Bound], plant: UncertainPlant, *, real_zeros
         Pv = plant.freqresp(wv)
         Wv = [np.array([sp.weight(x) for x in wv]) for sp in vspecs]
 
-    def dense_ratio(G):
+    def dense_ratio(G: Compensator) -> float:
         if not vspecs:
             return 0.0
         Gv = np.broadcast_to(G.freqresp(wv), Pv.shape)
@@ -311,10 +318,10 @@ def auto_shape(bound_list: Sequence[Bound], plant: UncertainPlant, *, real_zeros
     biproper = (integrators == 0 and real_zeros + 2 * complex_zeros
                 == real_poles + 2 * complex_poles)
 
-    def evaluate_many(X):
+    def evaluate_many(X: FloatArray) -> list[tuple[Compensator | None, float | None, bool]]:
         shapes = [_shape(x, *struct) for x in X]
         forb = _shape_forbidden(shapes, bl, P0)
-        out = []
+        out: list[tuple[Compensator | None, float | None, bool]] = []
         for S, f in zip(shapes, forb):
             g, trivial = _admissible_gain(S, f, gain_floor_db, tfs_nom)
             if g is None:
@@ -325,7 +332,7 @@ def auto_shape(bound_list: Sequence[Bound], plant: UncertainPlant, *, real_zeros
             out.append((G, hf, trivial))
         return out
 
-    def cost(XT):
+    def cost(XT: FloatArray) -> FloatArray:
         XT = np.atleast_2d(np.asarray(XT, dtype=np.float64).T).reshape(-1, len(box))
         res = np.empty(XT.shape[0])
         for j, (G, hf, _) in enumerate(evaluate_many(XT)):
@@ -336,6 +343,7 @@ def auto_shape(bound_list: Sequence[Bound], plant: UncertainPlant, *, real_zeros
             penalty = 0.0 if worst < 0 else 1e3 * (1.0 + worst)
             ratio = dense_ratio(G)
             penalty += 0.0 if ratio <= 1.0 else 1e2 * (1.0 + ratio)
+            assert hf is not None  # set with G
             res[j] = np.log10(max(hf, 1e-300)) + penalty
         return res
 
@@ -348,8 +356,8 @@ def auto_shape(bound_list: Sequence[Bound], plant: UncertainPlant, *, real_zeros
         x = res.x
     else:
         x = np.zeros(0)
-    G, hf, trivial = evaluate_many([x])[0]
-    if G is None:
+    G, hf, trivial = evaluate_many(np.atleast_2d(x))[0]
+    if G is None or hf is None:
         raise InfeasibleDesign("no gain of the best shape meets every bound with a stable "
                                "nominal loop", status="bounds")
     stab = closed_loop_stability(G, plant)

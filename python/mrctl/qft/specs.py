@@ -35,6 +35,7 @@ from typing import Callable, Union
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .._typing import ComplexArray, FloatArray
 from .._validate import is_bool, show
 from ..exceptions import NonFiniteError, ParameterError
 
@@ -90,7 +91,8 @@ class Spec(ABC):
 
     @abstractmethod
     def alpha_beta(self, P: NDArray[np.complex128], P0: complex,
-                   phase: NDArray[np.float64]) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+                   phase: NDArray[np.float64]) -> tuple[NDArray[np.complex128],
+                   NDArray[np.complex128]]:
         """``alpha``, ``beta`` of ``N = alpha + beta k`` for points ``P`` and phases (rad)."""
 
     @abstractmethod
@@ -109,11 +111,12 @@ class RobustStability(Spec):
 
     name = "robust stability"
 
-    def alpha_beta(self, P, P0, phase):
+    def alpha_beta(self, P: ComplexArray, P0: complex,
+                   phase: FloatArray) -> tuple[ComplexArray, ComplexArray]:
         q = np.exp(1j * phase)[:, None] * (P / P0)[None, :]
         return np.zeros_like(q), q
 
-    def numerator(self, L, P, G):
+    def numerator(self, L: ArrayLike, P: ArrayLike, G: ArrayLike) -> ComplexArray:
         return np.asarray(L, dtype=np.complex128)
 
 
@@ -123,11 +126,12 @@ class OutputDisturbance(Spec):
 
     name = "output disturbance"
 
-    def alpha_beta(self, P, P0, phase):
+    def alpha_beta(self, P: ComplexArray, P0: complex,
+                   phase: FloatArray) -> tuple[ComplexArray, ComplexArray]:
         shape = (phase.size, P.size)
         return np.ones(shape, dtype=np.complex128), np.zeros(shape, dtype=np.complex128)
 
-    def numerator(self, L, P, G):
+    def numerator(self, L: ArrayLike, P: ArrayLike, G: ArrayLike) -> ComplexArray:
         return np.ones_like(np.asarray(L, dtype=np.complex128))
 
 
@@ -140,11 +144,12 @@ class InputDisturbance(Spec):
 
     name = "input disturbance"
 
-    def alpha_beta(self, P, P0, phase):
+    def alpha_beta(self, P: ComplexArray, P0: complex,
+                   phase: FloatArray) -> tuple[ComplexArray, ComplexArray]:
         shape = (phase.size, P.size)
         return np.broadcast_to(P[None, :], shape).astype(np.complex128), np.zeros(shape, np.complex128)
 
-    def numerator(self, L, P, G):
+    def numerator(self, L: ArrayLike, P: ArrayLike, G: ArrayLike) -> ComplexArray:
         return np.broadcast_to(np.asarray(P, dtype=np.complex128), np.shape(L))
 
 
@@ -157,11 +162,12 @@ class ControlEffort(Spec):
 
     name = "control effort"
 
-    def alpha_beta(self, P, P0, phase):
+    def alpha_beta(self, P: ComplexArray, P0: complex,
+                   phase: FloatArray) -> tuple[ComplexArray, ComplexArray]:
         beta = np.broadcast_to((np.exp(1j * phase) / P0)[:, None], (phase.size, P.size))
         return np.zeros_like(beta), beta.astype(np.complex128)
 
-    def numerator(self, L, P, G):
+    def numerator(self, L: ArrayLike, P: ArrayLike, G: ArrayLike) -> ComplexArray:
         return np.broadcast_to(np.asarray(G, dtype=np.complex128), np.shape(L))
 
 

@@ -20,7 +20,8 @@ from .plants import UncertainPlant, _check_omegas
 __all__ = ["Template", "templates", "nichols_coordinates"]
 
 
-def nichols_coordinates(z: ArrayLike, unwrap: bool = True) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+def nichols_coordinates(z: ArrayLike, unwrap: bool = True) -> tuple[NDArray[np.float64],
+                        NDArray[np.float64]]:
     """Phase (degrees, in (-360, 0] unless ``unwrap`` follows a curve) and gain (dB) of ``z``."""
     z = np.asarray(z, dtype=np.complex128)
     ph = np.degrees(np.angle(z))

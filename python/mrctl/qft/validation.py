@@ -62,7 +62,8 @@ def closed_loop_responses(controller: Compensator, plant: UncertainPlant, omegas
     return spec.magnitude(G * P, P, G)
 
 
-def validate(controller: Compensator, plant: UncertainPlant, specs: Sequence, omegas: ArrayLike,
+def validate(controller: Compensator, plant: UncertainPlant, specs: Sequence[Spec | Tracking],
+             omegas: ArrayLike,
              prefilter: Compensator | None = None) -> dict[str, SpecResult]:
     """Closed-loop responses of ``controller`` over ``plant`` against each spec.
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 import numbers
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 from numpy.typing import NDArray
@@ -61,7 +61,7 @@ def samples(record: Any, dt: float | None = None, t: Any = None
     if not ok:
         raise ParameterError(f"argument `dt` = {dt!r}: must be a finite number > 0",
                              argument="dt", value=dt)
-    return a, float(dt)
+    return a, float(cast(float, dt))  # checked above
 
 
 def periods_arg(periods: Any, name: str = "periods") -> NDArray[np.float64]:
@@ -85,7 +85,7 @@ def periods_arg(periods: Any, name: str = "periods") -> NDArray[np.float64]:
 def damping_arg(damping: Any) -> float:
     """A damping ratio in [0, 1)."""
     ok = isinstance(damping, numbers.Real) and not isinstance(damping, bool) \
-        and math.isfinite(damping) and 0 <= damping < 1
+        and math.isfinite(damping) and 0 <= float(damping) < 1
     if not ok:
         raise ParameterError(f"argument `damping` = {damping!r}: the damping ratio must be "
                              "in [0, 1) (0.05 is 5 %)", argument="damping", value=damping)

@@ -73,13 +73,14 @@ def _resolve(name: object) -> str:
 
 def provenance_text() -> str:
     """The text of ``data/PROVENANCE.md`` (sources, licences, and the choice of El Centro)."""
-    return resources.files(__package__).joinpath("data", "PROVENANCE.md").read_text("utf-8")
+    return resources.files(__package__).joinpath("data").joinpath("PROVENANCE.md").read_text(
+        "utf-8")
 
 
 @lru_cache(maxsize=None)
 def _load(key: str) -> Record:
     meta = BUNDLED[key]
-    ref = resources.files(__package__).joinpath("data", meta["file"])
+    ref = resources.files(__package__).joinpath("data").joinpath(meta["file"])
     with resources.as_file(ref) as path:
         rec = load(path, units=meta["units"] if not meta["format"].endswith("AT2") else None,
                    name=key)

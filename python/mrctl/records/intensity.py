@@ -110,7 +110,8 @@ def husid(record: Any, *, dt: float | None = None, t: ArrayLike | None = None
     a, step = samples(record, dt, t)
     c = np.concatenate([[0.0], np.cumsum(_arias_steps(a, step))])
     total = c[-1]
-    return step * np.arange(a.size), (c / total if total > 0 else c)
+    h = np.asarray(c / total if total > 0 else c, dtype=np.float64)
+    return (step * np.arange(a.size)).astype(np.float64), h
 
 
 def _crossing(tt: NDArray[np.float64], h: NDArray[np.float64], level: float) -> float:

@@ -25,6 +25,7 @@ from typing import Any, Callable, Sequence
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .._typing import FloatArray
 from ..exceptions import ParameterError, ShapeError
 from ._input import damping_arg, periods_arg
 from .record import Record
@@ -166,7 +167,7 @@ def _target(target: Any, periods: NDArray[np.float64]) -> NDArray[np.float64]:
     return values
 
 
-def scale_to_spectrum(records: Record | Sequence[Record], target: Callable | tuple,
+def scale_to_spectrum(records: Record | Sequence[Record], target: Callable[[FloatArray], ArrayLike] | tuple[ArrayLike, ArrayLike],
                       period_range: tuple[float, float], *, damping: float = 0.05,
                       method: str = "log", n_periods: int = 30, suite: bool = True,
                       fraction: float = 0.9) -> ScaledSet:

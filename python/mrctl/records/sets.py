@@ -22,7 +22,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Iterator, Sequence
+from typing import TYPE_CHECKING, Any, Iterator, Sequence, TextIO, cast
 
 import numpy as np
 
@@ -117,7 +117,7 @@ def p695_metadata() -> "pd.DataFrame":
 def _metadata() -> "pd.DataFrame":
     import pandas as pd
 
-    ref = resources.files(__package__).joinpath("data", "fema_p695_records.csv")
+    ref = resources.files(__package__).joinpath("data").joinpath("fema_p695_records.csv")
     with ref.open("r", encoding="utf-8") as fh:
         df = pd.read_csv(fh, keep_default_na=False, na_values=[""])
     prefix = np.where(df["set"] == "far-field", "FF", "NF")
@@ -128,10 +128,10 @@ def _metadata() -> "pd.DataFrame":
 
 @lru_cache(maxsize=None)
 def _motions(part: str) -> dict[str, tuple[float, np.ndarray]]:
-    ref = resources.files(__package__).joinpath("data", _FILES[part])
-    out = {}
+    ref = resources.files(__package__).joinpath("data").joinpath(_FILES[part])
+    out: dict[str, tuple[float, np.ndarray]] = {}
     with ref.open("rb") as raw, lzma.open(raw, "rt", encoding="ascii") as fh:
-        for line in fh:
+        for line in cast(TextIO, fh):  # text mode
             key, dt, *values = line.split()
             out[key] = (float(dt), np.array(values, dtype=np.float64))
     return out

@@ -132,7 +132,7 @@ def kanai_tajimi(
         a = np.fft.irfft(kanai_tajimi_transfer(omega, wg, zg) * np.fft.rfft(w), n)
     env_text = "none"
     if envelope is not None:
-        t = np.arange(n) * dt
+        t = (np.arange(n) * dt).astype(np.float64)
         e = float_array("envelope", envelope(t) if callable(envelope) else envelope)
         if e.shape != (n,):
             raise ShapeError(f"argument `envelope` gives shape {e.shape}, need ({n},)",

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -142,13 +143,13 @@ def stepped_sine(frequencies: Sequence[float] = (1.6, 0.1),
     if not fs:
         raise ShapeError("argument `frequencies` is empty", argument="frequencies")
     if isinstance(durations, (str, bytes)) or not isinstance(durations, Iterable):
-        ds = [durations] * len(fs)
+        given: list[Any] = [durations] * len(fs)
     else:
-        ds = list(durations)
-    if len(ds) != len(fs):
-        raise ShapeError(f"argument `durations` has {len(ds)} entries for {len(fs)} frequencies",
+        given = list(durations)
+    if len(given) != len(fs):
+        raise ShapeError(f"argument `durations` has {len(given)} entries for {len(fs)} frequencies",
                          argument="durations")
-    ds = [_real("durations", d, positive=True) for d in ds]
+    ds = [_real("durations", d, positive=True) for d in given]
     A = _real("amplitude", amplitude)
     total = float(sum(ds))
     n = n_samples(total, dt, "stepped_sine")

@@ -25,6 +25,7 @@ Rules, applied in order:
 
 from __future__ import annotations
 
+import os
 import re
 
 import numpy as np
@@ -304,7 +305,7 @@ def parse_flat(lines: list[str], where: str, values_per_line: int, units: str | 
     return Record(acc, dt=dt, units=stated, name=label, provenance="\n".join(prov))
 
 
-def load_text(path, units: str | None = None, dt: float | None = None, *,
+def load_text(path: str | os.PathLike[str], units: str | None = None, dt: float | None = None, *,
               values_per_line: int | None = None, column: int | str | None = None,
               time_column: bool | None = None, name: str | None = None) -> Record:
     """Read a column text file, or with ``values_per_line`` a wrapped series

@@ -50,7 +50,8 @@ def cached_arrays(out: Path | None, name: str, key: str,
         try:
             path.parent.mkdir(parents=True, exist_ok=True)
             tmp = path.with_suffix(".tmp.npz")
-            np.savez(tmp, __meta__=np.array(json.dumps(meta)), **arrays)
+            payload: dict[str, Any] = {"__meta__": np.array(json.dumps(meta)), **arrays}
+            np.savez(tmp, **payload)
             tmp.replace(path)
         except OSError:
             pass

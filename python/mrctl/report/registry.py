@@ -154,6 +154,7 @@ class Context:
             mine = event is None
             if mine:
                 event = self._pending[key] = threading.Event()
+        assert event is not None  # ours or another thread's
         if not mine:
             event.wait()
             with self._lock:

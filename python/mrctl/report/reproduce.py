@@ -215,7 +215,7 @@ def reproduce(out: str | os.PathLike[str], only: Sequence[str] | None = None,
         Table(["section", "status", "time (s)"],
               [[f"{s.title}", status[s.id], f"{took[s.id]:.1f}"] for s in secs]),
     ]
-    appendix = [("runs", "What ran", [
+    appendix: list[tuple[str, str, list[Block]]] = [("runs", "What ran", [
         Text("Every simulation (shipped case used as the template; controller, options and "
              "record as listed):"),
         Table(["case", "controller", "options", "record", "scale", "dt (s)", "steps",

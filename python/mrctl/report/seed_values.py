@@ -10,6 +10,8 @@ compute it (the first registered one is used).
 
 from __future__ import annotations
 
+from typing import Any
+
 __all__ = ["RECORDS", "TABLE_3_1", "TABLE_5_2", "TABLE_6_1", "TABLE_6_2", "TABLE_7_1",
            "TABLE_7_2", "TABLE_7_3", "INDEX_UNITS"]
 
@@ -79,7 +81,7 @@ TABLE_7_3 = _rows(
 
 #: Table 6.1: 6-story building, QFT controllers 6.20-6.21 at floors 1 and 2, per record:
 #: J1, J2; J3,i (cm); J4,i (cm/s^2); J5,i; J6,i (N), i = damper floor.
-TABLE_6_1 = {
+TABLE_6_1: dict[str, Any] = {
     # The seed does not say which voltage law ran; both of mrctl.controllers.qft.
     "names": ("qft-model", "qft-clipped"),
     "units": {"J1": "", "J2": "", "J3,1": "cm", "J3,2": "cm", "J4,1": "cm/s2",
@@ -97,7 +99,7 @@ TABLE_6_1 = {
 
 #: Table 7.1: Hinf performance sqrt(||y_c||)/sqrt(||w||) (dimensionless as printed;
 #: docs/seed-readings.md #12), gamma = 131. Columns -> controller names ("uncontrolled": no damper).
-TABLE_7_1 = {
+TABLE_7_1: dict[str, Any] = {
     "columns": {"Uncontrolled": ("uncontrolled",),
                 "H2/Hinf (with MRD dyn.)": ("h2hinf-model", "lmi-model"),
                 "H2/Hinf (Mod. Clipped Opt.)": ("h2hinf-clipped", "lmi-clipped")},
@@ -107,7 +109,7 @@ TABLE_7_1 = {
 }
 
 #: Table 7.2: H2 cost 7.4 (S_1 = S_2 = I; x in m, m/s; u in N), bound J_0 = 1.02e9.
-TABLE_7_2 = {
+TABLE_7_2: dict[str, Any] = {
     "columns": {"H2/Hinf (with MRD dyn.)": ("h2hinf-model", "lmi-model"),
                 "H2/Hinf (Mod. Clipped Opt.)": ("h2hinf-clipped", "lmi-clipped")},
     "El Centro": (7.29e8, 4.00e8),

@@ -157,6 +157,7 @@ def _g2_dc_loop_gains() -> tuple[float, float]:
         th = dict(d.plant.nominal)
         th["k11"] = th["k11"] * k_scale
         num, den = d.plant.model(**th)
+        num, den = np.asarray(num, float), np.asarray(den, float)
         out.append(float(g0 * abs(np.polyval(num, 0.0) / np.polyval(den, 0.0))))
     return out[0], out[1]
 
@@ -242,7 +243,7 @@ def _figure_readings() -> list[Reading]:
 
 def _figure_runs(ctx: Context) -> list[tuple]:
     case = THREE_STORY_CASE.format(rec="el-centro")
-    base = [(case, c, "el-centro", {}) for c in ("uncontrolled", "passive-off", "passive-on")]
+    base: list[tuple] = [(case, c, "el-centro", {}) for c in ("uncontrolled", "passive-off", "passive-on")]
     return base + [(case, r.controller, "el-centro", r.options) for r in _figure_readings()]
 
 

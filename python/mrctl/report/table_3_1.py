@@ -139,7 +139,7 @@ def _table_3_1(ctx: Context) -> list[Block]:
     for label in ("Bingham", "Bouc-Wen"):
         form, opts = _MODELS[label]
 
-        def compute(form=form, opts=opts):
+        def compute_real(form=form, opts=opts):
             t0 = time.perf_counter()
             r, warned = _fit(form, real, opts)
             how = f"`{form}`, status {r.status}" + \
@@ -149,7 +149,7 @@ def _table_3_1(ctx: Context) -> list[Block]:
 
         key = input_hash(real.t, real.x, real.xdot, real.f, float(real.v[0]), form, opts,
                          "seed 0")
-        arrays, meta, hit = cached_arrays(ctx.out, "fit31-real", key, compute)
+        arrays, meta, hit = cached_arrays(ctx.out, "fit31-real", key, compute_real)
         n = norms_in(real, arrays["f"], "cm-s")
         rrows.append([label, meta["how"], f"{n.E_t:.4f}", f"{n.E_x:.4f}", f"{n.E_xdot:.4f}",
                       *(f"{seed.TABLE_3_1[label][k]:.4f}" for k in ("E_t", "E_x", "E_xdot")),

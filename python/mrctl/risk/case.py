@@ -164,7 +164,7 @@ def ida_spec(case: Case, structure: Any = None) -> IdaSpec:
     return spec
 
 
-def case_model(case: Case) -> tuple[Any, list, dict[str, Any]]:
+def case_model(case: Case) -> tuple[Any, list[Any], dict[str, Any]]:
     """``(structure, dampers, settings)`` of ``case`` for `mrctl.risk.ida`."""
     args = build(case)
     settings = {k: v for k, v in args.kwargs.items() if k != "with_uncontrolled"}

@@ -102,7 +102,8 @@ def _terms(p: NDArray[np.float64], lx: NDArray[np.float64], y: NDArray[np.float6
     return f, grad, hess
 
 
-def _newton(p: NDArray[np.float64], lx, y, w) -> NDArray[np.float64]:
+def _newton(p: NDArray[np.float64], lx: NDArray[np.float64], y: NDArray[np.float64],
+            w: NDArray[np.float64]) -> NDArray[np.float64]:
     """Levenberg-damped Newton iterations on `_terms`, ``ln beta`` kept in `_LN_BETA`."""
     f, g, h = _terms(p, lx, y, w)
     damp = 1e-6
@@ -290,7 +291,7 @@ class Fragility:
     boot: dict[tuple[str, float], NDArray[np.float64]] = field(repr=False)
     im: Any = None
 
-    def _row(self, controller: str, limit: float):
+    def _row(self, controller: str, limit: float) -> pd.Series:
         t = self.table
         m = t[(t["controller"] == controller) & np.isclose(t["limit"], limit, rtol=1e-12)]
         if m.empty:

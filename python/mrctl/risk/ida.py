@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 import os
-from typing import Any, Callable, Sequence
+from typing import TYPE_CHECKING, Any, Callable, Generator, Sequence
 
 import numpy as np
 
@@ -25,6 +25,9 @@ from .measures import IntensityMeasure, intensity_measure
 from .result import IdaResult
 from .runner import Chunk, controller_label, run_chunks
 from .store import RunStore, run_key
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 __all__ = ["ida", "check_levels"]
 
@@ -114,7 +117,8 @@ def _records(records: Any) -> list[Record]:
     return items
 
 
-def _description(structure, dampers, settings, im, heights, collapse_drift) -> dict:
+def _description(structure: Structure, dampers: Sequence[Damper], settings: dict[str, Any],
+                 im: IntensityMeasure, heights: Any, collapse_drift: float) -> dict[str, Any]:
     # A yielding structure's stories are part of what a study is (same M, C, K as the
     # linear one); a linear structure's description is unchanged.
     yielding = ({"stories": [repr(st) for st in structure.stories or ()],
@@ -252,6 +256,7 @@ def ida(structure: Structure, dampers: Sequence[Damper], controllers: Sequence[A
         tasks = [(c, r.name, float(x)) for c in labels for r in recs for x in grid]
         runner.run(tasks)
     else:
+        assert hunt_fill is not None  # checked above: levels or hunt_fill
         _trace_all(runner, hunt_fill, labels, recs)
     return IdaResult(runner.frame(), measure, labels, [r.name for r in recs],
                      float(collapse_drift), heights, "grid" if grid is not None
@@ -262,17 +267,17 @@ def ida(structure: Structure, dampers: Sequence[Damper], controllers: Sequence[A
 
 def _trace_all(runner: "_Runner", hf: HuntFill, labels: list[str], recs: list[Record]) -> None:
     """Advance every (controller, record) trace one run per round."""
-    traces = {}
-    pending = {}
+    traces: dict[tuple[str, str], Generator[float, bool, None]] = {}
+    pending: dict[tuple[str, str], float] = {}
     for c in labels:
-        for r in recs:
+        for rec in recs:
             gen = hf.trace()
-            traces[(c, r.name)] = gen
-            pending[(c, r.name)] = next(gen)
+            traces[(c, rec.name)] = gen
+            pending[(c, rec.name)] = next(gen)
     while pending:
         tasks = [(c, r, x) for (c, r), x in pending.items()]
         done = runner.run(tasks)
-        nxt = {}
+        nxt: dict[tuple[str, str], float] = {}
         for (c, r), x in pending.items():
             try:
                 nxt[(c, r)] = traces[(c, r)].send(bool(done[run_key(c, r, x)]["collapsed"]))
@@ -284,8 +289,11 @@ def _trace_all(runner: "_Runner", hf: HuntFill, labels: list[str], recs: list[Re
 class _Runner:
     """Runs tasks ``(controller, record, level)`` not yet in the store, in chunks."""
 
-    def __init__(self, structure, dampers, settings, heights, ctls, labels, recs, im_values,
-                 collapse_drift, threads, client, chunk_size, progress, store):
+    def __init__(self, structure: Structure, dampers: Sequence[Damper], settings: dict[str, Any],
+                 heights: Any, ctls: Sequence[Any], labels: Sequence[str], recs: Sequence[Record],
+                 im_values: dict[str, float], collapse_drift: float, threads: int, client: Any,
+                 chunk_size: int | None, progress: Callable[[int], None] | None,
+                 store: RunStore | None) -> None:
         self.structure, self.settings, self.heights = structure, settings, heights
         self.damper_specs = [(type(d), d.params) for d in dampers]
         self.ctl = dict(zip(labels, ctls))
@@ -331,7 +339,7 @@ class _Runner:
         run_chunks(chunks, threads=self.threads, client=self.client, on_done=self._finish)
         return {k: self.rows[k] for k, *_ in keyed}
 
-    def frame(self):
+    def frame(self) -> pd.DataFrame:
         import pandas as pd
 
         df = pd.DataFrame(list(self.rows.values()))

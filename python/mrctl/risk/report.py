@@ -99,7 +99,7 @@ class RiskReport:
                 f"median collapse ({self.result.im.unit})", "CMR"]
         lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
 
-        def band(r, k, fmt):
+        def band(r: pd.Series, k: str, fmt: str) -> str:
             v, lo, hi = (100 * r.get(x, np.nan) for x in (k, f"{k}_lo", f"{k}_hi"))
             return f"{v:{fmt}} [{lo:{fmt}}, {hi:{fmt}}]"
 
@@ -159,7 +159,7 @@ def risk_report(structure: Any, dampers: Sequence[Any], controllers: Sequence[An
     """
     limits = check_limit_states(limit_states)
     result = ida(structure, dampers, controllers, records, levels=levels, **ida_kwargs)
-    frag = fragility(result, limits, bootstrap=bootstrap, seed=seed)
+    frag = fragility(result, list(limits), bootstrap=bootstrap, seed=seed)
     summary = design_level_summary(result, frag, float(design_level), seed=seed)
     figs: dict[str, Any] = {}
     if figures:

@@ -13,6 +13,8 @@ from .measures import IntensityMeasure
 if TYPE_CHECKING:
     import pandas as pd
 
+    from .fragility import Fragility
+
 __all__ = ["IdaResult"]
 
 
@@ -113,7 +115,7 @@ class IdaResult:
         m = g.groupby("level")["peak_force"].median()
         return m.index.to_numpy(float), m.to_numpy(float)
 
-    def fragility(self, limit_states: Sequence[float], **kwargs: Any):
+    def fragility(self, limit_states: Sequence[float], **kwargs: Any) -> Fragility:
         """Lognormal fragility per controller and limit (`mrctl.risk.fragility`)."""
         from .fragility import fragility
 

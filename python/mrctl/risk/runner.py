@@ -62,7 +62,7 @@ class Chunk:
     heights: Any = None
 
 
-def _controller(chunk: Chunk, dampers: list) -> Any:
+def _controller(chunk: Chunk, dampers: list[Any]) -> Any:
     c = chunk.controller
     if not isinstance(c, str):
         return c
@@ -72,7 +72,7 @@ def _controller(chunk: Chunk, dampers: list) -> Any:
                              context=context)
 
 
-def _row(chunk: Chunk, run: tuple[str, Record, float, float], res: dict | None,
+def _row(chunk: Chunk, run: tuple[str, Record, float, float], res: dict[str, Any] | None,
          err: DivergenceError | None) -> dict[str, Any]:
     key, rec, factor, level = run
     h = np.asarray(chunk.heights, float)
@@ -111,7 +111,7 @@ def run_chunk(chunk: Chunk, threads: int = 1) -> list[dict[str, Any]]:
     cases = [dict(structure=chunk.structure, dampers=dampers, controller=ctl,
                   excitation=rec.scaled(factor), **settings)
              for _, rec, factor, _ in chunk.runs]
-    out: list[dict | None] = [None] * len(cases)
+    out: list[dict[str, Any] | None] = [None] * len(cases)
     errors: dict[int, DivergenceError] = {}
     todo = list(range(len(cases)))
     while todo:

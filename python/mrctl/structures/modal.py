@@ -62,7 +62,7 @@ def _mass_stiffness(M: ArrayLike, K: ArrayLike) -> tuple[NDArray[np.float64],
     return M, K
 
 
-def _finite_result(name: str, *arrays: NDArray) -> None:
+def _finite_result(name: str, *arrays: NDArray[np.float64 | np.complex128]) -> None:
     if not all(np.all(np.isfinite(a)) for a in arrays):
         raise ParameterError(f"argument `{name}`: the modal properties overflow (matrices "
                              "too large or too ill-scaled for double precision)", argument=name)

@@ -47,7 +47,7 @@ from .structure import Structure
 __all__ = ["from_opensees"]
 
 
-def _ops():
+def _ops() -> Any:  # the openseespy.opensees module (untyped)
     try:
         import openseespy.opensees as ops
     except ImportError:  # pragma: no cover - openseespy is a test dependency
@@ -56,7 +56,7 @@ def _ops():
     return ops
 
 
-def _matrix(ops, m: float, c: float, k: float) -> NDArray[np.float64]:
+def _matrix(ops: Any, m: float, c: float, k: float) -> NDArray[np.float64]:
     """``m M + c C + k K`` of the free system, by a zero-length GimmeMCK step."""
     ops.integrator("GimmeMCK", float(m), float(c), float(k))
     ops.analysis("Transient")
@@ -68,11 +68,11 @@ def _matrix(ops, m: float, c: float, k: float) -> NDArray[np.float64]:
     return np.array(ops.printA("-ret"), dtype=float).reshape(n, n)
 
 
-def _displacements(ops) -> NDArray[np.float64]:
+def _displacements(ops: Any) -> NDArray[np.float64]:
     return np.array([v for tag in ops.getNodeTags() for v in ops.nodeDisp(tag)], dtype=float)
 
 
-def _positional(ops, raw: dict[int, list[int]]) -> dict[int, list[int]]:
+def _positional(ops: Any, raw: dict[int, list[int]]) -> dict[int, list[int]]:
     """Each node's equation number per DOF (1..ndf, -1 fixed).
 
     ``nodeDOFs`` of a node constrained by ``equalDOF`` (Transformation handler) lists
@@ -96,7 +96,7 @@ def _positional(ops, raw: dict[int, list[int]]) -> dict[int, list[int]]:
     return out
 
 
-def _extract(ops) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64],
+def _extract(ops: Any) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64],
                            dict[int, list[int]]]:
     """M, C, K of the whole free system and each node's equation numbers (-1: fixed or
     constrained away); the model's analysis objects are replaced, then wiped."""

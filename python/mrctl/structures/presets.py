@@ -217,7 +217,8 @@ def base_isolator(Q: float | str = "physical") -> FrictionIsolator:
     )
 
 
-PRESETS: dict[str, Callable[[], Structure]] = {
+#: Each takes the keyword ``dampers`` (pairs of the damper locations) and more.
+PRESETS: dict[str, Callable[..., Structure]] = {
     "three-story": three_story,
     "six-story": six_story,
     "base-isolated": base_isolated,

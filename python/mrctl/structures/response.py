@@ -4,10 +4,13 @@ from __future__ import annotations
 
 import numbers
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
 
 from .. import _core
 from ..exceptions import ParameterError, SettingError, ShapeError
@@ -52,7 +55,7 @@ class Response:
     steps: int
     events: int
 
-    def plot(self, story: int = 1, ax=None):
+    def plot(self, story: int = 1, ax: Sequence[Axes] | None = None) -> Sequence[Axes]:
         """Drift history and hysteresis loop (shear against drift) of ``story`` (1-based)."""
         import matplotlib.pyplot as plt
 

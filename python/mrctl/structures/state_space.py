@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Iterator, Sequence
+from typing import TYPE_CHECKING, Any, Iterator, Sequence, cast
 
 import numpy as np
 import scipy.linalg as sla
@@ -73,7 +73,8 @@ class StateSpace:
         states = tuple(f"{q}[{i}]" for i in range(n)) + tuple(f"{q}d[{i}]" for i in range(n))
         ground = ("xg", "vg") if self.coordinates == "absolute" else ("ag",)
         inputs = ground + tuple(f"f[{j}]" for j in range(self.B.shape[1] - len(ground)))
-        outputs, count = [], {}
+        outputs: list[str] = []
+        count: dict[str, int] = {}
         for name in self.output_names:
             key = SIGNALS[name.split("[", 1)[0]]
             outputs.append(f"{key}[{count.get(key, 0)}]")
@@ -193,8 +194,9 @@ def state_space(structure: "Structure", outputs: Sequence[str] = DEFAULT_OUTPUTS
         if block not in OUTPUTS:
             raise ParameterError(f"unknown output {block!r}; choose from {OUTPUTS}",
                                  argument="outputs")
-    M, C, K, G, L, D_s = (structure.M, structure.C, structure.K, structure.G_s,
-                          structure.L_s, structure.D_s)
+    M, C, K, G, D_s = structure.M, structure.C, structure.K, structure.G_s, structure.D_s
+    # Structure.__post_init__ makes L_s an array and floor_names a tuple.
+    L = cast("NDArray[np.float64]", structure.L_s)
     n, nd = structure.n_dof, structure.n_dampers
     with np.errstate(all="ignore"):
         minv = sla.cho_solve(sla.cho_factor(M), np.hstack([K, C, G, np.column_stack([L])]))
@@ -208,7 +210,7 @@ def state_space(structure: "Structure", outputs: Sequence[str] = DEFAULT_OUTPUTS
     # Ground inputs: relative -> a_g; absolute -> x_g, v_g.
     if coords == "relative":
         ground = -L[:, None]
-        ground_names = ("a_g",)
+        ground_names: tuple[str, ...] = ("a_g",)
         disp_g = np.zeros((n, 1))  # q (relative) = state
         vel_g = np.zeros((n, 1))
     else:
@@ -231,7 +233,7 @@ def state_space(structure: "Structure", outputs: Sequence[str] = DEFAULT_OUTPUTS
         "damper_velocity": (np.hstack([np.zeros((nd, n)), D_s]),
                             np.hstack([D_s @ vel_g, np.zeros((nd, nd))])),
     }
-    floors = structure.floor_names
+    floors = cast("tuple[str, ...]", structure.floor_names)
     dampers = tuple(f"{a}-{b}" for a, b in structure.dampers)
     out_c, out_d, names = [], [], []
     for block in outputs:

@@ -257,7 +257,7 @@ class PDelta:
         return np.asarray(self.loads, float) / np.asarray(self.heights, float)
 
 
-def check_stories(stories: Any, K: NDArray[np.float64]) -> tuple:
+def check_stories(stories: Any, K: NDArray[np.float64]) -> tuple[Any, ...]:
     """The story models of a structure of stiffness ``K``, validated.
 
     One item per story, each a `BilinearStory`, `BoucWenStory` or ``None``; the frame

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass, field
-from typing import Any, Sequence
+from typing import Any, Sequence, cast
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -279,7 +279,8 @@ class Structure:
     @property
     def total_mass(self) -> float:
         """``L_s^T M L_s`` (kg): the sum of the floor masses for a shear building."""
-        return float(self.L_s @ self.M @ self.L_s)
+        L = cast("NDArray[np.float64]", self.L_s)  # an array after __post_init__
+        return float(L @ self.M @ L)
 
     @property
     def weight(self) -> float:
@@ -306,7 +307,7 @@ class Structure:
         >>> presets.six_story().modes().frequencies.round(2)
         array([ 1.33,  3.91,  6.27,  8.26,  9.77, 10.72])
         """
-        return modal_analysis(self.M, self.C, self.K, self.L_s)
+        return modal_analysis(self.M, self.C, self.K, cast("NDArray[np.float64]", self.L_s))
 
     def to_state_space(self, outputs: Sequence[str] = DEFAULT_OUTPUTS,
                        coordinates: str | None = None) -> StateSpace:

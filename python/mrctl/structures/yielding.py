@@ -104,6 +104,7 @@ def six_story_yielding(model: str = "bilinear", fraction: float = 0.5, b: float 
     base = six_story(dampers=dampers)
     k = float(np.diag(base.K)[-1])  # 273 N/cm per story
     fy = [fraction * v for v in _design_shears(record, float(scale))]
+    stories: list[BilinearStory | BoucWenStory]
     if model == "bilinear":
         stories = [BilinearStory(k0=k, fy=f, b=b) for f in fy]
     else:
