@@ -9,9 +9,9 @@ seed's units, cm and s: E_x and E_xdot weight the error by |xdot| and |xddot| wi
 normalization, so they depend on the length unit (docs/seed-readings.md #22).
 Then: every model on 5mm3Hz0x75A.txt alone (5 mm, 3 Hz, 0.75 A: the test nearest the
 seed's 4 Hz, 0.8 cm one), the current dependence of Bouc-Wen (per-level fits, trends,
-saturation), the inverse NARX driving the fitted Bouc-Wen damper, and the Dyke (1996) white-noise test
-(Spencer vs Bouc-Wen with the voltage filter). The 1 kHz tests are decimated by 5 to
-the 200 Hz of the others.
+saturation), the inverse NARX driving the fitted Bouc-Wen damper, and the Dyke (1996)
+white-noise test (Spencer vs Bouc-Wen with the voltage filter). The 1 kHz tests are
+decimated by 5 to the 200 Hz of the others.
 
 Run: ``python examples/identify_utfsm.py [--data DIR] [--out DIR] [--quick]
 [--models M,M,...] [--narx-nfev N]`` (several minutes; ``--quick`` uses fewer starts and
@@ -35,9 +35,9 @@ import numpy as np  # noqa: E402
 
 from mrctl.identify import data as idd  # noqa: E402
 from mrctl.identify import narx_train, table, voltage  # noqa: E402
-from mrctl.identify.table import norms_in  # noqa: E402
 from mrctl.identify.fit import FitWarning, fit  # noqa: E402
 from mrctl.identify.forms import FORMS, get_form  # noqa: E402
+from mrctl.identify.table import norms_in  # noqa: E402
 
 DATA = Path(os.environ.get("MRCTL_DATA")
             or Path(__file__).resolve().parents[1].parent / "shared" / "data")

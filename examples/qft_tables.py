@@ -25,8 +25,8 @@ import numpy as np
 
 import mrctl
 from mrctl import records, structures
-from mrctl.dampers import presets
 from mrctl.controllers import make
+from mrctl.dampers import presets
 from mrctl.report import readings
 from mrctl.report import seed_values as seed
 

@@ -57,7 +57,8 @@ def main() -> None:
     g129 = d.loop_controller
     print(f"automatic 3-zero/3-pole design: margins {np.round(r.check.margin_db, 3)} dB, "
           f"stable over the set: {r.stability.stable}")
-    print(f"  zeros {np.round(np.sort(G.zeros().real), 2)}, poles {np.round(np.sort(G.poles().real), 2)}")
+    print(f"  zeros {np.round(np.sort(G.zeros().real), 2)}, "
+          f"poles {np.round(np.sort(G.poles().real), 2)}")
     print(f"  DC gain {G.dc_gain():.4g} N/m (6.29: {g129.dc_gain():.4g})")
     print(f"  HF gain (asymptotic) {G.hf_gain():.4g} N/m (6.29: {g129.hf_gain():.4g}); "
           f"|G(j{r.omega_hf:.0f})| = {abs(G.freqresp(r.omega_hf)):.4g} "
@@ -72,7 +73,8 @@ def main() -> None:
           f"(W_s1 = 2)")
 
     Ad, Bd, Cd, Dd = G.discretize(5e-4, "tustin")
-    print(f"Tustin at 5e-4 s: A_d {Ad.shape}, spectral radius {max(abs(np.linalg.eigvals(Ad))):.6f}")
+    rho = max(abs(np.linalg.eigvals(Ad)))
+    print(f"Tustin at 5e-4 s: A_d {Ad.shape}, spectral radius {rho:.6f}")
     if args.out:
         qft.nichols_plot(bl, G, d.plant, omega=np.logspace(-0.5, 3, 2000), path=args.out,
                          gain_limits_db=(-30, 60))

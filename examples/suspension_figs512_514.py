@@ -11,8 +11,8 @@ import argparse
 
 import numpy as np
 
-from mrctl.suspension import SuspensionBackstepping, preset
 from mrctl.report.suspension import DT, DURATION, tests
+from mrctl.suspension import SuspensionBackstepping, preset
 
 
 def main() -> None:

@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import argparse
 
-
 import mrctl
 from mrctl import controllers, records, structures
 from mrctl.dampers import presets

@@ -8,8 +8,8 @@ skip reason per missing file), rather than failing in a fixture.
 from __future__ import annotations
 
 import os
+from collections.abc import Callable
 from pathlib import Path
-from typing import Callable
 
 import pytest
 

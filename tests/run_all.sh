@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Install what the tests need (Debian's BLAS/LAPACK for openseespy, Debian's chromium and
 # chromium-driver for the browser test of the docs site, the package with its test and
-# docs extras, built from source by maturin) and run every check: rustfmt, clippy, the
-# Rust tests of mr_core, the docs site (warnings are errors, local links and anchors
-# checked, no network) and the pytest suite in two processes (pytest-xdist; it fails on
+# docs extras, built from source by maturin) and run every check: ruff and mypy, rustfmt,
+# clippy, the Rust tests of mr_core, the docs site (warnings are errors, local links and
+# anchors checked, no network) and the pytest suite in two processes (pytest-xdist; it fails on
 # "no tests ran", exit 5).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -36,6 +36,10 @@ stage() {
 
 stage "pip install .[test,docs]" \
     python3 -m pip install --quiet --disable-pip-version-check ".[test,docs]"
+# Python lint and types ([tool.ruff], [tool.mypy] of pyproject.toml); mypy keeps its
+# cache in .mypy_cache (a clean clone checks from cold).
+stage "ruff" python3 -m ruff check --no-cache .
+stage "mypy" python3 -m mypy
 stage "cargo fmt" cargo fmt --all --check
 stage "cargo clippy" cargo clippy --workspace --all-targets --quiet -- -D warnings
 stage "cargo test" cargo test -p mr_core --quiet

@@ -9,13 +9,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import scipy.linalg as sla
+from reference import lqr_sampled as ref
 
 import mrctl
 from mrctl import records, structures
 from mrctl.controllers import LinearFeedback
 from mrctl.devices import IdealActuator
 from mrctl.exceptions import ParameterError
-from reference import lqr_sampled as ref
 
 DT = 5e-4
 

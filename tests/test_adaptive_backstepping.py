@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from reference import ctl_adaptive_backstepping as ref
 
 import mrctl
 from mrctl import _core, controllers, records, structures
@@ -16,7 +17,6 @@ from mrctl.controllers import AdaptiveBackstepping
 from mrctl.controllers.adaptive_backstepping import base_parameters
 from mrctl.dampers import presets
 from mrctl.exceptions import ParameterError, SettingError, ShapeError
-from reference import ctl_adaptive_backstepping as ref
 
 TAFT = ("ground_motions", "reference", "RSN15_KERN_TAF111_S69E_dt0.01_g.txt")
 N, N_D = 11, 2

@@ -7,14 +7,13 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from reference import ctl_backstepping as ref
 
 import mrctl
 from mrctl import _core, records, structures
 from mrctl.controllers import Backstepping, make
 from mrctl.dampers import presets
 from mrctl.exceptions import ParameterError, SettingError, ShapeError
-
-from reference import ctl_backstepping as ref
 
 S_L, S_F = 7.25, 60.0
 N, K = 3, 400

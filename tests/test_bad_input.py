@@ -264,7 +264,8 @@ def test_bouc_wen_forbidden_settings():
     t = uniform_t(5)
     z = np.zeros(5)
     for kw in [dict(method="euler"), dict(method=3), dict(substeps=0), dict(substeps=-1),
-               dict(substeps=2**70), dict(substeps=10**6 + 1), dict(substeps=2**62), dict(substeps="2"), dict(substeps=1.5),
+               dict(substeps=2**70), dict(substeps=10**6 + 1), dict(substeps=2**62),
+               dict(substeps="2"), dict(substeps=1.5),
                dict(method="dopri5", rtol=-1e-6), dict(method="dopri5", atol=0.0),
                dict(method="dopri5", rtol=math.nan), dict(method="dopri5", h_max=0.0),
                dict(method="dopri5", rtol="small")]:

@@ -5,12 +5,12 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from checks import energy, rel_err
+from reference import bingham as ref
+from reference.common import random_histories, sine_histories
 
 from mrctl.dampers import Bingham, presets
 from mrctl.exceptions import ParameterError
-from reference import bingham as ref
-from reference.common import random_histories, sine_histories
-from checks import rel_err, energy
 
 DT = 2e-4
 P = dict(f_ca=10.0, f_cb=15.0, c_0a=20.0, c_0b=30.0, f_0=0.5)

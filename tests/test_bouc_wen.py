@@ -9,12 +9,12 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-from mrctl.dampers import BoucWen, presets
+from checks import energy, rel_err
 from reference import bouc_wen as ref
 from reference import bouc_wen_exact as exact
 from reference.common import random_histories, sine_histories
-from checks import rel_err, energy
+
+from mrctl.dampers import BoucWen, presets
 
 DT = 2e-4  # sample interval (s) of the test histories
 DURATION = 0.5  # s: two cycles of the 4 Hz sine

@@ -12,8 +12,13 @@ import mrctl
 from mrctl import records, structures
 from mrctl.controllers import BangBang, Callback, Passive
 from mrctl.dampers import presets
-from mrctl.exceptions import ControllerError, NonFiniteError, ParameterError, SettingError
-from mrctl.exceptions import ShapeError
+from mrctl.exceptions import (
+    ControllerError,
+    NonFiniteError,
+    ParameterError,
+    SettingError,
+    ShapeError,
+)
 
 RTHT = dict(s_l=7.25, s_f=60.0)
 

@@ -9,8 +9,7 @@ import pytest
 import mrctl
 from mrctl import cases, structures
 from mrctl.cases import build, load_case, load_shipped, parse_case
-from mrctl.controllers import Passive
-from mrctl.controllers import _registry
+from mrctl.controllers import Passive, _registry
 from mrctl.exceptions import CaseFileError
 
 GOOD = """\
@@ -190,8 +189,10 @@ def test_units_convert_to_si(tmp_path):
 
 def test_matrix_structure_equals_the_preset(tmp_path):
     s = structures.presets.three_story()
-    mat = lambda a, k: "[" + ", ".join("[" + ", ".join(f"{float(v / k)!r}" for v in row) + "]"
-                                       for row in a) + "]"
+    def mat(a, k):
+        return "[" + ", ".join("[" + ", ".join(f"{float(v / k)!r}" for v in row) + "]"
+                               for row in a) + "]"
+
     text = GOOD.replace('preset = "three-story"', textwrap.dedent(f"""\
         M = {{value = {mat(s.M, 1e3)}, unit = "t"}}
         C = {{value = {mat(s.C, 1.0)}, unit = "N s/m"}}

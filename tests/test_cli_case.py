@@ -5,9 +5,9 @@ bad case files give one-line errors naming the key and the file (exit 2)."""
 import json
 
 import numpy as np
+from test_cli import assert_one_line_error, run
 
 from mrctl.cases import build, load_shipped
-from test_cli import assert_one_line_error, run
 
 CASE = """\
 [structure]

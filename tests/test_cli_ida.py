@@ -6,12 +6,12 @@ import json
 
 import numpy as np
 import pytest
+from test_cli import assert_one_line_error, run
 
 from mrctl import records, risk
 from mrctl.cases import parse_case
 from mrctl.exceptions import CaseFileError
 from mrctl.risk.case import case_model, ida_spec
-from test_cli import assert_one_line_error, run
 
 try:
     import tomllib

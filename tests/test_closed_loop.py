@@ -16,6 +16,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from core_run import core_run
+from reference import closed_loop as ref
 from scipy import signal
 
 from mrctl import _core
@@ -27,8 +29,6 @@ from mrctl.exceptions import (
     SettingError,
     ShapeError,
 )
-from core_run import core_run
-from reference import closed_loop as ref
 
 RECORD = ("ground_motions", "reference", "elcentro1940_NS_classic_dt0.02_mps2.txt")
 DT_RECORD = 0.02  # s

@@ -6,16 +6,21 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from ctl_common import (
+    RECORDS,
+    RTHT,
+    check_direction,
+    core_commands,
+    first_seconds,
+    random_measurements,
+)
+from reference import ctl_bang_bang as ref
 
 import mrctl
 from mrctl import controllers, structures
 from mrctl.controllers import BangBang
 from mrctl.dampers import presets
 from mrctl.exceptions import ParameterError, SettingError, ShapeError
-
-from ctl_common import RECORDS, RTHT, check_direction, core_commands, first_seconds, \
-    random_measurements
-from reference import ctl_bang_bang as ref
 
 STRUCTURES = {"three-story": structures.presets.three_story,
               "six-story": structures.presets.six_story,

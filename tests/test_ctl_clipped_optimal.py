@@ -8,6 +8,15 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import scipy.linalg as sla
+from ctl_common import (
+    RECORDS,
+    RTHT,
+    check_direction,
+    core_commands,
+    first_seconds,
+    random_measurements,
+)
+from reference import ctl_clipped_optimal as ref
 
 import mrctl
 from mrctl import controllers, structures
@@ -15,10 +24,6 @@ from mrctl.controllers import ClippedOptimal
 from mrctl.controllers.lqg import lqg_design, structure_model
 from mrctl.dampers import presets
 from mrctl.exceptions import ParameterError, SettingError, ShapeError
-
-from ctl_common import RECORDS, RTHT, check_direction, core_commands, first_seconds, \
-    random_measurements
-from reference import ctl_clipped_optimal as ref
 
 STRUCTURES = {"three-story": structures.presets.three_story,
               "six-story": structures.presets.six_story}

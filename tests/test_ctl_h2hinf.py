@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from reference import ctl_linear_feedback as ref
 
 import mrctl
 from mrctl import _core, lmi, records, structures
@@ -14,8 +15,6 @@ from mrctl.controllers import H2Hinf, make
 from mrctl.controllers import h2hinf as mod
 from mrctl.dampers import presets as dp
 from mrctl.exceptions import ParameterError, ShapeError
-
-from reference import ctl_linear_feedback as ref
 
 K_ROWS = 500
 PERIOD = 5e-4

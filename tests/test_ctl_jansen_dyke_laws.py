@@ -8,20 +8,24 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-import mrctl
-from mrctl import controllers, structures
-from mrctl.controllers import (Estimated, Lyapunov, MaximumEnergyDissipation,
-                               ModulatedHomogeneousFriction)
-from mrctl.controllers.modulated_homogeneous_friction import friction_gain
-from mrctl.exceptions import ParameterError, SettingError, ShapeError
-from mrctl.suspension import Groundhook, Skyhook, preset
 from ctl_common import RTHT, core_commands, first_seconds, random_measurements
 from reference import ctl_estimated as ref_est
 from reference import ctl_hooks as ref_hooks
 from reference import ctl_maximum_energy_dissipation as ref_med
 from reference import ctl_modulated_homogeneous_friction as ref_mhf
 from reference import suspension_rig as ref_rig
+
+import mrctl
+from mrctl import controllers, structures
+from mrctl.controllers import (
+    Estimated,
+    Lyapunov,
+    MaximumEnergyDissipation,
+    ModulatedHomogeneousFriction,
+)
+from mrctl.controllers.modulated_homogeneous_friction import friction_gain
+from mrctl.exceptions import ParameterError, SettingError, ShapeError
+from mrctl.suspension import Groundhook, Skyhook, preset
 
 V_MAX = 5.0
 

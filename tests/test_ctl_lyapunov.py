@@ -6,6 +6,15 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from ctl_common import (
+    RECORDS,
+    RTHT,
+    check_direction,
+    core_commands,
+    first_seconds,
+    random_measurements,
+)
+from reference import ctl_lyapunov as ref
 
 import mrctl
 from mrctl import controllers, structures
@@ -13,10 +22,6 @@ from mrctl.controllers import Lyapunov
 from mrctl.controllers.lqg import structure_model
 from mrctl.dampers import presets
 from mrctl.exceptions import ParameterError, SettingError, ShapeError
-
-from ctl_common import RECORDS, RTHT, check_direction, core_commands, first_seconds, \
-    random_measurements
-from reference import ctl_lyapunov as ref
 
 STRUCTURES = {"three-story": structures.presets.three_story,
               "six-story": structures.presets.six_story}

@@ -7,6 +7,15 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from ctl_common import (
+    RECORDS,
+    RTHT,
+    check_direction,
+    core_commands,
+    first_seconds,
+    random_measurements,
+)
+from reference import ctl_sliding_mode as ref
 
 import mrctl
 from mrctl import controllers, structures
@@ -14,10 +23,6 @@ from mrctl.controllers import SlidingMode
 from mrctl.controllers.lqg import structure_model
 from mrctl.dampers import presets
 from mrctl.exceptions import ParameterError, SettingError, ShapeError
-
-from ctl_common import RECORDS, RTHT, check_direction, core_commands, first_seconds, \
-    random_measurements
-from reference import ctl_sliding_mode as ref
 
 CASES = {"three-story": (structures.presets.three_story, presets.rd1005, 7.25, 60.0),
          "six-story": (structures.presets.six_story, presets.six_story_damper, 1.0, 1.0)}

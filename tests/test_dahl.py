@@ -2,16 +2,16 @@
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 import pytest
+from checks import energy, rel_err
+from reference import dahl as ref
+from reference.common import random_histories, sine_histories
 
 from mrctl.dampers import Dahl
 from mrctl.exceptions import ParameterError
-from reference import dahl as ref
-from reference.common import random_histories, sine_histories
-from checks import rel_err, energy
 
 DT = 2e-4  # sample interval (s) of the test histories
 DURATION = 0.5  # s
@@ -26,7 +26,7 @@ def histories(kind: str):
     return random_histories(seed=5, duration=DURATION, dt=DT, amp=0.01)
 
 
-@lru_cache(maxsize=None)
+@cache
 def reference(kind: str, eta, sigma: float):
     """The reference force and states (cached: the scipy solve is the slow part)."""
     p = dict(PARAMS, sigma=sigma, eta=eta)

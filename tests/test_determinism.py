@@ -4,9 +4,9 @@
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
+from reference.common import random_histories
 
 from mrctl.dampers import presets
-from reference.common import random_histories
 
 
 def _all_models():

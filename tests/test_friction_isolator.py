@@ -7,12 +7,12 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from reference import friction_isolator as ref
 
 import mrctl
 from mrctl import records, structures
 from mrctl.dampers import FrictionIsolator, presets
 from mrctl.exceptions import ParameterError
-from reference import friction_isolator as ref
 
 
 @pytest.mark.parametrize("v_s", [0.0, 1e-3, 2e-2])

@@ -11,13 +11,13 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-from mrctl.dampers import Gavin, presets
-from mrctl.exceptions import DivergenceError, ParameterError
+from checks import rel_err
 from reference import bouc_wen as bw_ref
 from reference import gavin as ref
 from reference.common import random_histories, sine_histories
-from checks import rel_err
+
+from mrctl.dampers import Gavin, presets
+from mrctl.exceptions import DivergenceError, ParameterError
 
 DT = 1e-4  # sample interval (s)
 

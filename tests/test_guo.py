@@ -5,12 +5,12 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from checks import energy, rel_err
+from reference import guo as ref
+from reference.common import random_histories, sine_histories
 
 from mrctl.dampers import Bingham, Guo
 from mrctl.exceptions import ParameterError
-from reference import guo as ref
-from reference.common import random_histories, sine_histories
-from checks import rel_err, energy
 
 DT = 2e-4
 P = dict(a1_a=20.0, a1_b=60.0, a2_a=300.0, a2_b=150.0, a3=40.0, v0=0.03, x0=0.004)

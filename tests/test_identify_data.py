@@ -3,8 +3,14 @@
 import numpy as np
 import pytest
 
-from mrctl.exceptions import (ConvergenceError, NonFiniteError, ParameterError, ShapeError,
-                              TimeVectorError, UnitsError)
+from mrctl.exceptions import (
+    ConvergenceError,
+    NonFiniteError,
+    ParameterError,
+    ShapeError,
+    TimeVectorError,
+    UnitsError,
+)
 from mrctl.identify import data as idd
 from mrctl.identify.fit import FitWarning, fit
 

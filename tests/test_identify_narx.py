@@ -11,8 +11,13 @@ import pytest
 from mrctl.dampers import BoucWen
 from mrctl.identify.data import DamperTest
 from mrctl.identify.fit import predict
-from mrctl.identify.narx_train import (evaluate_parallel, simulate_parallel, track,
-                                       train_inverse, train_narx)
+from mrctl.identify.narx_train import (
+    evaluate_parallel,
+    simulate_parallel,
+    track,
+    train_inverse,
+    train_narx,
+)
 
 DAMPER = BoucWen(alpha_a=2e5, alpha_b=3e5, c_a=2000.0, c_b=1500.0, k_a=0.0, k_b=0.0, x0=0.0,
                  phi=5e5, beta=3e5, kappa=1.0, n=2.0)

@@ -6,13 +6,13 @@ full job (all models, all cases).
 
 import numpy as np
 import pytest
+from reference import identify_bouc_wen as ref
 
 from mrctl.dampers import BoucWen
 from mrctl.identify import data as idd
 from mrctl.identify import table, voltage
 from mrctl.identify.fit import fit
 from mrctl.identify.identifiability import check_parametrization
-from reference import identify_bouc_wen as ref
 
 
 @pytest.fixture(scope="module")

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from reference import ctl_linear_feedback as ref
 from scipy.integrate import solve_ivp
 
 import mrctl
@@ -13,8 +14,6 @@ from mrctl import _core, records, structures
 from mrctl.controllers import LinearFeedback
 from mrctl.dampers import presets
 from mrctl.exceptions import ParameterError, SettingError, ShapeError
-
-from reference import ctl_linear_feedback as ref
 
 N, ND, K = 3, 2, 400
 D_S = np.array([[1.0, 0.0, 0.0], [-1.0, 1.0, 0.0]])

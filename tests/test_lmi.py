@@ -11,12 +11,12 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from reference import lmi_cvxpy
 
 from mrctl.lmi import auto_scaling, hinf_norm, mixed_h2_hinf_sof, presets
 from mrctl.lmi.problem import Layout, Plant, lmi_h2, lmi_hinf, plant_data
 from mrctl.lmi.scaling import congruence_h2, congruence_hinf, scale, unscale_variables
 from mrctl.lmi.verify import closed_loop
-from reference import lmi_cvxpy
 
 DC_BOUND = float(np.linalg.norm(np.diag(presets.LAMBDA_2)))  # ||Lambda_2 L_s|| = 1128
 

@@ -4,14 +4,19 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from reference import lmi_cvxpy
 
-from mrctl.exceptions import (DesignVerificationError, InfeasibleDesign, NonFiniteError,
-                              ParameterError, ShapeError)
+from mrctl.exceptions import (
+    DesignVerificationError,
+    InfeasibleDesign,
+    NonFiniteError,
+    ParameterError,
+    ShapeError,
+)
 from mrctl.lmi import mixed_h2_hinf_sof, presets
 from mrctl.lmi.problem import Layout, Plant
 from mrctl.lmi.scaling import auto_scaling
 from mrctl.lmi.verify import hinf_norm, verify_design
-from reference import lmi_cvxpy
 
 
 def args():

@@ -8,14 +8,14 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from reference import lqg_closed_loop as ref
+from reference.ctl_clipped_optimal import model
 
 import mrctl
 from mrctl import controllers, records, structures
 from mrctl.controllers import LqgActive
 from mrctl.devices import IdealActuator
 from mrctl.exceptions import SettingError
-from reference import lqg_closed_loop as ref
-from reference.ctl_clipped_optimal import model
 
 DT = 5e-4
 PERIOD = 1e-3

@@ -14,8 +14,13 @@ import scipy.linalg as sla
 from mrctl import structures
 from mrctl.controllers.kalman import estimator_matrices, kalman_design
 from mrctl.controllers.lqg import lqg_design, lqr_design, structure_model
-from mrctl.exceptions import InfeasibleDesign, NonFiniteError, ParameterError, SettingError, \
-    ShapeError
+from mrctl.exceptions import (
+    InfeasibleDesign,
+    NonFiniteError,
+    ParameterError,
+    SettingError,
+    ShapeError,
+)
 
 T = 1e-3
 

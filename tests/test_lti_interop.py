@@ -10,14 +10,13 @@ import control
 import numpy as np
 import pytest
 import scipy.signal
+from ctl_common import core_commands, random_measurements
 
 from mrctl import structures
 from mrctl.controllers import LinearFeedback
 from mrctl.controllers.lti_interop import discrete_matrices, sampling_time
 from mrctl.exceptions import ParameterError, SettingError, ShapeError
 from mrctl.qft import Compensator
-
-from ctl_common import core_commands, random_measurements
 
 T = 1e-3
 

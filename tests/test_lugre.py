@@ -2,16 +2,16 @@
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 import pytest
+from checks import energy, rel_err
+from reference import lugre as ref
+from reference.common import random_histories, sine_histories
 
 from mrctl.dampers import LuGre
 from mrctl.exceptions import ParameterError
-from reference import lugre as ref
-from reference.common import random_histories, sine_histories
-from checks import rel_err, energy
 
 DT = 2e-4  # sample interval (s) of the test histories
 DURATION = 0.5  # s
@@ -28,7 +28,7 @@ def histories(kind: str):
     return random_histories(seed=7, duration=DURATION, dt=DT, amp=0.01)
 
 
-@lru_cache(maxsize=None)
+@cache
 def reference(kind: str, eta):
     """The reference force and states (cached: the scipy solve is the slow part)."""
     return ref.simulate(dict(PARAMS, eta=eta), *histories(kind))

@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from reference import narx as ref
+from reference.common import random_histories, sine_histories
 
 from mrctl.dampers import NARX
 from mrctl.exceptions import NonFiniteError, ParameterError, ShapeError, TimeVectorError
-from reference import narx as ref
-from reference.common import random_histories, sine_histories
 
 DT = 1e-3  # sample period of the test histories (s)
 

@@ -20,8 +20,9 @@ import pytest
 
 ops = pytest.importorskip("openseespy.opensees")
 
-from mrctl.dampers import BoucWen, presets  # noqa: E402
 from reference.common import random_histories, sine_histories  # noqa: E402
+
+from mrctl.dampers import BoucWen, presets  # noqa: E402
 
 DT = 2e-4
 DURATION = 0.3  # s: 1.2 cycles of the 4 Hz sine, so z reverses both ways

@@ -20,11 +20,11 @@ import pytest
 ops = pytest.importorskip("openseespy.opensees")
 
 import opensees_shear as osh  # noqa: E402
+from reference import yielding_shear_building as ref  # noqa: E402
+
 from mrctl import records, simulate  # noqa: E402
 from mrctl.dampers import presets as damper_presets  # noqa: E402
-from mrctl.structures import (BilinearStory, BoucWenStory, PDelta, Rayleigh,  # noqa: E402
-                              shear_building)
-from reference import yielding_shear_building as ref  # noqa: E402
+from mrctl.structures import BilinearStory, BoucWenStory, PDelta, Rayleigh, shear_building  # noqa: E402
 
 N = 6
 MASS, K_STORY = 22.7, 27300.0  # the seed's 6-story model (4.12-4.14), kg and N/m

@@ -38,7 +38,7 @@ def brute_force(points, P0, kind, W, phases=PHASES, gains=GAINS):
 def bound_error(bound, ok, phases=PHASES, gains=GAINS):
     """Largest distance (dB) from a brute-force disagreement or transition to a bound edge."""
     worst = 0.0
-    for j, ph in enumerate(phases):
+    for j in range(len(phases)):
         iv = bound.intervals[j]
         iv = iv[~np.isnan(iv[:, 0])]
         edges = iv[np.isfinite(iv)].ravel()

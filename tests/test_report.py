@@ -12,14 +12,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import data_root
 
 from mrctl import report
 from mrctl.cases import build, load_shipped
-from mrctl.controllers import Passive
-from mrctl.controllers import _registry
+from mrctl.controllers import Passive, _registry
 from mrctl.exceptions import DivergenceError, SimulationError
 from mrctl.report import base_isolated, figures, registry, seed_values, table_3_1
-from conftest import data_root
 
 PNG = b"\x89PNG\r\n\x1a\n"
 

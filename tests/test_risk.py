@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from reference import fragility_mle
 from scipy import stats
 
 from mrctl import records, risk, structures
@@ -12,7 +13,6 @@ from mrctl.dampers import presets as dp
 from mrctl.exceptions import ParameterError, SettingError
 from mrctl.records import Record
 from mrctl.structures.damping import ModalDamping
-from reference import fragility_mle
 
 G0 = records.G0
 H = 3.0

@@ -15,14 +15,14 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from core_run import core_run
+from reference import closed_loop as ref
+from reference import rtht as ref_rtht
 from scipy import signal
 
 from mrctl import _core
 from mrctl.dampers import presets
 from mrctl.exceptions import ParameterError, SettingError
-from core_run import core_run
-from reference import closed_loop as ref
-from reference import rtht as ref_rtht
 
 RECORD = ("ground_motions", "reference", "elcentro1940_NS_classic_dt0.02_mps2.txt")
 DT_RECORD = 0.02  # s
@@ -125,8 +125,8 @@ def runs(record):
     for volts in (0.0, 5.0):
         out["ideal", volts] = run(t, ag, _core.Passive([volts], period=None))
         out["rtht", volts] = run(t, ag, _core.Passive([volts], period=None), actuator="rtht")
-        out["uncompensated", volts] = run(t, ag, _core.Passive([volts], period=None), actuator="rtht",
-                                          compensator=False)
+        out["uncompensated", volts] = run(t, ag, _core.Passive([volts], period=None),
+                                          actuator="rtht", compensator=False)
     return out
 
 

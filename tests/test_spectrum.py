@@ -5,11 +5,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from reference import sdof_spectrum as ref
 
 from mrctl import records
 from mrctl.exceptions import NonFiniteError, ParameterError, ShapeError, TimeVectorError
 from mrctl.records import intensity, spectrum
-from reference import sdof_spectrum as ref
 
 G0 = records.G0
 

@@ -6,13 +6,13 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-from mrctl.dampers import SpencerBoucWen, presets
-from mrctl.exceptions import ParameterError
+from checks import energy, rel_err
 from reference import spencer_bouc_wen as ref
 from reference.bingham import filtered_command
 from reference.common import random_histories, sine_histories
-from checks import rel_err, energy
+
+from mrctl.dampers import SpencerBoucWen, presets
+from mrctl.exceptions import ParameterError
 
 DT = 2e-4
 CM = 0.01

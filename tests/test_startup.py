@@ -19,7 +19,8 @@ HEAVY = ("scipy.signal", "scipy.optimize", "scipy.stats", "matplotlib", "pandas"
 
 def loaded_after(code: str) -> list[str]:
     """The HEAVY modules a fresh interpreter has imported after running ``code``."""
-    probe = f"{code}\nimport json, sys\nprint(json.dumps([m for m in {HEAVY!r} if m in sys.modules]))"
+    probe = (f"{code}\nimport json, sys\n"
+             f"print(json.dumps([m for m in {HEAVY!r} if m in sys.modules]))")
     out = subprocess.run([sys.executable, "-c", probe], check=True, capture_output=True,
                          text=True).stdout
     return json.loads(out.splitlines()[-1])

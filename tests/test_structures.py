@@ -3,13 +3,12 @@
 import numpy as np
 import pytest
 import scipy.linalg as sla
+from reference import shear_building as ref
 from scipy.signal import lsim
 
 from mrctl import structures as st
 from mrctl.exceptions import NonFiniteError, ParameterError, ShapeError
 from mrctl.structures import presets
-
-from reference import shear_building as ref
 
 
 def ground_motion(duration=10.0, dt=0.01, seed=3, amp=3.0):

@@ -2,7 +2,6 @@
 `mrctl._core`, and every keyword of the closed-loop entry points."""
 
 import ast
-import inspect
 from pathlib import Path
 
 import mrctl._core as core

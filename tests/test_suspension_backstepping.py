@@ -6,16 +6,15 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from reference import ctl_suspension_backstepping as ref
+from reference import suspension_rig as rig_ref
 
 import mrctl
 from mrctl import structures
 from mrctl.controllers import make
 from mrctl.dampers import presets
-from mrctl.exceptions import ParameterError, SettingError
+from mrctl.exceptions import ParameterError
 from mrctl.suspension import SuspensionBackstepping, chirp_speed, preset
-
-from reference import ctl_suspension_backstepping as ref
-from reference import suspension_rig as rig_ref
 
 DT = 1e-3
 #: The RD-1097-01: up to 100 N at 1 A (seed 4.4).

@@ -5,11 +5,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from reference import suspension_rig as ref
 
 from mrctl.dampers import presets
 from mrctl.exceptions import ParameterError, ShapeError
 from mrctl.suspension import EPS, SuspensionRig, chirp_speed, eccentric_input, preset
-from reference import suspension_rig as ref
 
 DT = 1e-3
 

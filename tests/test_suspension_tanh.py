@@ -4,12 +4,12 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from checks import energy, rel_err
+from reference import suspension_tanh as ref
+from reference.common import random_histories, sine_histories
 
 from mrctl.dampers import SuspensionTanh, presets
 from mrctl.exceptions import NonFiniteError, ParameterError, ShapeError
-from reference import suspension_tanh as ref
-from reference.common import random_histories, sine_histories
-from checks import rel_err, energy
 
 DT = 2e-4
 DURATION = 0.5

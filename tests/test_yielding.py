@@ -6,12 +6,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from reference import yielding_shear_building as ref
 
 from mrctl import records
 from mrctl.exceptions import ParameterError, SettingError, ShapeError
-from mrctl.structures import (BilinearStory, BoucWenStory, PDelta, Rayleigh, presets,
-                              shear_building)
-from reference import yielding_shear_building as ref
+from mrctl.structures import BilinearStory, BoucWenStory, PDelta, Rayleigh, presets, shear_building
 
 N = 6
 MASS, K_STORY = 22.7, 27300.0  # the seed's 6-story model (4.12-4.14), kg and N/m

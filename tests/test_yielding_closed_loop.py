@@ -13,11 +13,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from reference import yielding_shear_building as ref
 
 from mrctl import ClosedLoop, records, simulate, simulate_batch
 from mrctl.dampers import presets as damper_presets
 from mrctl.structures import BilinearStory, BoucWenStory, PDelta, presets
-from reference import yielding_shear_building as ref
 
 T_END = 4.0  # s of El Centro x 0.4 (its strong part)
 CM = 0.01
@@ -53,7 +53,7 @@ def seed_dampers(D, v):
     p = SEED_DAMPER
 
     def fn(q, qd, z):
-        x, xd = D @ q, D @ qd
+        xd = D @ qd
         f = (p["c_a"] + p["c_b"] * v) * xd + (p["alpha_a"] + p["alpha_b"] * v) * z
         zd = -p["phi"] * np.abs(xd) * z * np.abs(z) - p["beta"] * xd * z**2 + p["kappa"] * xd
         return f, zd

@@ -43,7 +43,7 @@ def _parse(path: Path) -> _Page:
 def _pages(site: Path) -> list[Path]:
     """The site's pages (the theme's templates copied into ``_static`` are not pages)."""
     return [p for p in site.rglob("*.html")
-            if not p.relative_to(site).parts[0] in ("_static", "_sources")]
+            if p.relative_to(site).parts[0] not in ("_static", "_sources")]
 
 
 def check(site: Path) -> list[str]:

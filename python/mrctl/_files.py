@@ -13,12 +13,17 @@ from __future__ import annotations
 import errno
 import os
 import stat
+from collections.abc import Iterable
 from pathlib import Path
-from typing import Iterable
 
 from . import limits
-from .exceptions import (FileAccessError, FileMissingError, NotARegularFileError,
-                         PathNotAllowedError, SizeLimitError)
+from .exceptions import (
+    FileAccessError,
+    FileMissingError,
+    NotARegularFileError,
+    PathNotAllowedError,
+    SizeLimitError,
+)
 
 __all__ = ["read_file", "regular_file", "check_within", "file_kind"]
 
@@ -97,10 +102,10 @@ def read_file(path: object, *, argument: str = "path", what: str = "file") -> by
 
     Examples
     --------
-    >>> read_file("/dev/null", what="record file")
+    >>> read_file("/dev/null", what="record file")  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    mrctl.exceptions.NotARegularFileError: record file /dev/null is a character device, not a regular file
+    mrctl.exceptions.NotARegularFileError: record file /dev/null is a character device, not a ...
     """
     p = _path(path, argument, what)
     try:

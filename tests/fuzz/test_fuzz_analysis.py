@@ -3,11 +3,10 @@
 from __future__ import annotations
 
 import numpy as np
+from fuzzkit import JUNK, arrays, assert_finite, clean, fuzz, numbers
 from hypothesis import strategies as st
 
 from mrctl import analysis, metrics
-
-from fuzzkit import JUNK, arrays, assert_finite, clean, fuzz, numbers
 
 
 def _times(rng, n):

@@ -10,12 +10,11 @@ try:
 except ModuleNotFoundError:  # Python 3.10
     import tomli as tomllib  # type: ignore[no-redef]
 
+from fuzzkit import JUNK, clean, fuzz
 from hypothesis import strategies as st
 
 from mrctl import cases, limits
 from mrctl.cases import build, load_case, parse_case
-
-from fuzzkit import JUNK, clean, fuzz
 
 BASE = tomllib.loads(cases.shipped("three-story-monte-carlo").read_text())
 PATHS = [(t, k) for t, v in BASE.items() for k in v]

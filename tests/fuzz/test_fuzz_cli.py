@@ -9,11 +9,10 @@ import os
 
 import pytest
 from click.testing import CliRunner
+from fuzzkit import fuzz
 from hypothesis import strategies as st
 
 from mrctl.cli.main import cli
-
-from fuzzkit import fuzz
 
 
 def _runner() -> CliRunner:

@@ -7,12 +7,11 @@ import inspect
 
 import numpy as np
 import pytest
+from fuzzkit import BAD_NUMBERS, JUNK, arrays, assert_finite, clean, fuzz, numbers
 from hypothesis import strategies as st
 
 import mrctl.dampers as dampers
 from mrctl.dampers import Damper, presets
-
-from fuzzkit import BAD_NUMBERS, JUNK, arrays, assert_finite, clean, fuzz, numbers
 
 
 def _classes():

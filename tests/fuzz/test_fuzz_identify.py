@@ -6,13 +6,12 @@ from __future__ import annotations
 import warnings
 
 import numpy as np
+from fuzzkit import JUNK, arrays, assert_finite, clean, fuzz, numbers
 from hypothesis import strategies as st
 
 from mrctl import identify
 from mrctl.identify import data as id_data
 from mrctl.identify.fit import FitWarning
-
-from fuzzkit import JUNK, arrays, assert_finite, clean, fuzz, numbers
 
 
 def _times(rng, n):

@@ -12,11 +12,10 @@ import tempfile
 
 import numpy as np
 import pytest
+from fuzzkit import clean, fuzz
 from hypothesis import strategies as st
 
 from mrctl import io
-
-from fuzzkit import clean, fuzz
 
 xr = pytest.importorskip("xarray")
 pytest.importorskip("h5netcdf")
@@ -33,7 +32,7 @@ VAR_JUNK = st.sampled_from(["scalar", "short", "long", "1d", "3d", "strings", "n
                             "empty"])
 
 
-def _replacement(var: "xr.Variable", kind: str) -> "xr.Variable":
+def _replacement(var: xr.Variable, kind: str) -> xr.Variable:
     a = np.asarray(var.values)
     flat = a.reshape(-1) if a.size else np.zeros(1)
     if kind == "scalar":

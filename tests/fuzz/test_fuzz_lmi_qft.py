@@ -5,11 +5,10 @@ bounds, lead-lag), valid values mixed with junk."""
 from __future__ import annotations
 
 import numpy as np
+from fuzzkit import JUNK, arrays, assert_finite, clean, fuzz, numbers
 from hypothesis import strategies as st
 
 from mrctl import lmi, qft
-
-from fuzzkit import JUNK, arrays, assert_finite, clean, fuzz, numbers
 
 SCALES = st.sampled_from([1.0, 1.0, 1e-8, 1e8, 1e200, 0.0])
 

@@ -5,12 +5,11 @@ target spectrum (ASCE 7), and record sets / folders."""
 from __future__ import annotations
 
 import numpy as np
+from fuzzkit import JUNK, arrays, assert_finite, clean, fuzz, numbers
 from hypothesis import strategies as st
 
 from mrctl import records
 from mrctl.records import Record
-
-from fuzzkit import JUNK, arrays, assert_finite, clean, fuzz, numbers
 
 REC = Record(np.sin(np.linspace(0, 20, 400)) * 0.3, dt=0.01, units="g", name="fuzz")
 RECORDS = st.one_of(st.just(REC), arrays(n=60), JUNK)

@@ -4,13 +4,11 @@ generated files (text, CSV, AT2, binary), `bundled`, `canonical_units`."""
 from __future__ import annotations
 
 import numpy as np
-import pytest
+from fuzzkit import JUNK, arrays, assert_finite, clean, fuzz, numbers
 from hypothesis import strategies as st
 
 from mrctl import limits, records
 from mrctl.records import Record, envelopes
-
-from fuzzkit import JUNK, arrays, assert_finite, clean, fuzz, numbers
 
 UNITS = st.one_of(st.sampled_from(["g", "m/s2", "cm/s2", "gal", "m/s^2", "G", "furlong", ""]),
                   JUNK)

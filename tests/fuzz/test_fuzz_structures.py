@@ -4,12 +4,11 @@ analysis, state space, the friction isolator and the presets."""
 from __future__ import annotations
 
 import numpy as np
+from fuzzkit import JUNK, arrays, assert_finite, clean, fuzz, numbers
 from hypothesis import strategies as st
 
 from mrctl import structures
 from mrctl.structures import presets
-
-from fuzzkit import JUNK, arrays, assert_finite, clean, fuzz, numbers
 
 
 def _positive(rng, n):

@@ -12,7 +12,6 @@ the time).
 from __future__ import annotations
 
 import numpy as np
-
 from scipy.integrate import solve_ivp
 
 from .common import LinearInputs

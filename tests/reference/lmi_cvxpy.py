@@ -27,7 +27,7 @@ def solve(A, B1, B2, C1, D11, D12, C2, D21, S1, S2, mode="mixed", scaling=None,
     else:
         t, su, so, sw, sc = (scaling[k] for k in ("t", "su", "so", "sw", "sc"))
     T, Ti = np.diag(t), np.diag(1.0 / t)
-    Su, So, Soi = np.diag(su), np.diag(so), np.diag(1.0 / so)
+    Su, Soi = np.diag(su), np.diag(1.0 / so)
     # Scaled matrices (x = T x_s etc.).
     As, B1s, B2s = Ti @ A @ T, Ti @ B1 @ Su, Ti @ B2 * sw
     C1s, D11s, D12s = C1 @ T / sc, D11 @ Su / sc, D12 * sw / sc
@@ -82,7 +82,6 @@ def solve(A, B1, B2, C1, D11, D12, C2, D21, S1, S2, mode="mixed", scaling=None,
 def two_story_plant():
     """A well-conditioned 2-story shear building (unit masses, 2 and 5 % damping) with the
     structure of 7.30: damper at floor 1, absolute accelerations measured."""
-    M = np.eye(2)
     K = np.array([[2.0, -1.0], [-1.0, 1.0]]) * 4.0
     w2, V = np.linalg.eigh(K)
     zeta = np.array([0.02, 0.05])

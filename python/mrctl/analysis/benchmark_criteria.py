@@ -45,7 +45,8 @@ ratios as with any uniform height); ``W = g L_s^T M L_s`` by default.
 
 from __future__ import annotations
 
-from typing import Any, Iterable, Mapping
+from collections.abc import Iterable, Mapping
+from typing import Any
 
 import numpy as np
 

@@ -6,8 +6,8 @@ problems (Ohtori et al. 2004), which `mrctl.analysis.benchmark_criteria` compute
 
 from __future__ import annotations
 
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
-from typing import Iterator, Mapping
 
 from ..closed_loop import SimulationResult
 from ..exceptions import ParameterError

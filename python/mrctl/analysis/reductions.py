@@ -9,8 +9,8 @@ acceleration, against the uncontrolled and optionally a passive run.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Mapping, Union
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -24,7 +24,7 @@ __all__ = ["reductions", "reduction_percent", "Reductions", "QUANTITIES"]
 #: Quantities compared, as keys of `SimulationResult.peaks`, with their units.
 QUANTITIES = {"drift": "m", "q": "m", "qd": "m/s", "acc": "m/s^2"}
 
-Peaks = Union[SimulationResult, Mapping[str, ArrayLike]]
+Peaks = SimulationResult | Mapping[str, ArrayLike]
 
 
 def reduction_percent(peak: ArrayLike, reference: ArrayLike) -> NDArray[np.float64]:

@@ -13,12 +13,13 @@ from __future__ import annotations
 
 import os
 import time
+from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass, field
-from typing import TYPE_CHECKING, Any, Callable, Sequence
+from typing import TYPE_CHECKING, Any
 
 from .. import simulate_batch
-from ..cases import Case, build
 from .._validate import real
+from ..cases import Case, build
 from ..exceptions import ParameterError, SettingError
 from ..io._values import plain
 from .frame import to_dataframe

@@ -34,10 +34,10 @@ def check_address(address: Any, argument: str = "scheduler") -> str:
     --------
     >>> check_address("tcp://127.0.0.1:8786")
     'tcp://127.0.0.1:8786'
-    >>> check_address("tcp://localhost:99999")
+    >>> check_address("tcp://localhost:99999")  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    mrctl.exceptions.SettingError: argument `scheduler` = 'tcp://localhost:99999': the port must be an integer in 1-65535
+    mrctl.exceptions.SettingError: argument `scheduler` = 'tcp://localhost:99999': the port must ...
     """
     def bad(why: str) -> SettingError:
         return SettingError(f"argument `{argument}` = {address!r}: {why}", argument=argument,

@@ -10,8 +10,9 @@ numbers: controllers are compared on the same plants); run ``i`` is draw
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
-from typing import Any, Sequence
+from typing import Any
 
 import numpy as np
 

@@ -41,13 +41,19 @@ from .. import controllers
 from ..closed_loop import Settings
 from ..exceptions import CaseFileError
 from . import schema
-from .build import (DEVICE_PRESETS, STRUCTURE_DEFAULTS, SimulationArgs, build, build_record,
-                    build_structure)
+from .build import (
+    DEVICE_PRESETS,
+    STRUCTURE_DEFAULTS,
+    SimulationArgs,
+    build,
+    build_record,
+    build_structure,
+)
 from .load import Case, load_case, parse_case
 
 __all__ = ["Case", "load_case", "parse_case", "build", "build_record", "build_structure",
-           "SimulationArgs", "STRUCTURE_DEFAULTS", "DEVICE_PRESETS", "names", "shipped", "load_shipped",
-           "schema", "RECORDS", "BASELINES"]
+           "SimulationArgs", "STRUCTURE_DEFAULTS", "DEVICE_PRESETS", "names", "shipped",
+           "load_shipped", "schema", "RECORDS", "BASELINES"]
 
 #: The seed's three records (5.3.2, 6.2.2, 7.3), each used at 0.4.
 RECORDS = ("el-centro", "loma-prieta", "northridge")

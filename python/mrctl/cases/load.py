@@ -28,11 +28,12 @@ from __future__ import annotations
 import contextvars
 import math
 import os
-from dataclasses import dataclass, field
 import sys
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
-from typing import Any, Iterable, Mapping
+from typing import Any
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -44,10 +45,24 @@ import numpy as np
 from .._files import check_within, read_file
 from .._validate import show
 from ..closed_loop import Settings
-from ..exceptions import (CaseFileError, FileAccessError, FileMissingError, MrctlError,
-                          NotARegularFileError)
-from .schema import (ARRAY_TABLES, CHANNEL_DIMENSIONS, DIMENSIONS, REQUIRED_TABLES, SCHEMA,
-                     Field, any_unit_factor, split_quantity, unit_factor)
+from ..exceptions import (
+    CaseFileError,
+    FileAccessError,
+    FileMissingError,
+    MrctlError,
+    NotARegularFileError,
+)
+from .schema import (
+    ARRAY_TABLES,
+    CHANNEL_DIMENSIONS,
+    DIMENSIONS,
+    REQUIRED_TABLES,
+    SCHEMA,
+    Field,
+    any_unit_factor,
+    split_quantity,
+    unit_factor,
+)
 
 __all__ = ["Case", "load_case", "parse_case", "allowed_folders", "ALLOW_PATHS"]
 

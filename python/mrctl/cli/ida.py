@@ -175,7 +175,7 @@ def ida(case: str, records_: str | None, n_records: int | None, im: str | None,
                 from dask.distributed import Client
                 client = Client(scheduler, timeout="10s")
             except (OSError, TimeoutError, ValueError, ImportError) as e:
-                raise click.UsageError(f"--scheduler {scheduler!r}: cannot connect: {e}")
+                raise click.UsageError(f"--scheduler {scheduler!r}: cannot connect: {e}") from None
             kw["client"] = client
         try:
             bar = click.progressbar(length=n_runs, label="runs", file=sys.stderr) \
@@ -184,7 +184,8 @@ def ida(case: str, records_: str | None, n_records: int | None, im: str | None,
                 bar.__enter__()
                 kw["progress"] = bar.update
             try:
-                from ..risk import fragility, ida as run_ida
+                from ..risk import fragility
+                from ..risk import ida as run_ida
                 if spec.hunt_fill is not None or design is None:
                     result = run_ida(structure, dampers, ctls, recs, levels=spec.levels,
                                      hunt_fill=spec.hunt_fill, **kw)

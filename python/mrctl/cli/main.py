@@ -15,10 +15,11 @@ their one-line summaries from `COMMANDS` (tests/test_startup.py checks they matc
 from __future__ import annotations
 
 import contextvars
-import os
 import importlib
+import os
 import sys
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 import click
 

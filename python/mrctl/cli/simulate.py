@@ -12,8 +12,7 @@ from ..cases.build import STRUCTURE_DEFAULTS
 from ..closed_loop import Settings
 from ..dampers import presets as damper_presets
 from ..exceptions import DivergenceError
-from ._common import (UNITS_CHOICE, FiniteFloat, RuntimeFailure, load_record, one_line,
-                      user_errors)
+from ._common import UNITS_CHOICE, FiniteFloat, RuntimeFailure, load_record, one_line, user_errors
 
 __all__ = ["simulate", "STRUCTURE_DEFAULTS", "ACTUATORS"]
 

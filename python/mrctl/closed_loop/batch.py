@@ -4,7 +4,8 @@ GIL released, keeping only indices and peaks per run (memory flat in the run cou
 from __future__ import annotations
 
 import os
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 from .. import _core
 from ..exceptions import MrctlError, ParameterError, SettingError

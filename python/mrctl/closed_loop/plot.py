@@ -7,7 +7,8 @@ All functions work with any matplotlib backend (``Agg`` included) and show nothi
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any, Mapping, Sequence
+from collections.abc import Mapping, Sequence
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 

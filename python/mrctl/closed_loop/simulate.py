@@ -5,7 +5,8 @@ J1-J6 all in the core)."""
 from __future__ import annotations
 
 import time
-from typing import Any, Callable, Sequence
+from collections.abc import Callable, Sequence
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -180,7 +181,8 @@ def named(e: DivergenceError, names: Sequence[str]) -> DivergenceError:
 
 def summary(out: dict[str, Any]) -> tuple[dict[str, float], dict[str, Any]]:
     """Indices and per-floor / per-damper peaks of a core result."""
-    indices: dict[str, float] = {k: float(out[k]) for k in ("J1", "J2", "J3", "J4", "J5", "J6") if k in out}
+    indices: dict[str, float] = {k: float(out[k]) for k in ("J1", "J2", "J3", "J4", "J5", "J6")
+                                 if k in out}
     peaks = {"drift": out["peak_drift"], "q": out["peak_q"], "qd": out["peak_qd"],
              "acc": out["peak_acc"], "force": out["peak_force"],
              "force_physical": out["peak_force_physical"]}

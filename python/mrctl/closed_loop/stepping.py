@@ -11,8 +11,9 @@ caller each period, held over it; the caller reads what the device sees (``x_p``
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Any, Callable, Sequence
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -24,8 +25,7 @@ from ..records import Record
 from ..structures import Structure
 from .result import SimulationResult
 from .settings import Settings
-from .simulate import (named, resolve, result, run_args, settings_of, state_names,
-                       story_state_names)
+from .simulate import named, resolve, result, run_args, settings_of, state_names, story_state_names
 
 __all__ = ["ClosedLoop", "LoopOutputs"]
 

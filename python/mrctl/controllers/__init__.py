@@ -12,24 +12,24 @@ name; `names()` lists them.
 from __future__ import annotations
 
 from . import baselines
+from . import hooks as _hooks  # noqa: F401  (registers skyhook, groundhook)
 from ._registry import make, names, register
+from .adaptive_backstepping import AdaptiveBackstepping
+from .backstepping import Backstepping
+from .bang_bang import BangBang
 from .base import Controller
 from .baselines import Passive, Scheduled, Uncontrolled
 from .callback import Callback
-from .adaptive_backstepping import AdaptiveBackstepping
-from .backstepping import Backstepping
-from .linear_feedback import LinearFeedback
-from .bang_bang import BangBang
 from .clipped_optimal import ClippedOptimal
+from .estimated import Estimated  # after the state laws it registers over
 from .h2hinf import H2Hinf
-from . import hooks as _hooks  # noqa: F401  (registers skyhook, groundhook)
-from .lyapunov import Lyapunov
+from .linear_feedback import LinearFeedback
 from .lqg_active import LqgActive
+from .lyapunov import Lyapunov
 from .maximum_energy_dissipation import MaximumEnergyDissipation
 from .modulated_homogeneous_friction import ModulatedHomogeneousFriction
 from .qft import QftController
 from .sliding_mode import SlidingMode
-from .estimated import Estimated  # after the state laws it registers over
 
 __all__ = ["Controller", "Uncontrolled", "Passive", "Scheduled", "Callback",
            "AdaptiveBackstepping", "Backstepping", "LinearFeedback", "BangBang",

@@ -9,7 +9,8 @@ and returns a controller object (one holding its compiled law, see
 from __future__ import annotations
 
 import inspect
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 from ..closed_loop.settings import Settings
 from ..exceptions import ParameterError

@@ -4,7 +4,8 @@ command table in time (`Scheduled`), with their ``--controller`` names."""
 
 from __future__ import annotations
 
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike

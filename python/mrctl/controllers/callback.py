@@ -19,7 +19,8 @@ times it next to the Rust controllers), so a callback at every 5e-4 s step of a
 
 from __future__ import annotations
 
-from typing import Any, Callable, Sequence
+from collections.abc import Callable, Sequence
+from typing import Any
 
 import numpy as np
 

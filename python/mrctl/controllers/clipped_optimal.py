@@ -17,7 +17,8 @@ period).
 
 from __future__ import annotations
 
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 from ..exceptions import ParameterError
 from ..structures import Structure

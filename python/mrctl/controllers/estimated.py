@@ -20,7 +20,8 @@ and at every sample hands the inner law the measurements with ``q, q'`` replaced
 
 from __future__ import annotations
 
-from typing import Any, Mapping, Sequence
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 from .. import _core
 from ..exceptions import ParameterError, SettingError
@@ -29,7 +30,6 @@ from ._checks import positive
 from ._registry import make, register
 from .base import Controller
 from .kalman import KalmanDesign, estimator_matrices, kalman_design
-
 
 __all__ = ["Estimated", "STATE_LAWS", "DEFAULT_PERIOD"]
 

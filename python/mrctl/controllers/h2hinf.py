@@ -27,7 +27,8 @@ from __future__ import annotations
 
 import functools
 import threading
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
@@ -51,7 +52,7 @@ DESIGNS = ("mixed", "hinf", "seed")
 _DESIGN_LOCK = threading.Lock()
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _lmi_gain(mode: str) -> tuple[float, ...]:
     from .. import lmi
 

@@ -41,16 +41,16 @@ whose error obeys ``e_{k+1} = Phi (I - L C_m) e_k`` (the estimator poles).
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 import scipy.linalg as sla
 from numpy.typing import ArrayLike, NDArray
 
-from ..exceptions import InfeasibleDesign, NonFiniteError, ParameterError, SettingError, \
-    ShapeError
 from .._typing import FloatArray
+from ..exceptions import InfeasibleDesign, NonFiniteError, ParameterError, SettingError, ShapeError
 from ..structures import Structure
 
 __all__ = ["SENSORS", "FORCE_INPUTS", "KalmanDesign", "kalman_design", "estimator_matrices",

@@ -8,7 +8,8 @@ ch. 6 (discretized by Tustin or ZOH) and the static H2/Hinf gains of ch. 7.
 
 from __future__ import annotations
 
-from typing import Any, Literal, Sequence
+from collections.abc import Sequence
+from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -206,7 +207,7 @@ class LinearFeedback(Controller):
     @classmethod
     def from_lti(cls, sys: Any, period: float, method: str = "tustin", *,
                  law: Law, outputs: Sequence[tuple[str, int]] | None = None,
-                 prewarp: float | None = None, **kwargs: Any) -> "LinearFeedback":
+                 prewarp: float | None = None, **kwargs: Any) -> LinearFeedback:
         """From a python-control or scipy.signal linear system ``sys`` (inputs the
         measured ``outputs``, outputs one desired force or command per damper).
 

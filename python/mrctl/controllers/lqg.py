@@ -50,9 +50,8 @@ import numpy as np
 import scipy.linalg as sla
 from numpy.typing import ArrayLike, NDArray
 
-from ..exceptions import InfeasibleDesign, NonFiniteError, ParameterError, SettingError, \
-    ShapeError
 from .._typing import FloatArray
+from ..exceptions import InfeasibleDesign, NonFiniteError, ParameterError, SettingError, ShapeError
 from ..structures import Structure
 from .kalman import KalmanDesign, estimator_matrices, kalman_design
 

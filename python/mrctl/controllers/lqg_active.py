@@ -12,7 +12,8 @@ the two share ``K``.
 
 from __future__ import annotations
 
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 from ..exceptions import SettingError
 from ..structures import Structure

@@ -43,7 +43,8 @@ and only choice of ``qft-model``)); 6 floors with dampers between the ground and
 
 from __future__ import annotations
 
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 import scipy.linalg as sla

@@ -24,7 +24,8 @@ Structure ``z' = A z + B f + E a_g``, ``z = [q; q']`` (`mrctl.controllers.lqg`).
 
 from __future__ import annotations
 
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 

@@ -82,8 +82,9 @@ class Damper:
             self._model = self._core_class(**params)
         except (TypeError, OverflowError) as exc:  # a value of the wrong type
             items = params.items()
-            bad: list[str | None] = ([k for k, v in items if v is not None and not isinstance(v, numbers.Real)]
-                   or [k for k, v in items if v is None] or [None])
+            bad: list[str | None] = (
+                [k for k, v in items if v is not None and not isinstance(v, numbers.Real)]
+                or [k for k, v in items if v is None] or [None])
             raise ParameterError(
                 f"{type(self).__name__}: argument `{bad[0]}`: {exc}", argument=bad[0]
             ) from None
@@ -93,7 +94,7 @@ class Damper:
         """The parameters as constructor keywords (SI units)."""
         return dict(self._model.params())
 
-    def with_params(self, **changes: Any) -> "Damper":
+    def with_params(self, **changes: Any) -> Damper:
         """A copy with some parameters changed."""
         p = self.params
         p.update(changes)

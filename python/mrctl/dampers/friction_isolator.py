@@ -59,7 +59,7 @@ class FrictionIsolator(Damper):
         super().__init__(mu_max=mu_max, delta_mu=delta_mu, nu=nu, Q=Q, v_s=v_s)
 
     @classmethod
-    def from_isolator(cls, isolator: Any, v_s: float = 0.0) -> "FrictionIsolator":
+    def from_isolator(cls, isolator: Any, v_s: float = 0.0) -> FrictionIsolator:
         """The device of a `mrctl.structures.FrictionIsolator` with regularization ``v_s``."""
         return cls(mu_max=isolator.mu_max, delta_mu=isolator.delta_mu, nu=isolator.nu,
                    Q=isolator.Q, v_s=v_s)

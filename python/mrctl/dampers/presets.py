@@ -6,7 +6,7 @@ each value. ``PRESETS`` maps a preset name to its function.
 
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
 from ._base import Damper
 from .bingham import Bingham

@@ -11,9 +11,10 @@ from __future__ import annotations
 
 import io
 import re
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -218,14 +219,14 @@ class DamperTest:
         """``"V"`` or ``"A"``."""
         return "V" if self.command == "voltage" else "A"
 
-    def window(self, t_start: float | None = None, t_end: float | None = None) -> "DamperTest":
+    def window(self, t_start: float | None = None, t_end: float | None = None) -> DamperTest:
         """The samples with ``t_start <= t <= t_end`` (time not shifted)."""
         lo = -np.inf if t_start is None else real("t_start", t_start, finite=False)
         hi = np.inf if t_end is None else real("t_end", t_end, finite=False)
         keep = (self.t >= lo) & (self.t <= hi)
         return self._take(keep, f"{self.name}[{lo:g}:{hi:g}]")
 
-    def decimate(self, q: int) -> "DamperTest":
+    def decimate(self, q: int) -> DamperTest:
         """Every ``q``-th sample: displacement, velocity and force after a zero-phase
         anti-alias filter (scipy's FIR `decimate`), the command without one (a command
         is held between updates; filtering would make its steps ring). A 3004.8 Hz
@@ -249,7 +250,7 @@ class DamperTest:
         meta = {**self.meta, "decimated_by": int(q) * int(self.meta.get("decimated_by", 1))}
         return replace(self, t=self.t[::q], meta=meta, **chans)
 
-    def split(self, fraction: float) -> tuple["DamperTest", "DamperTest"]:
+    def split(self, fraction: float) -> tuple[DamperTest, DamperTest]:
         """The first ``fraction`` of the samples (training) and the rest (validation)."""
         if not 0.0 < fraction < 1.0:
             raise ParameterError(f"argument `fraction` = {fraction!r}: must be in (0, 1)",
@@ -258,7 +259,7 @@ class DamperTest:
         keep = np.arange(self.n) < k
         return self._take(keep, f"{self.name}[train]"), self._take(~keep, f"{self.name}[val]")
 
-    def _take(self, keep: NDArray[np.bool_], name: str) -> "DamperTest":
+    def _take(self, keep: NDArray[np.bool_], name: str) -> DamperTest:
         return replace(self, t=self.t[keep], x=self.x[keep], xdot=self.xdot[keep],
                        f=self.f[keep], v=self.v[keep], name=name)
 

@@ -19,8 +19,9 @@ clipped to the commands it was trained on. It also runs in Rust (the ``v`` chann
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Any, Callable, Sequence
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray

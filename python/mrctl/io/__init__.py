@@ -31,7 +31,7 @@ from typing import Any
 from ..exceptions import ResultFileError
 from .format import FORMAT_VERSION, decoding, file_info, read_dataset
 from .result_file import result_from_xarray, result_to_xarray, save_result
-from .study_file import study_from_xarray, study_to_xarray, save_study
+from .study_file import save_study, study_from_xarray, study_to_xarray
 
 __all__ = ["save", "load", "file_info", "FORMAT_VERSION", "result_to_xarray",
            "result_from_xarray", "study_to_xarray", "study_from_xarray"]

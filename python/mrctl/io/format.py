@@ -34,8 +34,9 @@ from __future__ import annotations
 
 import contextlib
 import os
+from collections.abc import Iterator
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Final, Iterator
+from typing import TYPE_CHECKING, Any, Final
 
 from .. import limits
 from .._files import regular_file
@@ -108,11 +109,11 @@ def decoding(where: object) -> Iterator[None]:
 
     Examples
     --------
-    >>> with decoding("run.nc"):
+    >>> with decoding("run.nc"):  # doctest: +ELLIPSIS
     ...     int("seven")
     Traceback (most recent call last):
     ...
-    mrctl.exceptions.ResultFileError: run.nc: damaged or not written by mrctl (ValueError: invalid literal for int() with base 10: 'seven')
+    mrctl.exceptions.ResultFileError: run.nc: damaged or not written by mrctl (ValueError: ...)
     """
     try:
         yield

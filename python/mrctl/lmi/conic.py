@@ -11,8 +11,8 @@ once (`mrctl.lmi.problem`) and used both here and in the verification.
 from __future__ import annotations
 
 import time
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Callable, Sequence
 
 import clarabel
 import numpy as np

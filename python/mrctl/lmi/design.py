@@ -18,18 +18,33 @@ the optimum that verifies is kept (docs/seed-readings.md #27).
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._validate import float_array, real
-from ..exceptions import (DesignVerificationError, InfeasibleDesign, NonFiniteError,
-                          ParameterError, ShapeError)
+from ..exceptions import (
+    DesignVerificationError,
+    InfeasibleDesign,
+    NonFiniteError,
+    ParameterError,
+    ShapeError,
+)
 from .conic import ConicSolution, MatrixInequality, solve_conic
-from .problem import (Layout, Plant, Variables, gain_from_variables, h2_normalizer, lmi_h2,
-                      lmi_hinf, lmi_j0, plant_data)
+from .problem import (
+    Layout,
+    Plant,
+    Variables,
+    gain_from_variables,
+    h2_normalizer,
+    lmi_h2,
+    lmi_hinf,
+    lmi_j0,
+    plant_data,
+)
 from .scaling import Scaling, auto_scaling, identity_scaling, scale, unscale_variables
 from .verify import Verification, verify_design
 

@@ -152,7 +152,7 @@ def gain_signals() -> dict[str, tuple[str, ...] | str]:
     return {"inputs": prob.measured_names, "output": prob.input_names[0]}
 
 
-def three_story_design(mode: str = "mixed") -> "MixedDesign":
+def three_story_design(mode: str = "mixed") -> MixedDesign:
     """The verified design of 7.30 (``x0`` of 7.3 for ``J0``); see `gain_signals`.
 
     Parameters

@@ -31,6 +31,7 @@ the *original* coordinates over exactly.
 from __future__ import annotations
 
 from dataclasses import dataclass
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 

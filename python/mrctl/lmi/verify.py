@@ -28,8 +28,7 @@ import scipy.linalg as sla
 from numpy.typing import ArrayLike, NDArray
 
 from .._validate import finite_array
-from ..exceptions import (ConvergenceError, DesignVerificationError, ParameterError,
-                          ShapeError)
+from ..exceptions import ConvergenceError, DesignVerificationError, ParameterError, ShapeError
 from .problem import LMIData, Plant, Variables, h2_normalizer, lmi_h2, lmi_hinf, plant_data
 from .scaling import Scaling, congruence_h2, congruence_hinf, scale, unscale_variables
 
@@ -191,7 +190,6 @@ def _realization(*mats: ArrayLike) -> tuple[Array, ...]:
 
 def closed_loop(plant: Plant, K: Array) -> tuple[Array, Array, Array, Array, Array]:
     """``(A_cl, B2, C_cl, D12, K~ C2)`` of ``u = K y_o`` (7.8-7.10), ``u = K~ C2 x``."""
-    m = K.shape[0]
     p = K.shape[1]
     M = np.eye(p) - plant.D21 @ K
     Kb = K @ np.linalg.inv(M)  # K (I - D21 K)^-1

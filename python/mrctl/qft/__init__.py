@@ -26,10 +26,23 @@ from .nichols import nichols_plot
 from .plants import IntervalSamples, UncertainPlant, interval, percent, values
 from .prefilter import PrefilterResult, prefilter_band, synthesize_prefilter
 from .robust import EdgeReport, robust_stability
-from .shaping import (LoopCheck, ShapingResult, StabilityReport, auto_shape, check_loop,
-                      closed_loop_stability)
-from .specs import (ControlEffort, InputDisturbance, OutputDisturbance, RobustStability, Spec,
-                    Tracking, prefilter_range)
+from .shaping import (
+    LoopCheck,
+    ShapingResult,
+    StabilityReport,
+    auto_shape,
+    check_loop,
+    closed_loop_stability,
+)
+from .specs import (
+    ControlEffort,
+    InputDisturbance,
+    OutputDisturbance,
+    RobustStability,
+    Spec,
+    Tracking,
+    prefilter_range,
+)
 from .templates import Template, templates
 from .validation import SpecResult, closed_loop_responses, validate
 

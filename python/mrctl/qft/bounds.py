@@ -23,16 +23,23 @@ specifications: the most restrictive bound.
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from typing import Any, Callable, Sequence
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._typing import FloatArray
 from ..exceptions import ParameterError, SettingError, ShapeError
-from .specs import (ControlEffort, InputDisturbance, OutputDisturbance, RobustStability,
-                    Spec, Tracking)
+from .specs import (
+    ControlEffort,
+    InputDisturbance,
+    OutputDisturbance,
+    RobustStability,
+    Spec,
+    Tracking,
+)
 from .templates import Template
 
 __all__ = ["Bound", "bounds", "combine", "default_phases", "SPEC_NAMES"]
@@ -341,7 +348,8 @@ def bounds(template: Template, nominal: complex | None = None, spec: Any = "stab
     --------
     >>> import numpy as np
     >>> from mrctl.qft import Template
-    >>> t = Template(1.0, np.array([1 / (1j * (1j + 1)), 10 / (1j * (1j + 1))]), 1 / (1j * (1j + 1)))
+    >>> P = 1 / (1j * (1j + 1))
+    >>> t = Template(1.0, np.array([P, 10 * P]), P)
     >>> b = bounds(t, spec="stability", W=1.2, phases_deg=[-180.0])
     >>> str(b.kind[0])
     'two-sided'

@@ -18,11 +18,11 @@ space realization and its discretization (Tustin or zero-order hold, by
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Any, Sequence
+from typing import Any
 
 import numpy as np
-import scipy.linalg
 from numpy.typing import ArrayLike, NDArray
 
 from .._validate import real
@@ -103,12 +103,12 @@ class Compensator:
 
     # ------------------------------------------------------------------ builders
     @classmethod
-    def from_tf(cls, num: ArrayLike, den: ArrayLike, **kw: Any) -> "Compensator":
+    def from_tf(cls, num: ArrayLike, den: ArrayLike, **kw: Any) -> Compensator:
         """From polynomial coefficients (highest power first)."""
         return cls(np.asarray(num, float), np.asarray(den, float), **kw)
 
     @classmethod
-    def from_lti(cls, sys: Any, **kw: Any) -> "Compensator":
+    def from_lti(cls, sys: Any, **kw: Any) -> Compensator:
         """From a continuous SISO python-control ``TransferFunction``/``StateSpace`` or
         scipy ``lti`` (its coefficients, or ``ss2tf`` of a state space; see
         `mrctl.controllers.lti_interop.siso_polynomials`).
@@ -130,7 +130,7 @@ class Compensator:
                      real_poles: Sequence[float] | NDArray[np.float64] = (),
                      complex_zeros: Sequence[Sequence[float]] = (),
                      complex_poles: Sequence[Sequence[float]] = (), integrators: int = 0,
-                     **kw: Any) -> "Compensator":
+                     **kw: Any) -> Compensator:
         """From the DC-normalized factors of the module docstring.
 
         Parameters
@@ -166,7 +166,7 @@ class Compensator:
             num = np.polymul(num, np.r_[1.0, np.zeros(-n_i)]).astype(np.float64)
         return cls(num, den, **kw)
 
-    def __mul__(self, other: "Compensator | float") -> "Compensator":
+    def __mul__(self, other: Compensator | float) -> Compensator:
         if isinstance(other, Compensator):
             return Compensator(np.polymul(self.num, other.num).astype(np.float64),
                                np.polymul(self.den, other.den).astype(np.float64),
@@ -179,7 +179,7 @@ class Compensator:
     __rmul__ = __mul__
 
     def with_units(self, input_scale: float, output_scale: float, input_unit: str,
-                   output_unit: str, name: str | None = None, notes: str = "") -> "Compensator":
+                   output_unit: str, name: str | None = None, notes: str = "") -> Compensator:
         """The compensator seen in other units: ``G' = output_scale * G * input_scale``.
 
         ``input_scale`` converts the new input unit into the old one (e.g. 100 cm per m),
@@ -236,7 +236,7 @@ class Compensator:
         return float(abs(self.num[0] / self.den[0]))
 
     def check(self, require_proper: bool = True, require_stable: bool = False,
-              argument: str = "controller") -> "Compensator":
+              argument: str = "controller") -> Compensator:
         """Raise `ParameterError` if improper (or, with ``require_stable``, unstable)."""
         if require_proper and not self.is_proper():
             raise ParameterError(f"compensator {self.name!r} is not proper (deg num "
@@ -341,4 +341,5 @@ def lead_lag(phase_deg: float, omega: float, gain: float = 1.0) -> Compensator:
     s = np.sin(np.radians(abs(phase_deg)))
     r = np.sqrt((1 + s) / (1 - s))
     z, p = (omega / r, omega * r) if phase_deg > 0 else (omega * r, omega / r)
-    return Compensator.from_factors(gain, real_zeros=[-z], real_poles=[-p], name="lead" if phase_deg > 0 else "lag")
+    return Compensator.from_factors(gain, real_zeros=[-z], real_poles=[-p],
+                                    name="lead" if phase_deg > 0 else "lag")

@@ -12,7 +12,8 @@ bound frequency, as in Fig. 6.4-6.5 and 6.10-6.11 of the seed.
 from __future__ import annotations
 
 import os
-from typing import TYPE_CHECKING, Sequence
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray

@@ -18,8 +18,9 @@ seed's plants from `mrctl.structures.presets` in SI:
 from __future__ import annotations
 
 import itertools
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any, Callable, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -63,7 +64,7 @@ class IntervalSamples(np.ndarray):
     lo: float
     hi: float
 
-    def __new__(cls, samples: NDArray[np.float64], lo: float, hi: float) -> "IntervalSamples":
+    def __new__(cls, samples: NDArray[np.float64], lo: float, hi: float) -> IntervalSamples:
         obj = np.asarray(samples, dtype=np.float64).view(cls)
         obj.lo, obj.hi = float(lo), float(hi)
         return obj

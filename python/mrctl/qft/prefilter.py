@@ -78,10 +78,14 @@ class PrefilterResult:
 
 def _shape(x: FloatArray, nz: int, npl: int, ncz: int, ncp: int) -> Compensator:
     i = 0
-    rz = -10.0 ** x[i:i + nz]; i += nz
-    rp = -10.0 ** x[i:i + npl]; i += npl
-    cz = [(10.0 ** x[i + 2 * j], x[i + 2 * j + 1]) for j in range(ncz)]; i += 2 * ncz
-    cp = [(10.0 ** x[i + 2 * j], x[i + 2 * j + 1]) for j in range(ncp)]; i += 2 * ncp
+    rz = -10.0 ** x[i:i + nz]
+    i += nz
+    rp = -10.0 ** x[i:i + npl]
+    i += npl
+    cz = [(10.0 ** x[i + 2 * j], x[i + 2 * j + 1]) for j in range(ncz)]
+    i += 2 * ncz
+    cp = [(10.0 ** x[i + 2 * j], x[i + 2 * j + 1]) for j in range(ncp)]
+    i += 2 * ncp
     return Compensator.from_factors(10.0 ** (x[i] / 20.0), rz, rp, cz, cp, name="F")
 
 

@@ -35,8 +35,8 @@ case over the seed's plant sets, ratio to the bound, <= 1 met; tests/test_qft_pr
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Callable
 
 import numpy as np
 
@@ -138,7 +138,8 @@ def _six(floor: int, z0_signs: tuple[int, ...] = (-1, 1)) -> SeedDesign:
               "scale in this building).")
     specs = (RobustStability(1.2),  # W_s1 = 1.2
              InputDisturbance(3.4e-4 * CM**2))  # W_s3 = 3.4e-4 cm/(N/cm) = 3.4e-8 m/(N/m)
-    return SeedDesign(f"six-story G{floor}", eq, loop, run, _plants.six_story(floor, z0_signs=z0_signs), specs,
+    return SeedDesign(f"six-story G{floor}", eq, loop, run,
+                      _plants.six_story(floor, z0_signs=z0_signs), specs,
                       2 * np.pi * np.array(SIX_STORY_HZ))
 
 
@@ -165,7 +166,8 @@ def _three(which: int, z0_signs: tuple[int, ...] = (-1, 1)) -> SeedDesign:
                              "alpha_mra + alpha_mrb v demand of 6.31 for the model inversion.")
     specs = (RobustStability(2.0),  # W_s1 = 2
              InputDisturbance(3e-2))  # W_s3 = 3e-2, plant units m/(N/m) as printed
-    return SeedDesign("three-story G2", "6.37", g, run, _plants.three_story_model(z0_signs=z0_signs), specs,
+    return SeedDesign("three-story G2", "6.37", g, run,
+                      _plants.three_story_model(z0_signs=z0_signs), specs,
                       2 * np.pi * np.array(THREE_STORY_HZ))
 
 

@@ -17,8 +17,9 @@ Yaniv 1993 and of the QFT toolbox's automatic loop shaping, Borghesani et al. 19
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any, Sequence
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -177,9 +178,12 @@ class ShapingResult:
 
 def _shape(x: FloatArray, nz: int, npl: int, ncz: int, ncp: int, n_int: int) -> Compensator:
     i = 0
-    rz = -10.0 ** x[i:i + nz]; i += nz
-    rp = -10.0 ** x[i:i + npl]; i += npl
-    cz = [(10.0 ** x[i + 2 * j], x[i + 2 * j + 1]) for j in range(ncz)]; i += 2 * ncz
+    rz = -10.0 ** x[i:i + nz]
+    i += nz
+    rp = -10.0 ** x[i:i + npl]
+    i += npl
+    cz = [(10.0 ** x[i + 2 * j], x[i + 2 * j + 1]) for j in range(ncz)]
+    i += 2 * ncz
     cp = [(10.0 ** x[i + 2 * j], x[i + 2 * j + 1]) for j in range(ncp)]
     return Compensator.from_factors(1.0, rz, rp, cz, cp, integrators=n_int)
 

@@ -29,8 +29,8 @@ from __future__ import annotations
 import math
 import numbers
 from abc import ABC, abstractmethod
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable, Union
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -42,7 +42,7 @@ from ..exceptions import NonFiniteError, ParameterError
 __all__ = ["Spec", "RobustStability", "OutputDisturbance", "InputDisturbance",
            "ControlEffort", "Tracking", "prefilter_range"]
 
-Weight = Union[float, Callable[[float], float]]
+Weight = float | Callable[[float], float]
 
 
 def _weight(W: Weight, omega: float, argument: str = "W") -> float:
@@ -147,7 +147,8 @@ class InputDisturbance(Spec):
     def alpha_beta(self, P: ComplexArray, P0: complex,
                    phase: FloatArray) -> tuple[ComplexArray, ComplexArray]:
         shape = (phase.size, P.size)
-        return np.broadcast_to(P[None, :], shape).astype(np.complex128), np.zeros(shape, np.complex128)
+        alpha = np.broadcast_to(P[None, :], shape).astype(np.complex128)
+        return alpha, np.zeros(shape, np.complex128)
 
     def numerator(self, L: ArrayLike, P: ArrayLike, G: ArrayLike) -> ComplexArray:
         return np.broadcast_to(np.asarray(P, dtype=np.complex128), np.shape(L))

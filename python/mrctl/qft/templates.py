@@ -8,8 +8,8 @@ frequency, drawn on the Nichols chart (phase in degrees, gain in dB); the nomina
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Mapping, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray

@@ -7,8 +7,8 @@ checked with the prefilter ``F``: ``B_L <= |F L / (1 + L)| <= B_U``.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray

@@ -30,15 +30,15 @@ from __future__ import annotations
 from . import envelopes
 from .baseline import GroundMotion
 from .bundle import bundled, list_bundled
-from .stochastic import kanai_tajimi, kanai_tajimi_psd
+from .intensity import arias_intensity, cav, husid, pga, pgd, pgv, significant_duration
 from .loader import load
 from .record import Record
-from .synthetic import chirp, sine, stepped_sine, white_noise
-from .units import G0, canonical_units
-from .spectrum import Spectrum, response_spectrum
-from .intensity import arias_intensity, cav, husid, pga, pgd, pgv, significant_duration
 from .scaling import ScaledSet, asce7_spectrum, scale_to_sa, scale_to_spectrum
 from .sets import RecordSet, load_folder, p695_metadata, record_set, record_sets
+from .spectrum import Spectrum, response_spectrum
+from .stochastic import kanai_tajimi, kanai_tajimi_psd
+from .synthetic import chirp, sine, stepped_sine, white_noise
+from .units import G0, canonical_units
 
 __all__ = [
     "Record", "GroundMotion", "load", "bundled", "list_bundled", "sine", "chirp",

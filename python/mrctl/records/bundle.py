@@ -7,7 +7,7 @@ closest to the classic El Centro NS of the seed (see ``data/PROVENANCE.md``);
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 from importlib import resources
 from typing import Any
 
@@ -77,7 +77,7 @@ def provenance_text() -> str:
         "utf-8")
 
 
-@lru_cache(maxsize=None)
+@cache
 def _load(key: str) -> Record:
     meta = BUNDLED[key]
     ref = resources.files(__package__).joinpath("data").joinpath(meta["file"])

@@ -18,9 +18,9 @@ a period range, and the ASCE 7 design spectrum.
 from __future__ import annotations
 
 import numbers
-
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Any, Callable, Sequence
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -167,7 +167,8 @@ def _target(target: Any, periods: NDArray[np.float64]) -> NDArray[np.float64]:
     return values
 
 
-def scale_to_spectrum(records: Record | Sequence[Record], target: Callable[[FloatArray], ArrayLike] | tuple[ArrayLike, ArrayLike],
+def scale_to_spectrum(records: Record | Sequence[Record],
+                      target: Callable[[FloatArray], ArrayLike] | tuple[ArrayLike, ArrayLike],
                       period_range: tuple[float, float], *, damping: float = 0.05,
                       method: str = "log", n_periods: int = 30, suite: bool = True,
                       fraction: float = 0.9) -> ScaledSet:

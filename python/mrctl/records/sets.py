@@ -18,11 +18,12 @@ from __future__ import annotations
 
 import lzma
 import os
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cache
 from importlib import resources
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Iterator, Sequence, TextIO, cast
+from typing import TYPE_CHECKING, Any, TextIO, cast
 
 import numpy as np
 
@@ -61,7 +62,7 @@ class RecordSet:
 
     name: str
     records: tuple[Record, ...]
-    metadata: "pd.DataFrame"
+    metadata: pd.DataFrame
 
     def __len__(self) -> int:
         return len(self.records)
@@ -99,7 +100,7 @@ class RecordSet:
                          self.metadata.iloc[idx].reset_index(drop=True))
 
 
-def p695_metadata() -> "pd.DataFrame":
+def p695_metadata() -> pd.DataFrame:
     """Metadata of every bundled FEMA P695 motion (far-field, near-field), one row each.
 
     Examples
@@ -113,8 +114,8 @@ def p695_metadata() -> "pd.DataFrame":
     return _metadata().copy()
 
 
-@lru_cache(maxsize=None)
-def _metadata() -> "pd.DataFrame":
+@cache
+def _metadata() -> pd.DataFrame:
     import pandas as pd
 
     ref = resources.files(__package__).joinpath("data").joinpath("fema_p695_records.csv")
@@ -126,7 +127,7 @@ def _metadata() -> "pd.DataFrame":
     return df
 
 
-@lru_cache(maxsize=None)
+@cache
 def _motions(part: str) -> dict[str, tuple[float, np.ndarray]]:
     ref = resources.files(__package__).joinpath("data").joinpath(_FILES[part])
     out: dict[str, tuple[float, np.ndarray]] = {}
@@ -137,7 +138,7 @@ def _motions(part: str) -> dict[str, tuple[float, np.ndarray]]:
     return out
 
 
-@lru_cache(maxsize=None)
+@cache
 def _set(name: str) -> RecordSet:
     meta = _metadata()
     rows = meta[meta["set"].isin(_SETS[name])].reset_index(drop=True)
@@ -187,7 +188,7 @@ def record_set(name: str) -> RecordSet:
 
 
 def load_folder(path: str | os.PathLike[str], pattern: str = "*.AT2",
-                metadata: "pd.DataFrame | str | os.PathLike[str] | None" = None) -> RecordSet:
+                metadata: pd.DataFrame | str | os.PathLike[str] | None = None) -> RecordSet:
     """The records of a folder (PEER AT2 files by default, e.g. a user's copy of a set).
 
     Parameters
@@ -261,7 +262,7 @@ def load_folder(path: str | os.PathLike[str], pattern: str = "*.AT2",
     return RecordSet(str(folder), tuple(recs), table)
 
 
-def _read_metadata(path: Any) -> "pd.DataFrame":
+def _read_metadata(path: Any) -> pd.DataFrame:
     """The CSV at ``path``, read as the record files are (a regular file, size cap)."""
     import io
 

@@ -24,7 +24,8 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._validate import float_array, seed as _seed
+from .._validate import float_array
+from .._validate import seed as _seed
 from ..exceptions import ParameterError, ShapeError
 from .record import Record, _finite, _real
 from .synthetic import n_samples

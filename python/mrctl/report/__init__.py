@@ -18,8 +18,19 @@ saying what and why, and is computed as soon as it is there.
 
 from __future__ import annotations
 
-from . import (base_isolated, chapter7, figures, qft_nichols, readings, records_table,
-               seed_values, six_story, studies, suspension, table_3_1)
+from . import (
+    base_isolated,
+    chapter7,
+    figures,
+    qft_nichols,
+    readings,
+    records_table,
+    seed_values,
+    six_story,
+    studies,
+    suspension,
+    table_3_1,
+)
 from .registry import Context, Image, Missing, Section, Table, Text, register, sections
 from .reproduce import DATA_ENV, ReportResult, reproduce
 

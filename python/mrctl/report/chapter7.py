@@ -162,7 +162,8 @@ def _table_7_2(ctx: Context) -> list[Block]:
     return [
         Text("J_H2 of 7.4 over the record: x = [x_r, xdot_r] (m, m/s), u the applied damper "
              "force (N, after S_F), S_1 = S_2 = I. In every mrctl row the integral of u^2 "
-             f"is more than {np.floor(100 * low) / 100:.2f} % of J_H2 (the state's share is the last column): the "
+             f"is more than {np.floor(100 * low) / 100:.2f} % of J_H2 (the state's share is "
+             "the last column): the "
              "index measures the control effort, not "
              "the response, and it is not comparable with the seed's J_0 = 1.02e9 (the "
              "initial-condition bound x0^T X1^-1 x0 of 7.6, a different quantity; "

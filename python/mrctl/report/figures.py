@@ -13,7 +13,7 @@ within a figure, none repeated (`mrctl.closed_loop.plot.colors`, up to 20 distin
 from __future__ import annotations
 
 import os
-from typing import Mapping
+from collections.abc import Mapping
 
 import numpy as np
 

@@ -9,6 +9,8 @@ the Northridge Sylmar 360 file sit in the data folder (``--data``) when given.
 
 from __future__ import annotations
 
+import functools
+
 from . import seed_values as seed
 from .registry import Block, Context, Missing, Table, Text, register
 from .studies import THREE_STORY_CASE
@@ -42,12 +44,11 @@ def _record_name(label: str, name: str) -> str:
 
 def _reference_tasks(ctx: Context) -> list[tuple]:
     out = []
-    for label, (parts, units, dt, what) in REFERENCE_VARIANTS.items():
+    for parts, units, dt, what in REFERENCE_VARIANTS.values():
         path = ctx.data_file(*parts)
         if path is not None:
             out.append((("records-reference", str(path)),
-                        lambda path=path, units=units, dt=dt, what=what:
-                        _reference_runs(path, units, dt, what)))
+                        functools.partial(_reference_runs, path, units, dt, what)))
     return out
 
 
@@ -109,7 +110,7 @@ def _records(ctx: Context) -> list[Block]:
             missing.append(f"{what} (`{'/'.join(parts)}`)")
             continue
         runs = ctx.task(("records-reference", str(path)),
-                        lambda: _reference_runs(path, units, dt, what))
+                        functools.partial(_reference_runs, path, units, dt, what))
         ctx.record_run({"case": "three-story (records table)", "controller":
                         "uncontrolled, passive-off, passive-on", "record": path.name,
                         "options": "", "scale": 0.4, "dt": runs[0].settings["dt"],

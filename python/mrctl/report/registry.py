@@ -10,9 +10,10 @@ from __future__ import annotations
 
 import threading
 import time
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable, Sequence
+from typing import Any
 
 from .. import controllers
 
@@ -61,15 +62,16 @@ class Section:
 
     ``runs(ctx)``, if given, lists the simulations the section will ask for, as
     ``(case, controller, record, options)`` (`Context.run`) or ``(key, fn)``
-    (`Context.task`): `reproduce` starts them on several threads before the sections. ``process=True`` runs the section in a worker process beside the
+    (`Context.task`): `reproduce` starts them on several threads before the sections.
+    ``process=True`` runs the section in a worker process beside the
     others (for Python-bound work such as fits: it must not need the shared runs).
     """
 
     id: str
     title: str
-    fn: Callable[["Context"], list[Block]]
+    fn: Callable[[Context], list[Block]]
     order: float
-    runs: Callable[["Context"], list[tuple]] | None = None
+    runs: Callable[[Context], list[tuple]] | None = None
     process: bool = False
 
 
@@ -77,7 +79,7 @@ _SECTIONS: dict[str, Section] = {}
 
 
 def register(id: str, title: str, order: float,
-             runs: Callable[["Context"], list[tuple]] | None = None,
+             runs: Callable[[Context], list[tuple]] | None = None,
              process: bool = False) -> Callable:
     """Decorator: register ``fn(ctx) -> list[Block]`` as section ``id`` (see `Section`
     for ``runs`` and ``process``)."""

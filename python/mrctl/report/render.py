@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import html
 import re
-from typing import Sequence
+from collections.abc import Sequence
 
 from .registry import Block, Image, Missing, Table, Text
 

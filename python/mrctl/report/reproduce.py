@@ -7,9 +7,9 @@ import json
 import os
 import platform
 import time
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable, Sequence
 
 from .. import __version__, controllers
 from ..exceptions import MrctlError, ParameterError

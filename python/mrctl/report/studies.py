@@ -19,8 +19,7 @@ from . import figures, readings
 from . import seed_values as seed
 from .readings import BASELINES, SEED_PRINTED, Reading
 from .registry import Block, Context, Image, Missing, Table, Text, register
-from .rows import (activity, command_cells, our_indices, record_caption, record_cell,
-                   seed_indices)
+from .rows import activity, command_cells, our_indices, record_caption, record_cell, seed_indices
 
 __all__ = ["THREE_STORY_CASE", "three_story_runs"]
 
@@ -243,7 +242,8 @@ def _figure_readings() -> list[Reading]:
 
 def _figure_runs(ctx: Context) -> list[tuple]:
     case = THREE_STORY_CASE.format(rec="el-centro")
-    base: list[tuple] = [(case, c, "el-centro", {}) for c in ("uncontrolled", "passive-off", "passive-on")]
+    base: list[tuple] = [(case, c, "el-centro", {})
+                         for c in ("uncontrolled", "passive-off", "passive-on")]
     return base + [(case, r.controller, "el-centro", r.options) for r in _figure_readings()]
 
 

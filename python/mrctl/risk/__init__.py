@@ -16,8 +16,14 @@
 
 from __future__ import annotations
 
-from .fragility import (Fragility, capacities, check_limit_states, fit_capacities,
-                        fit_lognormal, fragility)
+from .fragility import (
+    Fragility,
+    capacities,
+    check_limit_states,
+    fit_capacities,
+    fit_lognormal,
+    fragility,
+)
 from .hunt_fill import HuntFill
 from .ida import COLLAPSE_DRIFT, check_levels, ida
 from .measures import IM_NAMES, IntensityMeasure, intensity_measure
@@ -27,6 +33,6 @@ from .result import IdaResult
 from .store import RunStore
 
 __all__ = ["ida", "IdaResult", "HuntFill", "COLLAPSE_DRIFT", "check_levels", "fragility",
-           "fit_lognormal", "fit_capacities", "capacities", "Fragility", "check_limit_states", "IntensityMeasure",
-           "intensity_measure", "IM_NAMES", "plot_ida", "plot_fragility", "plot_force",
-           "RunStore", "design_level_summary", "risk_report", "RiskReport"]
+           "fit_lognormal", "fit_capacities", "capacities", "Fragility", "check_limit_states",
+           "IntensityMeasure", "intensity_measure", "IM_NAMES", "plot_ida", "plot_fragility",
+           "plot_force", "RunStore", "design_level_summary", "risk_report", "RiskReport"]

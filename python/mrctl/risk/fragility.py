@@ -28,8 +28,9 @@ percentile interval of the refitted probabilities.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Sequence
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -238,7 +239,7 @@ def fit_capacities(capacities: ArrayLike, censored: ArrayLike | None = None
     return float(np.exp(r.x[0])), float(np.exp(np.clip(r.x[1], *_LN_BETA)))
 
 
-def capacities(result: "IdaResult", controller: str, limit: float
+def capacities(result: IdaResult, controller: str, limit: float
                ) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
     """Per record (in order), the IM at which its IDA curve reaches ``limit`` (drift
     ratio), and whether that is censored (never reached: the highest level run)."""
@@ -286,7 +287,7 @@ class Fragility:
     im : IntensityMeasure or None
     """
 
-    table: "pd.DataFrame"
+    table: pd.DataFrame
     confidence: float
     boot: dict[tuple[str, float], NDArray[np.float64]] = field(repr=False)
     im: Any = None
@@ -322,7 +323,7 @@ class Fragility:
         return plot_fragility(self, controller=controller, ax=ax, x_max=x_max)
 
 
-def fragility(result: "IdaResult", limit_states: Sequence[float], *,
+def fragility(result: IdaResult, limit_states: Sequence[float], *,
               controllers: Sequence[str] | None = None, bootstrap: int = 200,
               confidence: float = 0.9, seed: int = 0, method: str = "capacity"
               ) -> Fragility:

@@ -19,8 +19,8 @@ and yields the next, so many traces advance together, each round a batch of runs
 from __future__ import annotations
 
 import math
+from collections.abc import Generator
 from dataclasses import dataclass
-from typing import Generator
 
 from ..exceptions import ParameterError
 

@@ -12,7 +12,8 @@ from __future__ import annotations
 
 import math
 import os
-from typing import TYPE_CHECKING, Any, Callable, Generator, Sequence
+from collections.abc import Callable, Generator, Sequence
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -265,7 +266,7 @@ def ida(structure: Structure, dampers: Sequence[Damper], controllers: Sequence[A
 
 
 
-def _trace_all(runner: "_Runner", hf: HuntFill, labels: list[str], recs: list[Record]) -> None:
+def _trace_all(runner: _Runner, hf: HuntFill, labels: list[str], recs: list[Record]) -> None:
     """Advance every (controller, record) trace one run per round."""
     traces: dict[tuple[str, str], Generator[float, bool, None]] = {}
     pending: dict[tuple[str, str], float] = {}

@@ -14,7 +14,7 @@ if TYPE_CHECKING:
 __all__ = ["plot_ida", "plot_fragility", "plot_force"]
 
 
-def plot_ida(result: "IdaResult", axes: Any = None, max_drift: float | None = None) -> Any:
+def plot_ida(result: IdaResult, axes: Any = None, max_drift: float | None = None) -> Any:
     """One panel per controller: each record's IDA curve (peak drift ratio in %, IM up),
     the median curve in black, collapses as crosses. Returns the array of Axes.
 
@@ -50,7 +50,7 @@ def plot_ida(result: "IdaResult", axes: Any = None, max_drift: float | None = No
     return axes
 
 
-def plot_fragility(frag: "Fragility", controller: str | None = None, ax: Any = None,
+def plot_fragility(frag: Fragility, controller: str | None = None, ax: Any = None,
                    x_max: float | None = None) -> Any:
     """Fragility curves of each limit state (one line style per limit) with their
     bootstrap bands: of ``controller`` on ``ax``, or one panel per controller. Returns the
@@ -83,7 +83,7 @@ def plot_fragility(frag: "Fragility", controller: str | None = None, ax: Any = N
     return axes[0] if (controller or ax is not None) and len(axes) == 1 else axes
 
 
-def plot_force(result: "IdaResult", ax: Any = None) -> Any:
+def plot_force(result: IdaResult, ax: Any = None) -> Any:
     """Median peak damper force (N) against the intensity, one line per controller.
     Returns the Axes."""
     import matplotlib.pyplot as plt

@@ -6,9 +6,10 @@ collapse intensity and the collapse margin ratio (`design_level_summary`, `risk_
 from __future__ import annotations
 
 import os
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Sequence
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -24,7 +25,7 @@ __all__ = ["design_level_summary", "risk_report", "RiskReport"]
 
 
 def design_level_summary(result: IdaResult, frag: Fragility, design_level: float, *,
-                         seed: int = 0) -> "pd.DataFrame":
+                         seed: int = 0) -> pd.DataFrame:
     """One row per controller at ``design_level`` (SI units of the IM).
 
     Columns: ``controller``, ``median_drift`` (ratio; records interpolated on their IDA
@@ -80,7 +81,7 @@ class RiskReport:
 
     result: IdaResult
     fragility: Fragility
-    summary: "pd.DataFrame"
+    summary: pd.DataFrame
     design_level: float
     figures: dict[str, Any] = field(default_factory=dict)
 

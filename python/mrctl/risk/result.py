@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Sequence
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -39,7 +40,7 @@ class IdaResult:
         Runs executed by this call (the others came from the store).
     """
 
-    frame: "pd.DataFrame"
+    frame: pd.DataFrame
     im: IntensityMeasure
     controllers: list[str]
     records: list[str]
@@ -48,7 +49,7 @@ class IdaResult:
     method: str
     executed: int = 0
 
-    def _rows(self, controller: str) -> "pd.DataFrame":
+    def _rows(self, controller: str) -> pd.DataFrame:
         if controller not in self.controllers:
             raise ParameterError(f"argument `controller` = {controller!r}: not in this IDA "
                                  f"({', '.join(self.controllers)})", argument="controller")

@@ -11,8 +11,9 @@ without it, so one diverging run costs one more pass over the chunk, not the stu
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Any, Sequence
+from typing import Any
 
 import numpy as np
 

@@ -13,8 +13,9 @@ import hashlib
 import json
 import os
 import uuid
+from collections.abc import Iterable
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Iterable
+from typing import TYPE_CHECKING, Any
 
 from ..exceptions import ParameterError, SettingError
 
@@ -114,7 +115,7 @@ class RunStore:
         """The finished part files, sorted by name."""
         return sorted(p for p in self.folder.glob(f"{_PART}*.parquet"))
 
-    def frame(self) -> "pd.DataFrame":
+    def frame(self) -> pd.DataFrame:
         """Every stored run, one row each (later copies of a key dropped)."""
         import pandas as pd
 

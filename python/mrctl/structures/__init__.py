@@ -25,11 +25,11 @@ from .damping import ModalDamping, Rayleigh, StoryDampers, chain_matrix
 from .friction_isolator import FrictionIsolator
 from .modal import ModalProperties, modal_analysis, undamped_modes
 from .opensees import from_opensees
+from .response import Response, respond
 from .shear_building import from_matrices, shear_building
 from .state_space import StateSpace, state_space
 from .stories import BilinearStory, BoucWenStory, PDelta
 from .structure import G, Structure
-from .response import Response, respond
 
 __all__ = [
     "Structure", "shear_building", "from_matrices", "Rayleigh", "ModalDamping",

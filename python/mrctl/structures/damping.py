@@ -6,8 +6,8 @@ undamped mode) and `StoryDampers` (story dashpots, the tridiagonal C of 4.7).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray

@@ -35,7 +35,8 @@ mrctl's closed loop computes the damper forces through the engine's step API.
 from __future__ import annotations
 
 import numbers
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray

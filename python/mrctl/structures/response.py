@@ -3,8 +3,9 @@
 from __future__ import annotations
 
 import numbers
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Sequence
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -174,7 +175,8 @@ def respond(structure: Structure, excitation: Any, *, forces: ArrayLike | None =
     theta = structure.p_delta_theta.tolist() if structure.p_delta is not None else []
     out = _core.structure_response(
         structure.M, structure.C, structure.K, structure.G_s.reshape(n, n_d),
-        structure.L_s, structure.D_s.reshape(n_d, n), [None if s is None else s._model for s in stories],
+        structure.L_s, structure.D_s.reshape(n_d, n),
+        [None if s is None else s._model for s in stories],
         theta, t, ag, forces=f, dt=float(dt), decimate=int(decimate))
     q = out["q"]
     drift = q @ structure.drift_matrix.T

@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from typing import Any, Sequence, Union
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -15,7 +16,7 @@ from .structure import Structure
 
 __all__ = ["shear_building", "from_matrices", "DampingSpec"]
 
-DampingSpec = Union[Rayleigh, ModalDamping, StoryDampers, None]
+DampingSpec = Rayleigh | ModalDamping | StoryDampers | None
 
 
 def shear_building(masses: ArrayLike, stiffnesses: ArrayLike, *, damping: DampingSpec,

@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Iterator, Sequence, cast
+from typing import TYPE_CHECKING, Any, cast
 
 import numpy as np
 import scipy.linalg as sla
@@ -13,6 +14,7 @@ from ..exceptions import ParameterError
 
 if TYPE_CHECKING:
     import scipy.signal
+
     from .structure import Structure
 
 __all__ = ["StateSpace", "state_space", "OUTPUTS", "DEFAULT_OUTPUTS", "SIGNALS"]
@@ -106,7 +108,7 @@ class StateSpace:
         return control.ss(self.A, self.B, self.C, self.D, states=list(states),
                           inputs=list(inputs), outputs=list(outputs))
 
-    def to_scipy(self) -> "scipy.signal.StateSpace":
+    def to_scipy(self) -> scipy.signal.StateSpace:
         """This model as a continuous ``scipy.signal.StateSpace`` (``lti``); the signal
         order is that of `signal_names`.
 
@@ -136,7 +138,7 @@ class StateSpace:
         return slice(rows[0], rows[-1] + 1)
 
 
-def state_space(structure: "Structure", outputs: Sequence[str] = DEFAULT_OUTPUTS,
+def state_space(structure: Structure, outputs: Sequence[str] = DEFAULT_OUTPUTS,
                 coordinates: str | None = None) -> StateSpace:
     r"""State-space model of ``structure`` with state ``x = [q; q']``.
 

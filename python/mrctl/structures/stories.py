@@ -18,8 +18,9 @@ from __future__ import annotations
 
 import math
 import numbers
+from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Any, Sequence
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -164,7 +165,7 @@ class BoucWenStory:
 
     @classmethod
     def from_opensees(cls, *, alpha: float, ko: float, n: float, gamma: float, beta: float,
-                      Ao: float = 1.0) -> "BoucWenStory":
+                      Ao: float = 1.0) -> BoucWenStory:
         """From the parameters of OpenSees' ``uniaxialMaterial BoucWen`` (no degradation).
 
         OpenSees integrates ``dz/dx = Ao - |z|^n (gamma + beta sgn(dx z))``: its ``Ao``
@@ -226,7 +227,7 @@ class PDelta:
     heights: Sequence[float]
     loads: Sequence[float] | None = None
 
-    def resolve(self, M: NDArray[np.float64]) -> "PDelta":
+    def resolve(self, M: NDArray[np.float64]) -> PDelta:
         """This P-Delta for the structure of mass matrix ``M``, loads filled in and checked.
 
         Raises

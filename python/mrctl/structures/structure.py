@@ -3,15 +3,22 @@
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Any, Sequence, cast
+from typing import Any, cast
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..exceptions import ParameterError, ShapeError
-from ._checks import (as_matrix, as_vector, is_integer, positive_definite,
-                      positive_semidefinite, symmetric)
+from ._checks import (
+    as_matrix,
+    as_vector,
+    is_integer,
+    positive_definite,
+    positive_semidefinite,
+    symmetric,
+)
 from .modal import ModalProperties, modal_analysis
 from .state_space import DEFAULT_OUTPUTS, StateSpace, state_space
 from .stories import PDelta, check_stories
@@ -238,7 +245,7 @@ class Structure:
         return np.zeros(self.n_dof) if self.p_delta is None else self.p_delta.theta
 
     def with_stories(self, stories: Sequence[Any] | None,
-                     p_delta: PDelta | None = None) -> "Structure":
+                     p_delta: PDelta | None = None) -> Structure:
         """The same structure with yielding story springs (and P-Delta).
 
         Each spring takes over its initial stiffness of its story (see
@@ -255,7 +262,7 @@ class Structure:
         """
         return dataclasses.replace(self, stories=stories, p_delta=p_delta)
 
-    def linear(self) -> "Structure":
+    def linear(self) -> Structure:
         """The structure without story springs and P-Delta (its small-drift model)."""
         return dataclasses.replace(self, stories=None, p_delta=None)
 
@@ -359,7 +366,7 @@ class Structure:
         """
         return state_space(self, outputs, coordinates).to_scipy()
 
-    def with_dampers(self, dampers: Sequence[tuple[int, int]]) -> "Structure":
+    def with_dampers(self, dampers: Sequence[tuple[int, int]]) -> Structure:
         """The same structure with other dampers (e.g. ``[]`` for none).
 
         Examples
