@@ -49,7 +49,8 @@ from mrctl.closed_loop.simulate import resolve, run_args  # noqa: E402
 from mrctl.controllers import Passive  # noqa: E402
 from mrctl.dampers import presets  # noqa: E402
 
-RECORD = (Path(__file__).resolve().parents[1] / ".." / "shared" / "data" / "ground_motions"
+RECORD = (Path(os.environ.get("MRCTL_DATA", Path(__file__).resolve().parents[2] / "shared"
+                             / "data")) / "ground_motions"
           / "reference" / "elcentro1940_NS_classic_dt0.02_mps2.txt")
 DT_RECORD, SCALE, DT, V_ON, S_L, S_F = 0.02, 0.4, 5e-4, 5.0, 7.25, 60.0
 GOAL_X_NUMPY, GOAL_X_NUMBA, GOAL_NS, GOAL_SCALING = 100.0, 1.0, 1000.0, 1.8

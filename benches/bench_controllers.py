@@ -40,7 +40,8 @@ from mrctl.controllers import BangBang, Callback, Passive
 from mrctl.dampers import presets
 from mrctl.exceptions import MrctlError
 
-RECORD = (Path(__file__).resolve().parents[1] / ".." / "shared" / "data" / "ground_motions"
+RECORD = (Path(os.environ.get("MRCTL_DATA", Path(__file__).resolve().parents[2] / "shared"
+                             / "data")) / "ground_motions"
           / "reference" / "elcentro1940_NS_classic_dt0.02_mps2.txt")
 DT_RECORD, SCALE, DT, V_MAX, S_L, S_F = 0.02, 0.4, 5e-4, 5.0, 7.25, 60.0
 #: Options a factory needs to be designed for the RTHT scales.

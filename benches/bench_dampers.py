@@ -25,8 +25,9 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-import mrctl.dampers as dampers  # noqa: E402
 from rk4_models import MODELS, make_rk4  # noqa: E402
+
+import mrctl.dampers as dampers  # noqa: E402
 
 DT, DURATION, FREQ, AMP = 1e-4, 10.0, 4.0, 0.01
 

@@ -5,9 +5,10 @@ with the plausibility bound (the default) and without (``plausibility=None``), f
 the main thread (which polls for signals) and from a worker thread (which does not):
 ns per step and the differences. Then the time from SIGINT to the exit of a process
 running a long single run and a long batch (tests/test_guards.py's script), over
-``--signals`` tries. Writes ``docs/benchmarks/guards.json``. Not a test.
+``--signals`` tries. With ``--docs``, keeps its report in ``docs/benchmarks/bench_guards.json``
+(benches/docs_fragment.py). Not a test.
 
-Run: ``python benches/bench_guards.py [--repeat 15] [--signals 5]``.
+Run: ``python benches/bench_guards.py [--repeat 15] [--signals 5] [--docs]``.
 """
 
 from __future__ import annotations
@@ -34,7 +35,8 @@ import mrctl  # noqa: E402
 from mrctl import structures  # noqa: E402
 from mrctl.dampers import presets  # noqa: E402
 
-RECORD = (HERE.parent / ".." / "shared" / "data" / "ground_motions" / "reference"
+RECORD = (Path(os.environ.get("MRCTL_DATA", HERE.parents[1] / "shared" / "data"))
+          / "ground_motions" / "reference"
           / "elcentro1940_NS_classic_dt0.02_mps2.txt")
 
 
@@ -70,7 +72,6 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=15)
     ap.add_argument("--signals", type=int, default=5)
-    ap.add_argument("--no-fragment", action="store_true")
     args = ap.parse_args()
     with_bound, without = run(10.0), run(None)
     steps = with_bound().steps
@@ -90,28 +91,17 @@ def main() -> None:
     for k, v in ns.items():
         print(f"  {k:<42}{v:8.1f}")
     bound_cost = ns["bound, worker thread (no signal poll)"] - ns["no bound, worker thread"]
-    poll_cost = ns["bound, main thread (polls signals)"] - ns["bound, worker thread (no signal poll)"]
+    poll_cost = (ns["bound, main thread (polls signals)"]
+                 - ns["bound, worker thread (no signal poll)"])
     print(f"  the bound costs {bound_cost:+.1f} ns/step, the signal poll {poll_cost:+.1f} "
           "ns/step (differences within the noise of the machine mean nothing measurable)")
     lat = {kind: [latency(kind) for _ in range(args.signals)] for kind in ("single", "batch")}
     print(f"SIGINT to exit, {args.signals} tries (goal ~0.2 s, test bound 10 s):")
     for kind, v in lat.items():
         print(f"  {kind:<8} median {np.median(v):.3f} s, worst {max(v):.3f} s")
-    if not args.no_fragment:
-        from benchmarks_page import write_fragment
-
-        rows = [{"what": k, "value": f"{v:.1f} ns/step"} for k, v in ns.items()]
-        rows += [{"what": f"SIGINT to exit, {k} (median of {args.signals})",
-                  "value": f"{np.median(v):.3f} s (worst {max(v):.3f} s; goal ~0.2 s)"}
-                 for k, v in lat.items()]
-        path = write_fragment("guards", "What the engine's guards cost", rows,
-                              columns=["what", "value"],
-                              note="benches/bench_guards.py: the plausibility bound and the "
-                                   "Ctrl-C poll, and the latency of Ctrl-C.",
-                              machine=f"{os.cpu_count()} cores",
-                              date=time.strftime("%Y-%m-%d", time.gmtime()))
-        print(f"wrote {path}")
 
 
 if __name__ == "__main__":
-    main()
+    from docs_fragment import documented  # --docs: the page of docs/benchmarks
+
+    documented(main, "bench_guards", "What the engine's guards cost and how quickly Ctrl-C stops")

@@ -158,7 +158,8 @@ def main() -> None:
             t_dask = time.perf_counter() - t0
         same = np.array_equal(local.frame["max_drift_ratio"], dask.frame["max_drift_ratio"])
         print(f"dask   (LocalCluster, 2 workers x 1 thread): {t_dask:8.2f} s, "
-              f"{n_runs / t_dask:6.2f} runs/s (cluster start and worker imports {t_start:.1f} s apart); "
+              f"{n_runs / t_dask:6.2f} runs/s (cluster start and worker imports "
+              f"{t_start:.1f} s apart); "
               f"same results as local: {same}")
     print("scheduler overhead, no-op tasks (measured):")
     over = {}

@@ -29,12 +29,14 @@ from scipy.optimize import least_squares
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
 
+from reference import identify_bouc_wen as ref  # noqa: E402
+
 from mrctl.dampers import BoucWen  # noqa: E402
 from mrctl.identify import data as idd  # noqa: E402
 from mrctl.identify.fit import fit  # noqa: E402
-from reference import identify_bouc_wen as ref  # noqa: E402
 
-TEST = ROOT.parent / "shared" / "data" / "mr_damper" / "utfsm2022_sinusoidal" / "25mm0x5Hz1A.txt"
+TEST = (Path(os.environ.get("MRCTL_DATA", ROOT.parent / "shared" / "data"))
+        / "mr_damper" / "utfsm2022_sinusoidal" / "25mm0x5Hz1A.txt")
 NAMES = ("Fh", "rho", "sigma", "n", "c", "k")
 
 

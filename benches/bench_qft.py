@@ -44,7 +44,8 @@ def main() -> None:
               [("stability", 2.0), ("input", 3e-6)]),
              ("six-story P1 (6.14)", qft.plants.six_story(1), presets.SIX_STORY_HZ[:3],
               [("stability", 1.2), ("input", 3.4e-8)])]
-    print(f"{'plant':24s} {'n':>3s} {'spec':>9s} {'bounds ms':>10s} {'brute ms':>10s} {'ratio':>7s}")
+    print(f"{'plant':24s} {'n':>3s} {'spec':>9s} {'bounds ms':>10s} {'brute ms':>10s} "
+          f"{'ratio':>7s}")
     for name, plant, hz, specs in cases:
         tpl = qft.templates(plant, 2 * np.pi * np.array(hz))
         for kind, W in specs:
@@ -57,7 +58,8 @@ def main() -> None:
                 t2 = time.perf_counter()
                 tb, tf = tb + (t1 - t0), tf + (t2 - t1)
             n = len(tpl)
-            print(f"{name:24s} {len(plant):3d} {kind:>9s} {1e3 * tb / n:10.1f} {1e3 * tf / n:10.1f} "
+            print(f"{name:24s} {len(plant):3d} {kind:>9s} {1e3 * tb / n:10.1f} "
+                  f"{1e3 * tf / n:10.1f} "
                   f"{tf / tb:7.0f}x")
 
 

@@ -32,6 +32,7 @@ sys.path.insert(0, str(HERE))
 sys.path.insert(0, str(HERE.parent / "docs" / "_ext"))
 
 import closed_loop_models as nbm  # noqa: E402
+
 import mrctl  # noqa: E402
 from mrctl.dampers import presets  # noqa: E402
 from mrctl.structures import ModalDamping, shear_building  # noqa: E402
@@ -64,6 +65,7 @@ def main() -> None:
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--seconds", type=float, default=53.76, help="span of the record used")
     ap.add_argument("--no-fragment", action="store_true")
+    ap.add_argument("--docs", action="store_true", help="write the docs file (the default)")
     args = ap.parse_args()
     ag = SCALE * np.loadtxt(RECORD)
     ag = ag[: int(round(args.seconds / DT_RECORD)) + 1]

@@ -57,6 +57,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--no-fragment", action="store_true", help="do not write the docs file")
+    ap.add_argument("--docs", action="store_true", help="write the docs file (the default)")
     args = ap.parse_args()
     load = os.getloadavg()[0]
     print(f"startup, best of {args.repeat} (load average {load:.1f} on "

@@ -20,7 +20,9 @@ b = 0.05), no dampers, under the first 10 s of El Centro (bundled, NS) at scale
    El Centro x 0.4, linear against yielding (bilinear and Bouc-Wen stories): wall time
    per loop step and the ratio (the price of the story states and the event location).
 
-Run: ``python benches/bench_yielding.py``. Not a test: nothing here asserts a time.
+Run: ``python benches/bench_yielding.py [--scale 1.0] [--docs]`` (``--docs``: keep the report
+in ``docs/benchmarks/bench_yielding.json``, benches/docs_fragment.py). Not a test: nothing
+here asserts a time.
 """
 
 from __future__ import annotations
@@ -39,9 +41,10 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent / "tests"))
 
+from reference import yielding_shear_building as ref  # noqa: E402
+
 from mrctl import records  # noqa: E402
 from mrctl.structures import Rayleigh, presets, shear_building  # noqa: E402
-from reference import yielding_shear_building as ref  # noqa: E402
 
 T_END = 10.0
 STEPS = (5e-3, 2.5e-3, 1.25e-3, 6.25e-4)
@@ -179,4 +182,11 @@ def closed_loop(repeat: int = 3) -> None:
 
 
 if __name__ == "__main__":
-    main()
+    import sys as _sys
+    from pathlib import Path as _Path
+
+    _sys.path.insert(0, str(_Path(__file__).resolve().parent))
+    from docs_fragment import documented  # --docs: the page of docs/benchmarks
+
+    documented(main, "bench_yielding",
+               "Yielding stories: the bilinear kinks, and mrctl against OpenSees")

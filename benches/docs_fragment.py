@@ -2,7 +2,8 @@
 
 ``python benches/bench_x.py --docs [its own options]`` runs the script as usual (its
 output still printed) and writes what it printed, with the machine and the date, to
-``docs/benchmarks/bench_x.json`` (`benchmarks_page.write_fragment` of ``docs/_ext``);
+``docs/benchmarks/bench_x.json`` (`benchmarks_page.write_fragment` of ``docs/_ext``),
+with the machine, the date and the load average before and after the run;
 the site's benchmarks page shows every fragment. The numbers on that page are thus the
 scripts' own output, never typed by hand. Run it on the reference machine, idle: the
 scripts time mrctl and its peer in the same run, so a loaded machine skews both.
@@ -15,8 +16,8 @@ import io
 import os
 import platform
 import sys
+from collections.abc import Callable
 from pathlib import Path
-from typing import Callable
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -48,6 +49,13 @@ def _machine() -> str:
     return f"{cpu}, {os.cpu_count()} cores, Python {platform.python_version()}"
 
 
+def _load() -> str:
+    try:
+        return f"{os.getloadavg()[0]:.1f}"
+    except OSError:  # no load average on this platform
+        return "?"
+
+
 def documented(main: Callable[[], object], name: str, title: str,
                folder: Path | None = None) -> Path | None:
     """Run ``main``; with ``--docs`` among the arguments (removed before ``main`` parses
@@ -58,6 +66,7 @@ def documented(main: Callable[[], object], name: str, title: str,
         return None
     sys.argv = [a for a in sys.argv if a != "--docs"]
     tee = _Tee(sys.stdout)
+    load_before = _load()
     sys.stdout = tee
     try:
         main()
@@ -71,6 +80,8 @@ def documented(main: Callable[[], object], name: str, title: str,
     path = write_fragment(name, title, [], columns=[], text=tee.kept.getvalue(), **where,
                           note=f"``python benches/{name}.py{' ' + args if args else ''}``",
                           machine=_machine(),
+                          load=f"1-min load average {load_before} before the run, "
+                               f"{_load()} after",
                           date=datetime.datetime.now(datetime.timezone.utc)
                           .strftime("%Y-%m-%d %H:%M UTC"))
     print(f"fragment written: {path}")

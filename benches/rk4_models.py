@@ -19,7 +19,8 @@ compiled inline when called from the njit-ed loop.
 from __future__ import annotations
 
 import math
-from typing import Callable, NamedTuple
+from collections.abc import Callable
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit
@@ -252,7 +253,8 @@ def make_rk4(rhs, force, n_states: int, jit: bool = False):
         for i in range(1, n):
             h = t[i] - t[i - 1]
             h2 = 0.5 * h
-            xm, xdm, vm = 0.5 * (x[i - 1] + x[i]), 0.5 * (xd[i - 1] + xd[i]), 0.5 * (v[i - 1] + v[i])
+            xm, xdm = 0.5 * (x[i - 1] + x[i]), 0.5 * (xd[i - 1] + xd[i])
+            vm = 0.5 * (v[i - 1] + v[i])
             rhs(s, x[i - 1], xd[i - 1], v[i - 1], p, k1)
             for j in range(k):
                 tmp[j] = s[j] + h2 * k1[j]

@@ -23,18 +23,20 @@ FRAGMENTS = Path(__file__).resolve().parents[1] / "benchmarks"
 
 def write_fragment(name: str, title: str, rows: list[dict], *, columns: list[str],
                    note: str = "", machine: str = "", date: str = "", text: str = "",
-                   folder: Path = FRAGMENTS) -> Path:
+                   load: str = "", folder: Path = FRAGMENTS) -> Path:
     """Write one benchmark's results for the docs (called by the benchmark scripts).
 
     ``rows``: dicts with the keys of ``columns`` (e.g. ``case``, ``mrctl``, ``peer``,
     ``ratio``, ``goal``), values as printed; ``text``: the script's printed report,
-    shown verbatim (below the table, if there is one).
+    shown verbatim (below the table, if there is one); ``machine``, ``date`` and ``load``
+    (the machine's load average during the run: timings on a loaded machine skew) are
+    printed under it.
     """
     folder.mkdir(parents=True, exist_ok=True)
     path = folder / f"{name}.json"
     path.write_text(json.dumps({"title": title, "columns": columns, "rows": rows,
                                 "note": note, "machine": machine, "date": date,
-                                "text": text}, indent=1) + "\n")
+                                "load": load, "text": text}, indent=1) + "\n")
     return path
 
 
@@ -51,7 +53,8 @@ def _rst(frag: dict, source: str) -> list[str]:
     if frag.get("text", "").strip():
         lines += ["", ".. code-block:: none", ""]
         lines += [("   " + ln).rstrip() for ln in frag["text"].rstrip().splitlines()]
-    meta = ", ".join(x for x in (frag.get("machine", ""), frag.get("date", "")) if x)
+    meta = ", ".join(x for x in (frag.get("machine", ""), frag.get("date", ""),
+                                 frag.get("load", "")) if x)
     lines += ["", f"Written by the benchmark script to ``docs/benchmarks/{source}``"
               + (f" ({meta})." if meta else "."), ""]
     return lines

@@ -48,7 +48,7 @@ __all__ = ["three_story_problem", "three_story_design", "ThreeStoryProblem", "ga
 
 _M = NDArray[np.float64]
 #: ``(A, B1, B2, C1, D11, D12, C2, D21, S1, S2)``.
-PlantMatrices = tuple[_M, _M, _M, _M, _M, _M, _M, _M, _M, _M]
+_PlantMatrices = tuple[_M, _M, _M, _M, _M, _M, _M, _M, _M, _M]
 
 INCH = 0.0254  # m per inch
 
@@ -85,7 +85,7 @@ class ThreeStoryProblem:
     disturbance_names: tuple[str, ...]
     controlled_names: tuple[str, ...]
 
-    def matrices(self) -> PlantMatrices:
+    def matrices(self) -> _PlantMatrices:
         """``(A, B1, B2, C1, D11, D12, C2, D21, S1, S2)``, the arguments of
         `mrctl.lmi.mixed_h2_hinf_sof`."""
         p = self.plant
