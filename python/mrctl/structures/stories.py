@@ -91,6 +91,10 @@ class BilinearStory:
         model = _build("BilinearStory", _core.BilinearStory, k0=self.k0, fy=self.fy, b=self.b)
         object.__setattr__(self, "_model", model)
 
+    def __reduce__(self) -> tuple[type[BilinearStory], tuple[float, float, float]]:
+        # Pickled by its parameters (the core model is rebuilt): Dask ships structures.
+        return (type(self), (self.k0, self.fy, self.b))
+
     #: Names of the spring's states in the engine: the elastic branch's point, the
     #: regime and the work done on the spring.
     state_names = ("v_c", "d_c", "regime", "w")
@@ -162,6 +166,10 @@ class BoucWenStory:
         model = _build("BoucWenStory", _core.BoucWenStory, k0=self.k0, alpha=self.alpha,
                        phi=self.phi, beta=self.beta, kappa=self.kappa, n=self.n)
         object.__setattr__(self, "_model", model)
+
+    def __reduce__(self) -> tuple[type[BoucWenStory], tuple[float, ...]]:
+        # Pickled by its parameters (the core model is rebuilt): Dask ships structures.
+        return (type(self), (self.k0, self.alpha, self.phi, self.beta, self.kappa, self.n))
 
     @classmethod
     def from_opensees(cls, *, alpha: float, ko: float, n: float, gamma: float, beta: float,
