@@ -4,7 +4,7 @@ In one run: the 3-story passive-on run (El Centro x 0.4, dt 5e-4 s, indices only
 with the plausibility bound (the default) and without (``plausibility=None``), from
 the main thread (which polls for signals) and from a worker thread (which does not):
 ns per step and the differences. Then the time from SIGINT to the exit of a process
-running a long single run and a long batch (tests/test_guards.py's script), over
+running a long single run and a long batch (tests/test_closed_loop_guards.py's script), over
 ``--signals`` tries. With ``--docs``, keeps its report in ``docs/benchmarks/bench_guards.json``
 (benches/docs_fragment.py). Not a test.
 
@@ -50,7 +50,7 @@ def run(plausibility):
 
 
 def latency(kind: str) -> float:
-    from test_guards import LONG_RUN
+    from test_closed_loop_guards import LONG_RUN
 
     p = subprocess.Popen([sys.executable, "-c", LONG_RUN, kind], stdout=subprocess.PIPE,
                          stderr=subprocess.PIPE, text=True)

@@ -142,7 +142,7 @@ def test_integration_keys_reach_the_engine(tmp_path):
         "method": "rosenbrock", "rtol": 1e-8, "atol": 1e-11, "h_max": pytest.approx(1e-4)}
     ros = args.run()
     rk4 = build(load_case(write(tmp_path, GOOD, "rk4.toml"))).run()
-    # tests/test_engine_options.py: RK4 at 5e-4 s within 2e-5 of a tight reference.
+    # tests/test_closed_loop_settings.py: RK4 at 5e-4 s within 2e-5 of a tight reference.
     for key in ("drift", "acc"):
         assert np.max(np.abs(ros.peaks[key] - rk4.peaks[key]) / rk4.peaks[key]) < 5e-5
 

@@ -70,7 +70,7 @@ def test_rtht_actuator_option(el_centro):
     b, d = structures.presets.three_story(), [presets.rd1005()]
     ideal = simulate(b, d, "passive-on", el_centro, **RTHT)
     rtht = simulate(b, d, "passive-on", el_centro, actuator="rtht", **RTHT)
-    # The compensated actuator tracks the desired piston motion (tests/test_rtht.py):
+    # The compensated actuator tracks the desired piston motion (tests/test_closed_loop_rtht.py):
     # peak drift within 3 % of the ideal actuator's.
     assert rtht.indices["J3"] == pytest.approx(ideal.indices["J3"], rel=0.03)
     xd, xp = np.asarray(rtht.extra["x_d"]), np.asarray(rtht.extra["x_p"])

@@ -6,7 +6,7 @@ story states are appended to the loop's state, the bilinear kinks located as eve
 each step. Checked here against the plain scipy reference of the yielding shear
 building with the seed's 6-story Bouc-Wen dampers (4.9-4.11) in the loop at a constant
 command, written from the equations (tests/reference/yielding_shear_building.py);
-against OpenSees in tests/test_opensees_yielding.py.
+against OpenSees in tests/test_structures_yielding_opensees.py.
 """
 
 from __future__ import annotations

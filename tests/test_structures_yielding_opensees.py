@@ -3,10 +3,11 @@ Steel01 and BoucWen materials (tests/opensees_shear.py), same record, same dt.
 
 OpenSees integrates with Newmark's average acceleration (second order) and Newton at a
 1e-12 displacement-increment test; its BoucWen material integrates z by backward Euler
-in the strain increment (first order; see tests/test_opensees.py). "Matched accuracy":
-each comparison runs OpenSees at two steps and extrapolates (Richardson) at the order it
-converges at, checked here, and compares with mrctl at the seed's 5e-4 s (RK4, bilinear
-kinks located as events: ~1e-8 from its converged answer, tests/test_yielding.py).
+in the strain increment (first order; see tests/test_dampers_bouc_wen_opensees.py).
+"Matched accuracy": each comparison runs OpenSees at two steps and extrapolates
+(Richardson) at the order it converges at, checked here, and compares with mrctl at the
+seed's 5e-4 s (RK4, bilinear kinks located as events: ~1e-8 from its converged answer,
+tests/test_structures_yielding.py).
 Drifts are compared as max |difference| over the largest |drift|, every record sample,
 every story. Material-level checks drive each story model and its OpenSees material
 with the same drift history.

@@ -2,7 +2,7 @@
 time (co-simulation, real-time hybrid testing, a user's own outer loop).
 
 The same engine as `simulate` (``mr_core::closed_loop::ClosedLoop``): stepping a
-record to its end gives the bits of `simulate` (tests/test_stepping.py). Without a
+record to its end gives the bits of `simulate` (tests/test_closed_loop_stepping.py). Without a
 record the caller gives the ground acceleration at the end of each period (linear from
 the previous one). A device `mrctl.devices.ExternalForce` takes its force from the
 caller each period, held over it; the caller reads what the device sees (``x_p``,

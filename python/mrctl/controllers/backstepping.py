@@ -30,7 +30,7 @@ isolation target for the first floor) and :math:`V` decays at a rate of about
 the same: the voltage laws realize the dissipative part of that demand, and on El Centro,
 Loma Prieta and Northridge at 0.4 both controllers give J1, J2 < 1 and J3 below the
 uncontrolled drift (``examples/backstepping_table52.py``,
-``tests/test_backstepping.py``). Larger gains (e.g. 2 and 7 1/s) make V decay within
+``tests/test_controllers_backstepping.py``). Larger gains (e.g. 2 and 7 1/s) make V decay within
 seconds with the ideal force; they also raise the demand.
 
 5.49 as printed carries ``f_c - f_g + S_F[c_mra ...]``; solving

@@ -33,7 +33,7 @@ elongation velocity, elongation ``D_s q = x_ri``). The compensators feed back a
 displacement, not a velocity, so ``f_c`` is not dissipative by itself (6.29 even
 destabilizes its own linear loop, `mrctl.qft.presets`); the semiactive laws only
 choose ``v`` in ``[0, V_max]``, and the damper cannot inject energy:
-tests/test_ctl_qft.py checks that J3 stays below the uncontrolled building's.
+tests/test_controllers_qft.py checks that J3 stays below the uncontrolled building's.
 
 Structures: 3 floors with one damper between the ground and floor 1 (the 3-story
 presets; ``design="G1"`` (6.29, default of ``qft-clipped``) or ``"G2"`` (6.37, default

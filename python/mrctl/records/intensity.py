@@ -19,7 +19,7 @@ every integral is exact for it:
   whose samples change sign the two triangles.
 
 eqsig (trapezoid rule on the samples) gives the same values on a finely resampled record
-(tests/test_intensity.py).
+(tests/test_records_spectrum.py).
 """
 
 from __future__ import annotations
