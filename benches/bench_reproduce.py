@@ -11,7 +11,7 @@ figure (the wall time is at least CPU / cores). The peer is the same command wit
 worker (``--workers 1``: no parallel sections or threads). Writes
 ``docs/benchmarks/reproduce.json`` and the README's sentence on how long the first
 command takes (between the ``<!-- reproduce-time -->`` markers, `readme_sentence`;
-tests/test_reproduce_speed.py checks that the README says what the fragment holds).
+tests/test_report_reproduce_speed.py checks that the README says what the fragment holds).
 Not a test: nothing here asserts a time.
 
 Run: ``python benches/bench_reproduce.py [--data ../shared/data] [--no-peer]``.

@@ -40,6 +40,7 @@ sys.path.insert(0, str(HERE))
 sys.path.insert(0, str(HERE.parent / "docs" / "_ext"))
 
 import closed_loop_models as nbm  # noqa: E402
+
 import mrctl  # noqa: E402
 from mrctl.dampers import presets  # noqa: E402
 from mrctl.structures import ModalDamping, shear_building  # noqa: E402

@@ -9,8 +9,7 @@ import pytest
 import mrctl
 from mrctl import cases, structures
 from mrctl.cases import build, load_case, load_shipped, parse_case
-from mrctl.controllers import Passive
-from mrctl.controllers import _registry
+from mrctl.controllers import Passive, _registry
 from mrctl.exceptions import CaseFileError
 
 GOOD = """\
@@ -143,7 +142,7 @@ def test_integration_keys_reach_the_engine(tmp_path):
         "method": "rosenbrock", "rtol": 1e-8, "atol": 1e-11, "h_max": pytest.approx(1e-4)}
     ros = args.run()
     rk4 = build(load_case(write(tmp_path, GOOD, "rk4.toml"))).run()
-    # tests/test_engine_options.py: RK4 at 5e-4 s within 2e-5 of a tight reference.
+    # tests/test_closed_loop_settings.py: RK4 at 5e-4 s within 2e-5 of a tight reference.
     for key in ("drift", "acc"):
         assert np.max(np.abs(ros.peaks[key] - rk4.peaks[key]) / rk4.peaks[key]) < 5e-5
 
@@ -190,8 +189,10 @@ def test_units_convert_to_si(tmp_path):
 
 def test_matrix_structure_equals_the_preset(tmp_path):
     s = structures.presets.three_story()
-    mat = lambda a, k: "[" + ", ".join("[" + ", ".join(f"{float(v / k)!r}" for v in row) + "]"
-                                       for row in a) + "]"
+    def mat(a, k):
+        return "[" + ", ".join("[" + ", ".join(f"{float(v / k)!r}" for v in row) + "]"
+                               for row in a) + "]"
+
     text = GOOD.replace('preset = "three-story"', textwrap.dedent(f"""\
         M = {{value = {mat(s.M, 1e3)}, unit = "t"}}
         C = {{value = {mat(s.C, 1.0)}, unit = "N s/m"}}

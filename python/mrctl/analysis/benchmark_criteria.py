@@ -45,10 +45,12 @@ ratios as with any uniform height); ``W = g L_s^T M L_s`` by default.
 
 from __future__ import annotations
 
-from typing import Any, Iterable, Mapping
+from collections.abc import Iterable, Mapping
+from typing import Any
 
 import numpy as np
 
+from .._typing import FloatArray
 from ..closed_loop import SimulationResult
 from ..exceptions import ParameterError, ShapeError
 from ..structures import Structure
@@ -162,7 +164,7 @@ def benchmark_criteria(result: SimulationResult, uncontrolled: SimulationResult,
                              argument="weight")
     ML = np.asarray(structure.M, dtype=float).T @ np.asarray(structure.L_s, dtype=float)
 
-    def responses(r: SimulationResult):
+    def responses(r: SimulationResult) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
         t = np.asarray(r.t, dtype=float)
         ratio = np.asarray(r.drift, dtype=float) / h
         acc = np.asarray(r.acc, dtype=float)

@@ -10,8 +10,9 @@ numbers: controllers are compared on the same plants); run ``i`` is draw
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
-from typing import Any, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -120,7 +121,7 @@ def runs(case: Case, sweep: Sweep) -> list[RunSpec]:
     recs: Sequence[str] = sweep.records or (case.data["excitation"].get("record")
                                             or case.data["excitation"]["file"],)
     ctls: Sequence[str] = sweep.controllers or (case.data["controller"]["name"],)
-    out = []
+    out: list[RunSpec] = []
     for s, (kf, cf) in enumerate(sweep.draws()):
         for r in recs:
             for c in ctls:

@@ -27,25 +27,33 @@ The key reference and the units rule are in `mrctl.cases.schema`.
 
 from __future__ import annotations
 
+import sys
 from importlib import resources
 from pathlib import Path
+from typing import cast
 
-try:
+if sys.version_info >= (3, 11):
     import tomllib
-except ModuleNotFoundError:  # Python 3.10
-    import tomli as tomllib  # type: ignore[no-redef]
+else:  # Python 3.10
+    import tomli as tomllib
 
 from .. import controllers
 from ..closed_loop import Settings
 from ..exceptions import CaseFileError
 from . import schema
-from .build import (DEVICE_PRESETS, STRUCTURE_DEFAULTS, SimulationArgs, build, build_record,
-                    build_structure)
+from .build import (
+    DEVICE_PRESETS,
+    STRUCTURE_DEFAULTS,
+    SimulationArgs,
+    build,
+    build_record,
+    build_structure,
+)
 from .load import Case, load_case, parse_case
 
 __all__ = ["Case", "load_case", "parse_case", "build", "build_record", "build_structure",
-           "SimulationArgs", "STRUCTURE_DEFAULTS", "DEVICE_PRESETS", "names", "shipped", "load_shipped",
-           "schema", "RECORDS", "BASELINES"]
+           "SimulationArgs", "STRUCTURE_DEFAULTS", "DEVICE_PRESETS", "names", "shipped",
+           "load_shipped", "schema", "RECORDS", "BASELINES"]
 
 #: The seed's three records (5.3.2, 6.2.2, 7.3), each used at 0.4.
 RECORDS = ("el-centro", "loma-prieta", "northridge")
@@ -102,7 +110,7 @@ def _fits_three_story(name: str) -> bool:
     if key not in _FITS:
         try:
             controllers.make(name, structure_presets.three_story(), [presets.rd1005()],
-                             v_max=float(Settings.v_max))
+                             v_max=float(cast(float, Settings.v_max)))  # default: a float
             _FITS[key] = True
         except (MrctlError, TypeError, ValueError):
             _FITS[key] = False

@@ -27,25 +27,41 @@ from __future__ import annotations
 
 import math
 import os
+import sys
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
-from typing import Any, Iterable, Mapping
+from typing import Any
 
-try:
+if sys.version_info >= (3, 11):
     import tomllib
-except ModuleNotFoundError:  # Python 3.10
-    import tomli as tomllib  # type: ignore[no-redef]
+else:  # Python 3.10
+    import tomli as tomllib
 
 import numpy as np
 
 from .._files import ALLOW_PATHS, check_within, read_file
 from .._validate import show
 from ..closed_loop import Settings
-from ..exceptions import (CaseFileError, FileAccessError, FileMissingError, MrctlError,
-                          NotARegularFileError)
-from .schema import (ARRAY_TABLES, CHANNEL_DIMENSIONS, DIMENSIONS, REQUIRED_TABLES, SCHEMA,
-                     Field, any_unit_factor, split_quantity, unit_factor)
+from ..exceptions import (
+    CaseFileError,
+    FileAccessError,
+    FileMissingError,
+    MrctlError,
+    NotARegularFileError,
+)
+from .schema import (
+    ARRAY_TABLES,
+    CHANNEL_DIMENSIONS,
+    DIMENSIONS,
+    REQUIRED_TABLES,
+    SCHEMA,
+    Field,
+    any_unit_factor,
+    split_quantity,
+    unit_factor,
+)
 
 __all__ = ["Case", "load_case", "parse_case", "allowed_folders", "ALLOW_PATHS"]
 
@@ -80,7 +96,8 @@ class Case:
 
     def replace(self, table: str, **values: Any) -> Case:
         """A copy with ``data[table]`` updated by ``values`` (already SI)."""
-        data = {k: (dict(v) if isinstance(v, dict) else list(v)) for k, v in self.data.items()}
+        data: dict[str, Any] = {k: (dict(v) if isinstance(v, dict) else list(v))
+                                for k, v in self.data.items()}
         data.setdefault(table, {}).update(values)
         return Case(self.path, data)
 
@@ -121,7 +138,7 @@ def _quantity(path: str, key: str, value: Any, dim: str) -> float:
     return number * factor
 
 
-def _array(path: str, key: str, value: Any, dim: str) -> list:
+def _array(path: str, key: str, value: Any, dim: str) -> list[Any]:
     if not isinstance(value, dict):
         raise _err(path, key, f"an array with units is written {{value = [...], unit = "
                               f"\"...\"}} (units: {DIMENSIONS[dim]})")

@@ -2,7 +2,7 @@
 time (co-simulation, real-time hybrid testing, a user's own outer loop).
 
 The same engine as `simulate` (``mr_core::closed_loop::ClosedLoop``): stepping a
-record to its end gives the bits of `simulate` (tests/test_stepping.py). Without a
+record to its end gives the bits of `simulate` (tests/test_closed_loop_stepping.py). Without a
 record the caller gives the ground acceleration at the end of each period (linear from
 the previous one). A device `mrctl.devices.ExternalForce` takes its force from the
 caller each period, held over it; the caller reads what the device sees (``x_p``,
@@ -11,8 +11,9 @@ caller each period, held over it; the caller reads what the device sees (``x_p``
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Any, Sequence
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -24,8 +25,7 @@ from ..records import Record
 from ..structures import Structure
 from .result import SimulationResult
 from .settings import Settings
-from .simulate import (named, resolve, result, run_args, settings_of, state_names,
-                       story_state_names)
+from .simulate import named, resolve, result, run_args, settings_of, state_names, story_state_names
 
 __all__ = ["ClosedLoop", "LoopOutputs"]
 
@@ -61,7 +61,7 @@ class LoopOutputs:
     xdot_p: NDArray[np.float64]
 
 
-def _outputs(d: dict) -> LoopOutputs:
+def _outputs(d: dict[str, Any]) -> LoopOutputs:
     return LoopOutputs(**{k: d[k] for k in LoopOutputs.__dataclass_fields__})
 
 
@@ -115,7 +115,7 @@ class ClosedLoop:
         run = run_args(structure, self.devices, self.controller, excitation, s)
         self._cl = _core.ClosedLoop(run, ag0=float(ag0))
 
-    def _call(self, fn, *args):
+    def _call(self, fn: Callable[..., Any], *args: Any) -> Any:
         try:
             return fn(*args)
         except DivergenceError as e:

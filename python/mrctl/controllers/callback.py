@@ -19,7 +19,8 @@ times it next to the Rust controllers), so a callback at every 5e-4 s step of a
 
 from __future__ import annotations
 
-from typing import Any, Callable, Sequence
+from collections.abc import Callable, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -80,6 +81,7 @@ class Callback(Controller):
                                  argument="fn")
         spec: list[tuple[str, int | None]] = []
         for item in outputs:
+            index: Any
             key, index = (item, None) if isinstance(item, str) else tuple(item)
             if key not in GROUPS:
                 raise SettingError(f"argument `outputs` has {key!r}: expected one of "

@@ -20,7 +20,8 @@ and at every sample hands the inner law the measurements with ``q, q'`` replaced
 
 from __future__ import annotations
 
-from typing import Any, Mapping, Sequence
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 from .. import _core
 from ..exceptions import ParameterError, SettingError
@@ -29,7 +30,6 @@ from ._checks import positive
 from ._registry import make, register
 from .base import Controller
 from .kalman import KalmanDesign, estimator_matrices, kalman_design
-
 
 __all__ = ["Estimated", "STATE_LAWS", "DEFAULT_PERIOD"]
 
@@ -104,8 +104,9 @@ class Estimated(Controller):
 
 
 @register("estimated")
-def _estimated(structure, dampers, *, v_max=5.0, period=None, inner="lyapunov",
-               inner_options=None, sensors=None, noise=None, S_ag=1.0, gamma=25.0):
+def _estimated(structure: Any, dampers: Any, *, v_max: float = 5.0, period: float | None = None,
+               inner: Any = "lyapunov", inner_options: Any = None, sensors: Any = None,
+               noise: Any = None, S_ag: Any = 1.0, gamma: Any = 25.0) -> Estimated:
     """A state law on a Kalman estimate. Options: ``inner`` (one of
     `STATE_LAWS`, default ``"lyapunov"``), ``inner_options`` (its own options),
     ``sensors`` (default every floor's acceleration), ``noise``, ``S_ag``, ``gamma``;

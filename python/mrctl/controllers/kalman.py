@@ -41,14 +41,15 @@ whose error obeys ``e_{k+1} = Phi (I - L C_m) e_k`` (the estimator poles).
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
-from ..exceptions import InfeasibleDesign, NonFiniteError, ParameterError, SettingError, \
-    ShapeError
+from .._typing import FloatArray
+from ..exceptions import InfeasibleDesign, NonFiniteError, ParameterError, SettingError, ShapeError
 from ..structures import Structure
 
 __all__ = ["SENSORS", "FORCE_INPUTS", "KalmanDesign", "kalman_design", "estimator_matrices",
@@ -90,7 +91,7 @@ class KalmanDesign:
         Sampling period (s).
     """
 
-    sensors: list
+    sensors: list[tuple[str, int]]
     L: NDArray[np.float64]
     P: NDArray[np.float64]
     P_post: NDArray[np.float64]
@@ -100,7 +101,7 @@ class KalmanDesign:
     D_m: NDArray[np.float64]
     Q_d: NDArray[np.float64]
     R_d: NDArray[np.float64]
-    channels: list
+    channels: list[tuple[str, int]]
     S: NDArray[np.float64]
     force: str
     period: float
@@ -110,7 +111,7 @@ class KalmanDesign:
         """Estimator poles: the eigenvalues of ``Phi (I - L C_m)`` (inside the unit
         circle)."""
         nz = self.Phi.shape[0]
-        return np.linalg.eigvals(self.Phi @ (np.eye(nz) - self.L @ self.C_m))
+        return np.linalg.eigvals(self.Phi @ (np.eye(nz) - self.L @ self.C_m)).astype(np.complex128)
 
 
 def _sensors(sensors: Any, n: int, n_d: int) -> list[tuple[str, int]]:
@@ -142,7 +143,8 @@ def _sensors(sensors: Any, n: int, n_d: int) -> list[tuple[str, int]]:
     return out
 
 
-def sensor_model(structure: Structure, sensors: Sequence[tuple[str, int]]):
+def sensor_model(structure: Structure, sensors: Sequence[tuple[str, int]]
+                 ) -> tuple[FloatArray, FloatArray, list[tuple[str, int]], FloatArray]:
     """``(C_m, D_m, channels, S)`` of ``sensors`` (see `KalmanDesign`).
 
     Examples
@@ -190,7 +192,8 @@ def sensor_model(structure: Structure, sensors: Sequence[tuple[str, int]]):
     return np.array(rows_c), np.array(rows_d), channels, S
 
 
-def sampled_model(structure: Structure, period: float, S_ag: float = 1.0):
+def sampled_model(structure: Structure, period: float,
+                  S_ag: float = 1.0) -> tuple[FloatArray, FloatArray, FloatArray]:
     """``(Phi, Gamma, Q_d)``: the model sampled at ``period`` with the forces held and
     the process noise covariance of a white ground acceleration of intensity ``S_ag``
     (Van Loan 1978)."""
@@ -316,7 +319,9 @@ def kalman_design(structure: Structure, period: float, *,
                         S=S, force=force, period=float(period))
 
 
-def estimator_matrices(kf: KalmanDesign, K: NDArray | None = None):
+def estimator_matrices(kf: KalmanDesign, K: ArrayLike | None = None
+                       ) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray,
+                                  list[tuple[str, int]]]:
     """The filter as a discrete system from the loop's measured outputs to the state
     estimate: ``(A, B, C, D, outputs)`` with output ``zhat`` and inputs ``outputs``
     (``kf.channels``, then the damper forces if measured).

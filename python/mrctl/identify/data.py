@@ -11,9 +11,10 @@ from __future__ import annotations
 
 import io
 import re
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -218,14 +219,14 @@ class DamperTest:
         """``"V"`` or ``"A"``."""
         return "V" if self.command == "voltage" else "A"
 
-    def window(self, t_start: float | None = None, t_end: float | None = None) -> "DamperTest":
+    def window(self, t_start: float | None = None, t_end: float | None = None) -> DamperTest:
         """The samples with ``t_start <= t <= t_end`` (time not shifted)."""
         lo = -np.inf if t_start is None else real("t_start", t_start, finite=False)
         hi = np.inf if t_end is None else real("t_end", t_end, finite=False)
         keep = (self.t >= lo) & (self.t <= hi)
         return self._take(keep, f"{self.name}[{lo:g}:{hi:g}]")
 
-    def decimate(self, q: int) -> "DamperTest":
+    def decimate(self, q: int) -> DamperTest:
         """Every ``q``-th sample: displacement, velocity and force after a zero-phase
         anti-alias filter (scipy's FIR `decimate`), the command without one (a command
         is held between updates; filtering would make its steps ring). A 3004.8 Hz
@@ -249,7 +250,7 @@ class DamperTest:
         meta = {**self.meta, "decimated_by": int(q) * int(self.meta.get("decimated_by", 1))}
         return replace(self, t=self.t[::q], meta=meta, **chans)
 
-    def split(self, fraction: float) -> tuple["DamperTest", "DamperTest"]:
+    def split(self, fraction: float) -> tuple[DamperTest, DamperTest]:
         """The first ``fraction`` of the samples (training) and the rest (validation)."""
         if not 0.0 < fraction < 1.0:
             raise ParameterError(f"argument `fraction` = {fraction!r}: must be in (0, 1)",
@@ -258,7 +259,7 @@ class DamperTest:
         keep = np.arange(self.n) < k
         return self._take(keep, f"{self.name}[train]"), self._take(~keep, f"{self.name}[val]")
 
-    def _take(self, keep: NDArray[np.bool_], name: str) -> "DamperTest":
+    def _take(self, keep: NDArray[np.bool_], name: str) -> DamperTest:
         return replace(self, t=self.t[keep], x=self.x[keep], xdot=self.xdot[keep],
                        f=self.f[keep], v=self.v[keep], name=name)
 
@@ -326,7 +327,8 @@ def one_line(message: object) -> str:
 
 
 def load(path: str | Path, columns: str | Sequence[str],
-         units: str | Sequence[str] | Mapping[str, str], *, voltage: float | None = None, current: float | None = None,
+         units: str | Sequence[str] | Mapping[str, str], *, voltage: float | None = None,
+         current: float | None = None,
          velocity_cutoff: float | None = 80.0, name: str | None = None,
          meta: Mapping[str, Any] | None = None) -> DamperTest:
     """Read a damper test from CSV or whitespace-separated text.
@@ -368,7 +370,8 @@ def load(path: str | Path, columns: str | Sequence[str],
         Bad columns, time, values, or a test with zero motion (see `DamperTest`).
     """
     path = Path(path)
-    roles, where = [], []
+    roles: list[str] = []
+    where: list[str | int] = []
     for k, item in enumerate(_parse_list(columns, "columns")):
         role, _, col = item.partition("=")
         role = role.strip()
@@ -400,15 +403,15 @@ def load(path: str | Path, columns: str | Sequence[str],
 
     header, table = _read_table(path)
     data: dict[str, NDArray[np.float64]] = {}
-    for role, col in zip(roles, where):
-        if isinstance(col, str) and not col.lstrip("-").isdigit():
-            if header is None or col not in header:
-                raise ParameterError(f"argument `columns`: no column named {col!r} in {path}"
+    for role, at in zip(roles, where):
+        if isinstance(at, str) and not at.lstrip("-").isdigit():
+            if header is None or at not in header:
+                raise ParameterError(f"argument `columns`: no column named {at!r} in {path}"
                                      + (f" (header: {', '.join(header)})" if header else
                                         " (the file has no header)"), argument="columns")
-            j = header.index(col)
+            j = header.index(at)
         else:
-            j = int(col)
+            j = int(at)
         if not 0 <= j < table.shape[1]:
             raise ShapeError(f"argument `columns`: column {j} of `{role}` is beyond the "
                              f"{table.shape[1]} columns of {path}", argument="columns")
@@ -420,7 +423,8 @@ def load(path: str | Path, columns: str | Sequence[str],
             raise ShapeError(f"column `{role}` of {path} has {int((~bad).sum())} values for "
                              f"{a.size} rows: mismatched column lengths", argument="columns")
         data[role] = a * factors[role]
-    command, v = "voltage", None
+    command = "voltage"
+    v: NDArray[np.float64] | float | None = None
     if "v" in data:
         v = data["v"]
     elif "i" in data:
@@ -444,6 +448,8 @@ def load(path: str | Path, columns: str | Sequence[str],
         xdot = central_difference_velocity(data["t"], data["x"], velocity_cutoff)
         info["velocity"] = (f"central differences after a {velocity_cutoff} Hz zero-phase "
                             "Butterworth low-pass" if velocity_cutoff else "central differences")
+    if not isinstance(v, np.ndarray):  # a constant command all along the test
+        v = np.full(data["t"].shape, float(v))
     return DamperTest(t=data["t"], x=data["x"], xdot=xdot, f=data["f"], v=v, command=command,
                       name=name or path.name, meta={**info, **(meta or {})})
 

@@ -7,7 +7,8 @@ import enum
 import json
 import math
 import os
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 
@@ -63,7 +64,7 @@ def _finite_json(value: Any) -> Any:
     return value
 
 
-def _float_hook(d: dict) -> Any:
+def _float_hook(d: dict[str, Any]) -> Any:
     return float(d["__float__"]) if set(d) == {"__float__"} else d
 
 

@@ -8,8 +8,8 @@ frequency, drawn on the Nichols chart (phase in degrees, gain in dB); the nomina
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Mapping, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -20,7 +20,8 @@ from .plants import UncertainPlant, _check_omegas
 __all__ = ["Template", "templates", "nichols_coordinates"]
 
 
-def nichols_coordinates(z: ArrayLike, unwrap: bool = True) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+def nichols_coordinates(z: ArrayLike, unwrap: bool = True) -> tuple[NDArray[np.float64],
+                        NDArray[np.float64]]:
     """Phase (degrees, in (-360, 0] unless ``unwrap`` follows a curve) and gain (dB) of ``z``."""
     z = np.asarray(z, dtype=np.complex128)
     ph = np.degrees(np.angle(z))

@@ -7,8 +7,8 @@ checked with the prefilter ``F``: ``B_L <= |F L / (1 + L)| <= B_U``.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -62,7 +62,8 @@ def closed_loop_responses(controller: Compensator, plant: UncertainPlant, omegas
     return spec.magnitude(G * P, P, G)
 
 
-def validate(controller: Compensator, plant: UncertainPlant, specs: Sequence, omegas: ArrayLike,
+def validate(controller: Compensator, plant: UncertainPlant, specs: Sequence[Spec | Tracking],
+             omegas: ArrayLike,
              prefilter: Compensator | None = None) -> dict[str, SpecResult]:
     """Closed-loop responses of ``controller`` over ``plant`` against each spec.
 

@@ -19,7 +19,7 @@ every integral is exact for it:
   whose samples change sign the two triangles.
 
 eqsig (trapezoid rule on the samples) gives the same values on a finely resampled record
-(tests/test_intensity.py).
+(tests/test_records_spectrum.py).
 """
 
 from __future__ import annotations
@@ -110,7 +110,8 @@ def husid(record: Any, *, dt: float | None = None, t: ArrayLike | None = None
     a, step = samples(record, dt, t)
     c = np.concatenate([[0.0], np.cumsum(_arias_steps(a, step))])
     total = c[-1]
-    return step * np.arange(a.size), (c / total if total > 0 else c)
+    h = np.asarray(c / total if total > 0 else c, dtype=np.float64)
+    return (step * np.arange(a.size)).astype(np.float64), h
 
 
 def _crossing(tt: NDArray[np.float64], h: NDArray[np.float64], level: float) -> float:

@@ -24,7 +24,8 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._validate import float_array, seed as _seed
+from .._validate import float_array
+from .._validate import seed as _seed
 from ..exceptions import ParameterError, ShapeError
 from .record import Record, _finite, _real
 from .synthetic import n_samples
@@ -132,7 +133,7 @@ def kanai_tajimi(
         a = np.fft.irfft(kanai_tajimi_transfer(omega, wg, zg) * np.fft.rfft(w), n)
     env_text = "none"
     if envelope is not None:
-        t = np.arange(n) * dt
+        t = (np.arange(n) * dt).astype(np.float64)
         e = float_array("envelope", envelope(t) if callable(envelope) else envelope)
         if e.shape != (n,):
             raise ShapeError(f"argument `envelope` gives shape {e.shape}, need ({n},)",

@@ -7,8 +7,9 @@ from __future__ import annotations
 
 import hashlib
 import json
+from collections.abc import Callable
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 
@@ -72,7 +73,8 @@ def cached_arrays(out: Path | None, name: str, key: str,
         try:
             path.parent.mkdir(parents=True, exist_ok=True)
             tmp = path.with_suffix(".tmp.npz")
-            np.savez(tmp, __meta__=np.array(json.dumps(meta)), **arrays)
+            payload: dict[str, Any] = {"__meta__": np.array(json.dumps(meta)), **arrays}
+            np.savez(tmp, **payload)
             tmp.replace(path)
         except OSError:
             pass

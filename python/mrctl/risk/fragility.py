@@ -28,8 +28,9 @@ percentile interval of the refitted probabilities.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Sequence
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -102,7 +103,8 @@ def _terms(p: NDArray[np.float64], lx: NDArray[np.float64], y: NDArray[np.float6
     return f, grad, hess
 
 
-def _newton(p: NDArray[np.float64], lx, y, w) -> NDArray[np.float64]:
+def _newton(p: NDArray[np.float64], lx: NDArray[np.float64], y: NDArray[np.float64],
+            w: NDArray[np.float64]) -> NDArray[np.float64]:
     """Levenberg-damped Newton iterations on `_terms`, ``ln beta`` kept in `_LN_BETA`."""
     f, g, h = _terms(p, lx, y, w)
     damp = 1e-6
@@ -237,7 +239,7 @@ def fit_capacities(capacities: ArrayLike, censored: ArrayLike | None = None
     return float(np.exp(r.x[0])), float(np.exp(np.clip(r.x[1], *_LN_BETA)))
 
 
-def capacities(result: "IdaResult", controller: str, limit: float
+def capacities(result: IdaResult, controller: str, limit: float
                ) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
     """Per record (in order), the IM at which its IDA curve reaches ``limit`` (drift
     ratio), and whether that is censored (never reached: the highest level run)."""
@@ -285,12 +287,12 @@ class Fragility:
     im : IntensityMeasure or None
     """
 
-    table: "pd.DataFrame"
+    table: pd.DataFrame
     confidence: float
     boot: dict[tuple[str, float], NDArray[np.float64]] = field(repr=False)
     im: Any = None
 
-    def _row(self, controller: str, limit: float):
+    def _row(self, controller: str, limit: float) -> pd.Series:
         t = self.table
         m = t[(t["controller"] == controller) & np.isclose(t["limit"], limit, rtol=1e-12)]
         if m.empty:
@@ -321,7 +323,7 @@ class Fragility:
         return plot_fragility(self, controller=controller, ax=ax, x_max=x_max)
 
 
-def fragility(result: "IdaResult", limit_states: Sequence[float], *,
+def fragility(result: IdaResult, limit_states: Sequence[float], *,
               controllers: Sequence[str] | None = None, bootstrap: int = 200,
               confidence: float = 0.9, seed: int = 0, method: str = "capacity"
               ) -> Fragility:

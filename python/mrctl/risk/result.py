@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Sequence
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -12,6 +13,8 @@ from .measures import IntensityMeasure
 
 if TYPE_CHECKING:
     import pandas as pd
+
+    from .fragility import Fragility
 
 __all__ = ["IdaResult"]
 
@@ -37,7 +40,7 @@ class IdaResult:
         Runs executed by this call (the others came from the store).
     """
 
-    frame: "pd.DataFrame"
+    frame: pd.DataFrame
     im: IntensityMeasure
     controllers: list[str]
     records: list[str]
@@ -46,7 +49,7 @@ class IdaResult:
     method: str
     executed: int = 0
 
-    def _rows(self, controller: str) -> "pd.DataFrame":
+    def _rows(self, controller: str) -> pd.DataFrame:
         if controller not in self.controllers:
             raise ParameterError(f"argument `controller` = {controller!r}: not in this IDA "
                                  f"({', '.join(self.controllers)})", argument="controller")
@@ -113,7 +116,7 @@ class IdaResult:
         m = g.groupby("level")["peak_force"].median()
         return m.index.to_numpy(float), m.to_numpy(float)
 
-    def fragility(self, limit_states: Sequence[float], **kwargs: Any):
+    def fragility(self, limit_states: Sequence[float], **kwargs: Any) -> Fragility:
         """Lognormal fragility per controller and limit (`mrctl.risk.fragility`)."""
         from .fragility import fragility
 

@@ -3,11 +3,15 @@
 from __future__ import annotations
 
 import numbers
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
 
 from .. import _core
 from ..exceptions import ParameterError, SettingError, ShapeError
@@ -52,7 +56,7 @@ class Response:
     steps: int
     events: int
 
-    def plot(self, story: int = 1, ax=None):
+    def plot(self, story: int = 1, ax: Sequence[Axes] | None = None) -> Sequence[Axes]:
         """Drift history and hysteresis loop (shear against drift) of ``story`` (1-based)."""
         import matplotlib.pyplot as plt
 
@@ -171,7 +175,8 @@ def respond(structure: Structure, excitation: Any, *, forces: ArrayLike | None =
     theta = structure.p_delta_theta.tolist() if structure.p_delta is not None else []
     out = _core.structure_response(
         structure.M, structure.C, structure.K, structure.G_s.reshape(n, n_d),
-        structure.L_s, structure.D_s.reshape(n_d, n), [None if s is None else s._model for s in stories],
+        structure.L_s, structure.D_s.reshape(n_d, n),
+        [None if s is None else s._model for s in stories],
         theta, t, ag, forces=f, dt=float(dt), decimate=int(decimate))
     q = out["q"]
     drift = q @ structure.drift_matrix.T

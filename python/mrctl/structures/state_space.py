@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Iterator, Sequence
+from typing import TYPE_CHECKING, Any, cast
 
 import numpy as np
 from numpy.typing import NDArray
@@ -12,6 +13,7 @@ from ..exceptions import ParameterError
 
 if TYPE_CHECKING:
     import scipy.signal
+
     from .structure import Structure
 
 __all__ = ["StateSpace", "state_space", "OUTPUTS", "DEFAULT_OUTPUTS", "SIGNALS"]
@@ -72,7 +74,8 @@ class StateSpace:
         states = tuple(f"{q}[{i}]" for i in range(n)) + tuple(f"{q}d[{i}]" for i in range(n))
         ground = ("xg", "vg") if self.coordinates == "absolute" else ("ag",)
         inputs = ground + tuple(f"f[{j}]" for j in range(self.B.shape[1] - len(ground)))
-        outputs, count = [], {}
+        outputs: list[str] = []
+        count: dict[str, int] = {}
         for name in self.output_names:
             key = SIGNALS[name.split("[", 1)[0]]
             outputs.append(f"{key}[{count.get(key, 0)}]")
@@ -104,7 +107,7 @@ class StateSpace:
         return control.ss(self.A, self.B, self.C, self.D, states=list(states),
                           inputs=list(inputs), outputs=list(outputs))
 
-    def to_scipy(self) -> "scipy.signal.StateSpace":
+    def to_scipy(self) -> scipy.signal.StateSpace:
         """This model as a continuous ``scipy.signal.StateSpace`` (``lti``); the signal
         order is that of `signal_names`.
 
@@ -134,7 +137,7 @@ class StateSpace:
         return slice(rows[0], rows[-1] + 1)
 
 
-def state_space(structure: "Structure", outputs: Sequence[str] = DEFAULT_OUTPUTS,
+def state_space(structure: Structure, outputs: Sequence[str] = DEFAULT_OUTPUTS,
                 coordinates: str | None = None) -> StateSpace:
     r"""State-space model of ``structure`` with state ``x = [q; q']``.
 
@@ -192,8 +195,9 @@ def state_space(structure: "Structure", outputs: Sequence[str] = DEFAULT_OUTPUTS
         if block not in OUTPUTS:
             raise ParameterError(f"unknown output {block!r}; choose from {OUTPUTS}",
                                  argument="outputs")
-    M, C, K, G, L, D_s = (structure.M, structure.C, structure.K, structure.G_s,
-                          structure.L_s, structure.D_s)
+    M, C, K, G, D_s = structure.M, structure.C, structure.K, structure.G_s, structure.D_s
+    # Structure.__post_init__ makes L_s an array and floor_names a tuple.
+    L = cast("NDArray[np.float64]", structure.L_s)
     n, nd = structure.n_dof, structure.n_dampers
     import scipy.linalg as sla  # on first use: slow to import
 
@@ -209,7 +213,7 @@ def state_space(structure: "Structure", outputs: Sequence[str] = DEFAULT_OUTPUTS
     # Ground inputs: relative -> a_g; absolute -> x_g, v_g.
     if coords == "relative":
         ground = -L[:, None]
-        ground_names = ("a_g",)
+        ground_names: tuple[str, ...] = ("a_g",)
         disp_g = np.zeros((n, 1))  # q (relative) = state
         vel_g = np.zeros((n, 1))
     else:
@@ -232,7 +236,7 @@ def state_space(structure: "Structure", outputs: Sequence[str] = DEFAULT_OUTPUTS
         "damper_velocity": (np.hstack([np.zeros((nd, n)), D_s]),
                             np.hstack([D_s @ vel_g, np.zeros((nd, nd))])),
     }
-    floors = structure.floor_names
+    floors = cast("tuple[str, ...]", structure.floor_names)
     dampers = tuple(f"{a}-{b}" for a, b in structure.dampers)
     out_c, out_d, names = [], [], []
     for block in outputs:

@@ -18,8 +18,9 @@ from __future__ import annotations
 
 import math
 import numbers
+from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Any, Sequence
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -89,6 +90,10 @@ class BilinearStory:
     def __post_init__(self) -> None:
         model = _build("BilinearStory", _core.BilinearStory, k0=self.k0, fy=self.fy, b=self.b)
         object.__setattr__(self, "_model", model)
+
+    def __reduce__(self) -> tuple[type[BilinearStory], tuple[float, float, float]]:
+        # Pickled by its parameters (the core model is rebuilt): Dask ships structures.
+        return (type(self), (self.k0, self.fy, self.b))
 
     #: Names of the spring's states in the engine: the elastic branch's point, the
     #: regime and the work done on the spring.
@@ -162,9 +167,13 @@ class BoucWenStory:
                        phi=self.phi, beta=self.beta, kappa=self.kappa, n=self.n)
         object.__setattr__(self, "_model", model)
 
+    def __reduce__(self) -> tuple[type[BoucWenStory], tuple[float, ...]]:
+        # Pickled by its parameters (the core model is rebuilt): Dask ships structures.
+        return (type(self), (self.k0, self.alpha, self.phi, self.beta, self.kappa, self.n))
+
     @classmethod
     def from_opensees(cls, *, alpha: float, ko: float, n: float, gamma: float, beta: float,
-                      Ao: float = 1.0) -> "BoucWenStory":
+                      Ao: float = 1.0) -> BoucWenStory:
         """From the parameters of OpenSees' ``uniaxialMaterial BoucWen`` (no degradation).
 
         OpenSees integrates ``dz/dx = Ao - |z|^n (gamma + beta sgn(dx z))``: its ``Ao``
@@ -226,7 +235,7 @@ class PDelta:
     heights: Sequence[float]
     loads: Sequence[float] | None = None
 
-    def resolve(self, M: NDArray[np.float64]) -> "PDelta":
+    def resolve(self, M: NDArray[np.float64]) -> PDelta:
         """This P-Delta for the structure of mass matrix ``M``, loads filled in and checked.
 
         Raises
@@ -257,7 +266,7 @@ class PDelta:
         return np.asarray(self.loads, float) / np.asarray(self.heights, float)
 
 
-def check_stories(stories: Any, K: NDArray[np.float64]) -> tuple:
+def check_stories(stories: Any, K: NDArray[np.float64]) -> tuple[Any, ...]:
     """The story models of a structure of stiffness ``K``, validated.
 
     One item per story, each a `BilinearStory`, `BoucWenStory` or ``None``; the frame
