@@ -528,7 +528,7 @@ fn into_case(
 pub fn simulate<'py>(py: Python<'py>, run: RunArgs<'py>) -> PyResult<Bound<'py, PyDict>> {
     let p = prepare(py, run)?;
     let (case, (n, n_d, rtht, weight), errors) = into_case(py, p, true)?;
-    let main = crate::interrupt::on_main_thread(py);
+    let main = crate::interrupt::on_main_thread(py)?;
     let (r, signal) = py.detach(|| crate::interrupt::watching(main, || run_case(case)));
     let r = r.map_err(|e| crate::interrupt::run_error(py, e, signal, errors.as_ref()))?;
     case_dict(py, r, n, n_d, rtht, weight)
@@ -572,6 +572,8 @@ pub fn simulate_batch<'py>(
     let mut slots = Vec::with_capacity(runs.len());
     let mut core = Vec::with_capacity(runs.len());
     for (i, d) in runs.iter().enumerate() {
+        // Ctrl-C while a large batch is converted (Python runs no handler in here).
+        py.check_signals()?;
         let prepared = d
             .extract::<RunArgs>()
             .and_then(|a| prepare(py, a))
@@ -582,7 +584,7 @@ pub fn simulate_batch<'py>(
         slots.push(errors);
         core.push(case);
     }
-    let main = crate::interrupt::on_main_thread(py);
+    let main = crate::interrupt::on_main_thread(py)?;
     let (results, signal) =
         py.detach(|| crate::interrupt::watching(main, || run_batch(core, threads)));
     let results = results.map_err(|e| {
@@ -593,6 +595,9 @@ pub fn simulate_batch<'py>(
     results
         .into_iter()
         .zip(shapes)
-        .map(|(r, (n, n_d, rtht, weight))| case_dict(py, r, n, n_d, rtht, weight))
+        .map(|(r, (n, n_d, rtht, weight))| {
+            py.check_signals()?;
+            case_dict(py, r, n, n_d, rtht, weight)
+        })
         .collect()
 }

@@ -1,7 +1,9 @@
 //! Ctrl-C during a run: while the core runs with the GIL released, its loops poll a
 //! hook (`mr_core::closed_loop::interrupt`, at most every 20 ms) that re-acquires the
 //! GIL briefly and runs Python's pending signal handlers; a `KeyboardInterrupt` they
-//! raise stops the run (or the whole batch) and is raised from the call.
+//! raise stops the run (or the whole batch) and is raised from the call. Before the run,
+//! while the arguments are converted with the GIL held, the conversion loops call
+//! `check_signals` themselves (`on_main_thread` last).
 
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -23,25 +25,25 @@ extern "C" {
 static MAIN_THREAD: OnceLock<u64> = OnceLock::new();
 
 /// Whether the calling thread is Python's main thread (the only one that runs signal
-/// handlers; elsewhere there is nothing to poll).
-pub fn on_main_thread(py: Python<'_>) -> bool {
+/// handlers; elsewhere there is nothing to poll). The first call looks the main thread
+/// up in Python, which runs pending signal handlers: their exception (a Ctrl-C during
+/// the conversion of the arguments) is returned, never dropped.
+pub fn on_main_thread(py: Python<'_>) -> PyResult<bool> {
+    py.check_signals()?;
     let main = match MAIN_THREAD.get() {
         Some(&id) => id,
         None => {
             let id = py
-                .import("threading")
-                .and_then(|m| m.call_method0("main_thread"))
-                .and_then(|t| t.getattr("ident"))
-                .and_then(|i| i.extract::<u64>());
-            match id {
-                Ok(id) => *MAIN_THREAD.get_or_init(|| id),
-                Err(_) => return false,
-            }
+                .import("threading")?
+                .call_method0("main_thread")?
+                .getattr("ident")?
+                .extract::<u64>()?;
+            *MAIN_THREAD.get_or_init(|| id)
         }
     };
     // SAFETY: a query of the calling thread's identifier, of Python's stable ABI.
     let current = unsafe { PyThread_get_thread_ident() } as u64;
-    current == main
+    Ok(current == main)
 }
 
 /// Run `f` (the GIL released) with the core's loops polling for signals when `main`:

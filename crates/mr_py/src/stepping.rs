@@ -64,7 +64,7 @@ impl ClosedLoopPy {
     ) -> PyResult<T> {
         let mut cl = self.lock(py)?;
         let cl: &mut ClosedLoop = &mut cl;
-        let main = crate::interrupt::on_main_thread(py);
+        let main = crate::interrupt::on_main_thread(py)?;
         let (r, signal) = py.detach(|| crate::interrupt::watching(main, || f(cl)));
         r.map_err(|e| crate::interrupt::run_error(py, e, signal, self.errors.as_ref()))
     }

@@ -2,7 +2,8 @@
 
 Exit status: 0 success; 1 the work itself failed (a diverging simulation, a file that
 cannot be written); 2 the command line or what it points to is wrong (unknown name, bad
-number, missing units, record file not found or unreadable).
+number, missing units, record file not found or unreadable); 130 interrupted (Ctrl-C,
+128 + SIGINT as shells report it).
 """
 
 from __future__ import annotations
@@ -20,11 +21,12 @@ from ..exceptions import MrctlError, SimulationError, UnitsError
 if TYPE_CHECKING:
     from ..records import Record
 
-__all__ = ["EXIT_RUNTIME", "EXIT_USAGE", "FiniteFloat", "RuntimeFailure", "one_line",
+__all__ = ["EXIT_INTERRUPTED", "EXIT_RUNTIME", "EXIT_USAGE", "FiniteFloat", "RuntimeFailure", "one_line",
            "user_errors", "load_record", "UNITS_CHOICE"]
 
 EXIT_RUNTIME = 1
 EXIT_USAGE = 2
+EXIT_INTERRUPTED = 130
 
 
 

@@ -25,7 +25,7 @@ import click
 from .. import __version__
 from ..cases.load import ALLOW_PATHS
 from ..exceptions import MrctlError, SimulationError
-from ._common import EXIT_RUNTIME, EXIT_USAGE, one_line
+from ._common import EXIT_INTERRUPTED, EXIT_RUNTIME, EXIT_USAGE, one_line
 
 __all__ = ["cli", "main", "COMMANDS"]
 
@@ -117,8 +117,8 @@ class MrctlGroup(click.Group):
             _fail(exc.format_message() + hint, EXIT_USAGE)
         except click.ClickException as exc:
             _fail(exc.format_message(), exc.exit_code)
-        except click.Abort:
-            _fail("aborted", EXIT_RUNTIME)
+        except click.Abort:  # click's form of KeyboardInterrupt (Ctrl-C)
+            _fail("interrupted", EXIT_INTERRUPTED)
         except BrokenPipeError:
             sys.exit(EXIT_RUNTIME)
         except SimulationError as exc:  # a failure no subcommand mapped: the work failed
