@@ -115,18 +115,19 @@ def _current(name: str) -> int:
     return _positive_int(name, getattr(sys.modules[__name__], name))
 
 
-def check_samples(n: float, what: str, how: str, argument: str = "dt") -> int:
+def check_samples(n: float, what: str, how: str, argument: str = "dt",
+                  noun: str = "samples") -> int:
     """``n`` as an int if at most `max_samples`, else a `SizeLimitError`.
 
     ``what`` describes the request (``"sine: duration 1e9 s at dt = 1e-3 s"``), ``how``
     how to reduce it (``"use a larger dt or a shorter duration"``); ``argument`` names
-    the argument to change.
+    the argument to change; ``noun`` what is counted (``"levels"`` of an IDA range).
     """
     limit = _current("max_samples")
     if not n <= limit:  # also catches NaN
         raise SizeLimitError(
-            f"{what} is {n:.4g} samples ({nbytes(8.0 * n)} a float64 array), above the limit "
-            f"of {limit:.4g} samples (mrctl.limits.max_samples); {how}, or raise the limit "
+            f"{what} is {n:.4g} {noun} ({nbytes(8.0 * n)} a float64 array), above the limit "
+            f"of {limit:.4g} {noun} (mrctl.limits.max_samples); {how}, or raise the limit "
             "(mrctl.limits.override(max_samples=...), MRCTL_MAX_SAMPLES)",
             argument=argument, limit="max_samples", requested=n, maximum=limit)
     return int(n)

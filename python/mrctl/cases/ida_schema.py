@@ -4,7 +4,8 @@
     ``records`` (str: a record set, ``far-field``, ``near-field``, ... or a folder of
     AT2 files relative to the case file), ``n_records`` (int: the first n of the set),
     ``im`` (``sa-t1``, ``sa:<T>``, ``pga``, ``pgv``), ``levels`` (``{value = [...],
-    unit = "g"}``: IM levels, increasing, in g or m/s2 for accelerations, m/s for PGV),
+    unit = "g"}`` or ``{value = "0.05:1.0:0.05", unit = "g"}``, start:stop:step with
+    the stop included: IM levels, increasing, in g or m/s2 for accelerations, m/s for PGV),
     ``controllers`` (list of controller names; default the case's controller),
     ``method`` (``grid``, default, or ``hunt-fill``), ``hunt_first``, ``hunt_step``,
     ``hunt_increment`` (IM quantities, e.g. ``"0.1 g"``), ``hunt_runs`` (int),
@@ -29,7 +30,8 @@ IDA_FIELDS: dict[str, Field] = {
     "records": F("str", "record set name or folder of AT2 files"),
     "n_records": F("int", "use the first n records of the set"),
     "im": F("str", "intensity measure (sa-t1, sa:<T>, pga, pgv)"),
-    "levels": F("table", "IM levels {value = [...], unit = ...}, increasing"),
+    "levels": F("table", "IM levels {value = [...] or \"start:stop:step\", unit = ...}, "
+                "increasing"),
     "controllers": F("str-list", "controller names"),
     "method": F("str", "levels: fixed grid or hunt-and-fill", choices=("grid", "hunt-fill")),
     "hunt_first": F("str", "first level of hunt-and-fill (IM quantity)"),

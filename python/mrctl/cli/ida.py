@@ -40,11 +40,12 @@ def _quantity(text: str | None, im, option: str, length: bool = False) -> float 
             parts = split_quantity(text)
             f = UNITS["length"].get(parse_unit(parts[1])) if parts and parts[1] else None
             if f is None or not parts[0] > 0:
-                raise ValueError(f"{text!r}: a length > 0 with its unit (m, cm, mm, in)")
+                raise ValueError(f"{option} {text!r}: a length > 0 with its unit (m, cm, "
+                                 "mm, in)")
             return parts[0] * f
         return im_quantity(text, im, option)
-    except ValueError as e:
-        raise click.UsageError(f"{option} {e}") from None
+    except ValueError as e:  # the message starts with the option (UnitsError, ...)
+        raise click.UsageError(str(e)) from None
 
 
 @click.command()
@@ -132,9 +133,9 @@ def ida(case: str, records_: str | None, n_records: int | None, im: str | None,
         measure = intensity_measure(im or spec.im, structure)
         if levels is not None:
             try:
-                spec.levels = im_levels(levels, measure)
-            except ValueError as e:
-                raise click.UsageError(f"--levels {e}") from None
+                spec.levels = im_levels(levels, measure, "--levels")
+            except ValueError as e:  # UnitsError, ParameterError, SizeLimitError
+                raise click.UsageError(str(e)) from None
         if hunt is not None:
             body, _, unit = hunt.strip().rpartition(" ")
             try:

@@ -3,6 +3,7 @@ converted to the arguments of `mrctl.risk.ida` / `risk_report`."""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
@@ -11,7 +12,8 @@ import numpy as np
 
 from ..cases import Case, build
 from ..cases.schema import UNITS, parse_unit, split_quantity
-from ..exceptions import CaseFileError, MrctlError
+from .. import limits
+from ..exceptions import CaseFileError, MrctlError, ParameterError, UnitsError
 from .hunt_fill import HuntFill
 from .ida import COLLAPSE_DRIFT, check_levels
 from .measures import IntensityMeasure, intensity_measure
@@ -22,6 +24,13 @@ __all__ = ["IdaSpec", "ida_spec", "im_quantity", "im_levels"]
 def im_quantity(text: str, im: IntensityMeasure, what: str) -> float:
     """``"0.4 g"`` -> 3.92266 (SI) for an acceleration IM; units required.
 
+    Raises
+    ------
+    UnitsError
+        No unit, or a unit not of the IM's dimension (``argument`` is ``what``).
+    ParameterError
+        Not a number, or not finite.
+
     Examples
     --------
     >>> from mrctl.risk import intensity_measure
@@ -31,18 +40,44 @@ def im_quantity(text: str, im: IntensityMeasure, what: str) -> float:
     parts = split_quantity(text) if isinstance(text, str) else None
     units = UNITS[im.dimension]
     if parts is None or parts[1] is None:
-        raise ValueError(f"{what} {text!r}: write a number with its unit "
-                         f"({', '.join(units)})")
+        raise UnitsError(f"{what} {text!r}: write a number with its unit "
+                         f"({', '.join(units)})", argument=what)
     factor = units.get(parse_unit(parts[1]))
     if factor is None:
-        raise ValueError(f"{what} {text!r}: {parts[1]!r} is not a unit of {im.dimension} "
-                         f"({', '.join(units)}), the dimension of {im.name}")
-    return parts[0] * factor
+        raise UnitsError(f"{what} {text!r}: {parts[1]!r} is not a unit of {im.dimension} "
+                         f"({', '.join(units)}), the dimension of {im.name}", argument=what)
+    value = parts[0] * factor
+    if not math.isfinite(value):
+        raise ParameterError(f"{what} {text!r}: not a finite number", argument=what)
+    return value
 
 
-def im_levels(text: str, im: IntensityMeasure) -> np.ndarray:
+def _range_count(a: float, b: float, step: float, text: str, what: str) -> int:
+    """Levels of ``a:b:step`` (``b`` included), checked against `mrctl.limits`
+    before anything is built."""
+    if not (math.isfinite(a) and math.isfinite(b) and math.isfinite(step) and step > 0):
+        raise ParameterError(f"{what} {text!r}: start, stop and step must be finite and "
+                             "step > 0", argument=what)
+    x = (b - a) / step + 1e-9
+    n: float = math.floor(x) + 1 if math.isfinite(x) else math.inf  # inf: overflowed
+    n = max(n, 0)
+    return limits.check_samples(n, f"{what} {text!r}", "use a larger step or a narrower "
+                                "range", argument=what, noun="levels")
+
+
+def im_levels(text: str, im: IntensityMeasure, what: str = "levels") -> np.ndarray:
     """Levels from ``"0.1, 0.2, 0.4 g"`` or ``"0.1:1.0:0.1 g"`` (start:stop:step, stop
     included), SI.
+
+    Raises
+    ------
+    UnitsError
+        No unit, or a unit not of the IM's dimension.
+    ParameterError
+        Not numbers, a step <= 0, non-finite values.
+    SizeLimitError
+        A range of more levels than `mrctl.limits.max_samples` (checked before the array
+        is built).
 
     Examples
     --------
@@ -50,22 +85,29 @@ def im_levels(text: str, im: IntensityMeasure) -> np.ndarray:
     >>> (im_levels("0.1:0.3:0.1 g", intensity_measure("pga")) / 9.80665).round(12)
     array([0.1, 0.2, 0.3])
     """
+    if not isinstance(text, str):
+        raise ParameterError(f"{what} {text!r}: expected a string such as '0.1,0.2,0.4 g'",
+                             argument=what)
     body, _, unit = text.strip().rpartition(" ")
     if not body:
-        raise ValueError(f"levels {text!r}: give the unit after the numbers, e.g. "
-                         "'0.1,0.2,0.4 g' or '0.05:1.0:0.05 g'")
-    one = im_quantity(f"1 {unit}", im, "levels")
+        raise UnitsError(f"{what} {text!r}: give the unit after the numbers, e.g. "
+                         "'0.1,0.2,0.4 g' or '0.05:1.0:0.05 g'", argument=what)
+    units = UNITS[im.dimension]
+    one = units.get(parse_unit(unit))
+    if one is None:
+        raise UnitsError(f"{what} {text!r}: {unit!r} is not a unit of {im.dimension} "
+                         f"({', '.join(units)}), the dimension of {im.name}", argument=what)
     try:
         if ":" in body:
             a, b, s = (float(v) for v in body.split(":"))
-            if not s > 0:
-                raise ValueError
-            values = a + s * np.arange(int(np.floor((b - a) / s + 1e-9)) + 1)
         else:
             values = np.array([float(v) for v in body.replace(" ", "").split(",") if v])
     except ValueError:
-        raise ValueError(f"levels {text!r}: expected numbers separated by commas, or "
-                         "start:stop:step (step > 0), then the unit") from None
+        raise ParameterError(f"{what} {text!r}: expected numbers separated by commas, or "
+                             "start:stop:step (step > 0), then the unit",
+                             argument=what) from None
+    if ":" in body:
+        values = a + s * np.arange(_range_count(a, b, s, text, what))
     return values * one
 
 
@@ -125,8 +167,11 @@ def ida_spec(case: Case, structure: Any = None) -> IdaSpec:
         if set(lv) != {"value", "unit"} or not isinstance(lv["unit"], str):
             raise _err(case, "levels", "write {value = [...], unit = \"g\"}")
         try:
-            one = im_quantity(f"1 {lv['unit']}", im, "levels")
-            spec.levels = check_levels(np.asarray(lv["value"], float) * one)
+            if isinstance(lv["value"], str):  # "start:stop:step" or "a, b, c"
+                spec.levels = check_levels(im_levels(f"{lv['value']} {lv['unit']}", im))
+            else:
+                one = im_quantity(f"1 {lv['unit']}", im, "levels")
+                spec.levels = check_levels(np.asarray(lv["value"], float) * one)
         except (ValueError, TypeError, MrctlError) as e:
             raise _err(case, "levels", str(e)) from None
     if t.get("method", "grid") == "hunt-fill":
