@@ -149,6 +149,31 @@ def _bisect(at_level, lo: float, hi: float, found, hi_sol, hi_vs, rtol: float):
     return hi, found, hi_sol, hi_vs
 
 
+def _check_stabilizable(plant: Plant) -> None:
+    """`InfeasibleDesign` (``status = "NotStabilizable"``) when a mode of ``A`` with
+    ``Re(lambda) >= 0`` is not reachable from ``B1`` or not seen by ``C2`` (PBH rank
+    test, Hautus 1969): no gain ``u = K y_o`` moves it, so the LMIs have no strictly
+    feasible point, and the solver's near-boundary points only fail verification."""
+    A, B, C = plant.A, plant.B1, plant.C2
+    n = A.shape[0]
+    scale = max(1.0, float(np.linalg.norm(A, 2)))
+    for lam in np.linalg.eigvals(A):
+        if lam.real < -1e-12 * scale:
+            continue
+        shifted = A - lam * np.eye(n)
+        for which, M in (("reachable from the control input B1",
+                          np.hstack([shifted, B.astype(complex)])),
+                         ("seen by the measured output C2",
+                          np.vstack([shifted, C.astype(complex)]))):
+            sv = np.linalg.svd(M, compute_uv=False)
+            if sv[-1] <= 1e-10 * max(scale, float(sv[0])):  # rank < n
+                raise InfeasibleDesign(
+                    f"no static output feedback stabilizes the plant: the mode "
+                    f"lambda = {lam.real:.6g}{lam.imag:+.6g}j of A (Re >= 0) is not {which} "
+                    "(PBH rank test)", argument="A", status="NotStabilizable",
+                    eigenvalue=complex(lam))
+
+
 def mixed_h2_hinf_sof(A: ArrayLike, B1: ArrayLike, B2: ArrayLike, C1: ArrayLike,
                       D11: ArrayLike, D12: ArrayLike, C2: ArrayLike, D21: ArrayLike,
                       S1: ArrayLike, S2: ArrayLike, mode: str = "mixed", *,
@@ -207,7 +232,9 @@ def mixed_h2_hinf_sof(A: ArrayLike, B1: ArrayLike, B2: ArrayLike, C1: ArrayLike,
         For bad matrices (see `Plant`), an unknown ``mode``, ``gamma`` without ``x0``
         or with ``mode="hinf"``, or a non-positive ``gamma``.
     InfeasibleDesign
-        If the solver finds the LMIs infeasible, or no objective level has a point
+        If a mode of ``A`` with ``Re >= 0`` is not reachable from ``B1`` or not seen by
+        ``C2`` (``status = "NotStabilizable"``, checked before solving), if the solver
+        finds the LMIs infeasible, or no objective level has a point
         with margin ``t >= margin`` (``status`` holds clarabel's status, ``margin`` the
         largest margin found).
     DesignVerificationError
@@ -244,6 +271,7 @@ def mixed_h2_hinf_sof(A: ArrayLike, B1: ArrayLike, B2: ArrayLike, C1: ArrayLike,
         if not (np.isfinite(gamma) and gamma > 0):
             raise ParameterError(f"argument `gamma` = {gamma!r} must be positive and finite",
                                  argument="gamma")
+    _check_stabilizable(plant)
     if isinstance(scaling, Scaling):
         candidates = [scaling]
     elif isinstance(scaling, str) and scaling == "auto":
@@ -389,12 +417,16 @@ def _design(plant: Plant, sc: Scaling, mode: str, x0v: Array | None, gamma: floa
             lo = level
             err = err_hi if err_hi is not None else err
         if hi is None:
-            best = max(margins) if margins else float("nan")
+            finite = [m for m in margins if np.isfinite(m)]
+            best = max(finite) if finite else float("nan")
             if not best >= margin:  # no level has a point with the required margin
+                found_margin = (f"the largest margin t (L + t I <= 0) is {best:.3g}"
+                                if finite else "no margin-maximizing solve converged to a "
+                                "finite margin t (L + t I <= 0)")
                 raise InfeasibleDesign(
-                    f"the LMIs ({mode}) are infeasible: the largest margin t (L + t I <= 0) "
-                    f"is {best:.3g} up to {max_doublings} doublings of the objective "
-                    f"(clarabel status {sol.status}; optimum status {sol1.status})",
+                    f"the LMIs ({mode}) are infeasible: {found_margin} up to "
+                    f"{max_doublings} doublings of the objective (clarabel status "
+                    f"{sol.status}; optimum status {sol1.status})",
                     argument="mode", status=sol.status, margin=best)
             if isinstance(err, DesignVerificationError):
                 err.status = sol.status
