@@ -175,7 +175,7 @@ def test_ida_folders_follow_the_same_rule(tmp_path):
     assert cases.load_case(ida_case('records = "far-field"')).get("ida", "records") \
         == "far-field"
     for body, key in (('records = "/etc"', "ida.records"), ('records = "../"', "ida.records"),
-                      ('store = "/tmp/elsewhere"', "ida.store"),
+                      (f'store = "{(tmp_path.parent / "elsewhere").as_posix()}"', "ida.store"),
                       ('store = "../runs"', "ida.store")):
         with pytest.raises(ex.CaseFileError, match="outside the folders") as e:
             cases.load_case(ida_case(body))

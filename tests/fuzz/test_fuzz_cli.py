@@ -138,6 +138,8 @@ def test_cli_argv(files, data):
     err = result.stderr
     assert "Traceback" not in err and "internal error" not in err, (argv, err)
     if result.exit_code != 0:
-        lines = [ln for ln in err.splitlines() if not ln.startswith("runs")]
+        # the progress bar ("runs") and a documented warning ("warning: --dt is
+        # deprecated ...") may precede the one error line
+        lines = [ln for ln in err.splitlines() if not ln.startswith(("runs", "warning: "))]
         assert len(lines) == 1 and lines[0].startswith("mrctl: error: "), (argv, err)
         assert "root:x" not in err, (argv, err)

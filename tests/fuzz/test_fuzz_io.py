@@ -77,8 +77,11 @@ def rewritten(draw):
             if op == "drop-var":
                 ds = ds.drop_vars(name)
             else:
-                ds = ds.drop_vars(name).assign({name: _replacement(ds[name].variable,
-                                                                   draw(VAR_JUNK))})
+                new = _replacement(ds[name].variable, draw(VAR_JUNK))
+                try:
+                    ds = ds.drop_vars(name).assign({name: new})
+                except ValueError:  # xarray itself refuses it (a dimension's size clash):
+                    continue        # not a file anyone can write
     return ds
 
 

@@ -46,6 +46,9 @@ def _finite_array(a: ArrayLike, argument: str) -> NDArray[np.float64]:
     except (TypeError, ValueError):
         raise ParameterError(f"argument `{argument}` = {a!r} is not numeric",
                              argument=argument) from None
+    except OverflowError:  # an int beyond the float range
+        raise NonFiniteError(f"argument `{argument}` holds a number beyond the float range",
+                             argument=argument) from None
     if arr.ndim != 1 or arr.size == 0:
         raise ShapeError(f"argument `{argument}` must be a non-empty 1-D sequence",
                          argument=argument)

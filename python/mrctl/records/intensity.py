@@ -37,6 +37,15 @@ from .units import G0
 __all__ = ["pga", "pgv", "pgd", "arias_intensity", "husid", "significant_duration", "cav"]
 
 
+def _finite(value: Any, what: str) -> Any:
+    """``value`` if finite, else a `ParameterError`: the samples and the step are finite
+    (`samples` checks them) but their integral overflowed."""
+    if not np.all(np.isfinite(value)):
+        raise ParameterError(f"the {what} of argument `record` overflows (non-finite): the "
+                             "accelerations or the step dt are too large", argument="record")
+    return value
+
+
 def pga(record: Any, *, dt: float | None = None, t: ArrayLike | None = None) -> float:
     """Peak ground acceleration ``max |a|`` (m/s^2).
 
@@ -60,7 +69,7 @@ def pgv(record: Any, *, dt: float | None = None, t: ArrayLike | None = None) -> 
     0.309
     """
     a, step = samples(record, dt, t)
-    return float(np.max(np.abs(integrate(a, step)[0])))
+    return _finite(float(np.max(np.abs(integrate(a, step)[0]))), "PGV")
 
 
 def pgd(record: Any, *, dt: float | None = None, t: ArrayLike | None = None) -> float:
@@ -74,7 +83,7 @@ def pgd(record: Any, *, dt: float | None = None, t: ArrayLike | None = None) -> 
     0.5
     """
     a, step = samples(record, dt, t)
-    return float(np.max(np.abs(integrate(a, step)[1])))
+    return _finite(float(np.max(np.abs(integrate(a, step)[1]))), "PGD")
 
 
 def _arias_steps(a: NDArray[np.float64], dt: float) -> NDArray[np.float64]:
@@ -93,7 +102,7 @@ def arias_intensity(record: Any, *, dt: float | None = None,
     1.0
     """
     a, step = samples(record, dt, t)
-    return float(np.sum(_arias_steps(a, step)))
+    return _finite(float(np.sum(_arias_steps(a, step))), "Arias intensity")
 
 
 def husid(record: Any, *, dt: float | None = None, t: ArrayLike | None = None
@@ -108,9 +117,9 @@ def husid(record: Any, *, dt: float | None = None, t: ArrayLike | None = None
     array([0.  , 0.25, 1.  ])
     """
     a, step = samples(record, dt, t)
-    c = np.concatenate([[0.0], np.cumsum(_arias_steps(a, step))])
+    c = _finite(np.concatenate([[0.0], np.cumsum(_arias_steps(a, step))]), "Arias intensity")
     total = c[-1]
-    return step * np.arange(a.size), (c / total if total > 0 else c)
+    return _finite(step * np.arange(a.size), "time axis"), (c / total if total > 0 else c)
 
 
 def _crossing(tt: NDArray[np.float64], h: NDArray[np.float64], level: float) -> float:
@@ -165,4 +174,4 @@ def cav(record: Any, *, dt: float | None = None, t: ArrayLike | None = None) -> 
     whole = 0.5 * step * np.abs(a0 + a1)
     with np.errstate(invalid="ignore", divide="ignore"):
         split = 0.5 * step * (a0 * a0 + a1 * a1) / (np.abs(a0) + np.abs(a1))
-    return float(np.sum(np.where(same, whole, split)))
+    return _finite(float(np.sum(np.where(same, whole, split))), "CAV")

@@ -121,6 +121,7 @@ def kanai_tajimi(
     True
     """
     n = n_samples(duration, dt, "kanai_tajimi")
+    dt = _real("dt", dt, positive=True)  # a float: an int 2**63 overflows numpy
     s0 = _real("S0", S0, positive=True)
     wg = _real("omega_g", omega_g, positive=True)
     zg = _real("zeta_g", zeta_g, positive=True)

@@ -78,6 +78,7 @@ def sine(frequency: float = 1.6, amplitude: float = 1.0, duration: float = 20.0,
     A = _real("amplitude", amplitude)
     ph = _real("phase", phase)
     n = n_samples(duration, dt, "sine")
+    dt = _real("dt", dt, positive=True)  # a float: an int 2**63 overflows numpy
     t = np.arange(n) * dt
     return _record(A * np.sin(2 * np.pi * f * t + ph), dt, f"sine {f:g} Hz",
                    f"synthetic sine: f = {f:g} Hz, amplitude {A:g}, phase {ph:g} rad",
@@ -102,6 +103,7 @@ def chirp(f0: float = 0.75, f1: float = 2.0, duration: float = 20.0, dt: float =
     a1 = _real("f1", f1, positive=True)
     A = _real("amplitude", amplitude)
     n = n_samples(duration, dt, "chirp")
+    dt = _real("dt", dt, positive=True)  # a float: an int 2**63 overflows numpy
     t = np.arange(n) * dt
     T = float(duration)
     phi = 2 * np.pi * (a0 * t + (a1 - a0) / (2 * T) * t**2)
@@ -152,6 +154,7 @@ def stepped_sine(frequencies: Sequence[float] = (1.6, 0.1),
     A = _real("amplitude", amplitude)
     total = float(sum(ds))
     n = n_samples(total, dt, "stepped_sine")
+    dt = _real("dt", dt, positive=True)  # a float: an int 2**63 overflows numpy
     t = np.arange(n) * dt
     edges = np.concatenate([[0.0], np.cumsum(ds)])
     phase_at_edge = np.concatenate([[0.0], np.cumsum(2 * np.pi * np.array(fs) * np.array(ds))])
@@ -190,6 +193,7 @@ def white_noise(duration: float, dt: float, *, seed: int, band: tuple[float, flo
     (True, 0.3)
     """
     n = n_samples(duration, dt, "white_noise")
+    dt = _real("dt", dt, positive=True)  # a float: an int 2**63 overflows numpy
     seed = _seed("seed", seed)
     if isinstance(band, (str, bytes)) or not isinstance(band, Sequence) or len(band) != 2:
         raise ParameterError(f"argument `band` = {band!r}: must be a pair (low, high) in Hz, "

@@ -1,0 +1,168 @@
+"""Issue 16, what was left: IDA levels checked for size before they are built, the
+IDA quantities' errors as mrctl exceptions naming the argument, lmi's infeasibility in
+words (no "nan"), and the finds of the soak fuzz run (tests/fuzz/README.md), one
+reproducer each."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from mrctl import exceptions as ex
+from mrctl import limits, qft, records
+from mrctl.cli.main import cli
+from mrctl.risk import intensity_measure
+from mrctl.risk.case import im_levels, im_quantity
+
+PGA = intensity_measure("pga")
+
+
+def _one_line_error(argv: list[str], code: int = 2) -> str:
+    r = CliRunner().invoke(cli, argv, prog_name="mrctl")
+    assert r.exit_code == code, (r.exit_code, r.output)
+    lines = [ln for ln in r.stderr.splitlines() if not ln.startswith("warning: ")]
+    assert len(lines) == 1 and lines[0].startswith("mrctl: error: "), r.stderr
+    return lines[0]
+
+
+# --- IDA levels and quantities -----------------------------------------------------------
+@pytest.mark.parametrize("text", ["0:1e12:1e-12 g", "0.1:1e308:1e-308 g", "1:2:1e-300 g"])
+def test_huge_level_ranges_are_refused_before_they_are_built(text):
+    with pytest.raises(ex.SizeLimitError, match="levels") as e:
+        im_levels(text, PGA)
+    assert e.value.argument == "levels" and isinstance(e.value, ex.SettingError)
+    with limits.override(max_samples=3):
+        with pytest.raises(ex.SizeLimitError):
+            im_levels("0.1:0.4:0.1 g", PGA)  # 4 levels
+        assert im_levels("0.1:0.3:0.1 g", PGA).size == 3
+
+
+@pytest.mark.parametrize("text, error", [
+    ("0.1:inf:0.1 g", ex.ParameterError), ("nan:1:0.1 g", ex.ParameterError),
+    ("0.1:0.5:0 g", ex.ParameterError), ("0.1:0.5:-0.1 g", ex.ParameterError),
+    ("a,b g", ex.ParameterError), ("0.1:0.2 g", ex.ParameterError),
+    ("0.1,0.2", ex.UnitsError), ("0.1,0.2 m", ex.UnitsError), (None, ex.ParameterError)])
+def test_bad_levels_name_the_argument(text, error):
+    with pytest.raises(error) as e:
+        im_levels(text, PGA)
+    assert e.value.argument == "levels" and isinstance(e.value, ValueError)
+
+
+@pytest.mark.parametrize("text, error", [("0.4", ex.UnitsError), ("0.4 m", ex.UnitsError),
+                                         ("x g", ex.UnitsError), (None, ex.UnitsError),
+                                         ("1e400 g", ex.ParameterError)])
+def test_im_quantity_errors_are_mrctl_errors(text, error):
+    with pytest.raises(error) as e:
+        im_quantity(text, PGA, "design_level")
+    assert e.value.argument == "design_level" and isinstance(e.value, ValueError)
+    assert im_quantity("0.4 g", PGA, "design_level") == pytest.approx(0.4 * 9.80665)
+
+
+@pytest.mark.parametrize("option, words", [
+    ("--levels=0:1e12:1e-12 g", "--levels '0:1e12:1e-12 g' is 1e+24 levels"),
+    ("--levels=0.1:0.5:0 g", "step > 0"),
+    ("--levels=0.1,0.2 m", "'m' is not a unit of acceleration"),
+])
+def test_cli_ida_levels_one_line(option, words):
+    line = _one_line_error(["ida", "six-story-passive-on-el-centro", option, "--n-records",
+                            "1", "--no-progress"])
+    assert words in line and "--levels --levels" not in line
+
+
+def test_cli_ida_quantities_name_their_option_once():
+    line = _one_line_error(["ida", "six-story-passive-on-el-centro", "--levels", "0.1,0.2 g",
+                            "--design-level", "0.4 xx", "--no-progress"])
+    assert line.startswith("mrctl: error: --design-level '0.4 xx': 'xx' is not a unit")
+
+
+def test_case_file_level_ranges_are_checked(tmp_path):
+    """``[ida] levels = {value = "start:stop:step", unit = "g"}``: the same check."""
+    from mrctl import cases
+    from mrctl.risk.case import ida_spec
+
+    src = cases.shipped("six-story-passive-on-el-centro").read_text()
+    assert "[ida]" not in src
+    for value, ok in (('"0.1:0.3:0.1"', True), ('"0:1e12:1e-12"', False),
+                      ('"0.1:0.3:0"', False), ("[0.1, 0.2, 0.3]", True)):
+        p = tmp_path / "ida.toml"
+        p.write_text(src + f'\n[ida]\nim = "pga"\nlevels = {{value = {value}, unit = "g"}}\n')
+        case = cases.load_case(p)
+        if ok:
+            assert np.allclose(ida_spec(case).levels / 9.80665, [0.1, 0.2, 0.3])
+        else:
+            with pytest.raises(ex.CaseFileError) as e:
+                ida_spec(case)
+            assert e.value.key == "ida.levels"
+
+
+# --- lmi -----------------------------------------------------------------------------
+def test_lmi_infeasible_message_has_no_nan(monkeypatch):
+    """Every solve stalls (no converged margin): the message says so in words; it
+    printed "the largest margin t ... is nan"."""
+    import mrctl.lmi.design as design
+    from mrctl.lmi.conic import ConicSolution
+
+    def stalled(c, cons, tol=None):
+        return ConicSolution(x=np.zeros(len(c)), status="MaxIterations",
+                             objective=float("nan"), iterations=200, solve_time=0.0,
+                             assembly_time=0.0)
+
+    monkeypatch.setattr(design, "solve_conic", stalled)
+    rng = np.random.default_rng(3)
+    n, m, q, r, p = 2, 1, 1, 1, 1
+    plant = [rng.standard_normal((n, n)), rng.standard_normal((n, m)),
+             rng.standard_normal((n, q)), rng.standard_normal((r, n)), np.zeros((r, m)),
+             np.zeros((r, q)), rng.standard_normal((p, n)), np.zeros((p, m)), np.eye(n),
+             np.eye(m)]
+    with pytest.raises(ex.InfeasibleDesign, match="no margin-maximizing solve converged") \
+            as e:
+        design.mixed_h2_hinf_sof(*plant, mode="mixed")
+    assert "nan" not in str(e.value).lower()
+
+
+# --- finds of the soak run -------------------------------------------------------------
+def test_generator_with_an_int_step_beyond_int64():
+    """records.sine(duration=2**63 - 2**13, dt=2**63): numpy's OverflowError ("Python
+    int too large to convert to C long") escaped; an int dt is taken as its float."""
+    for make in (lambda dt: records.sine(1.0, 0.0, 9223372036845551104, dt),
+                 lambda dt: records.chirp(duration=2 * dt, dt=dt)):
+        rec = make(9223372036854775808)
+        assert np.all(np.isfinite(rec.acc)) and rec.dt == 2.0**63
+    assert records.sine(duration=1, dt=1).npts == 2  # ints as before
+
+
+def test_intensity_measures_that_overflow_are_errors():
+    """pgd((0.5, 1.5), dt=1e300) returned inf (the double integral overflows)."""
+    for f in (records.pgd, records.pgv, records.arias_intensity, records.cav):
+        try:
+            v = f((0.5, 1.5), dt=1e300)
+        except ex.ParameterError as e:
+            assert e.argument == "record" and "overflows" in str(e)
+        else:
+            assert np.isfinite(v)
+    with pytest.raises(ex.ParameterError, match="PGD .* overflows"):
+        records.pgd((0.5, 1.5), dt=1e300)
+
+
+def test_qft_values_beyond_the_float_range():
+    """qft.plants.values(0.0, 10**400): a builtin OverflowError escaped."""
+    with pytest.raises(ex.NonFiniteError) as e:
+        qft.plants.values(0.0, 10**400)
+    assert e.value.argument == "values"
+
+
+@pytest.mark.parametrize("B1, C2, words", [
+    ([[0.0], [1.0]], [[0.0, 1.0]], "not reachable from the control input B1"),
+    ([[1.0], [1.0]], [[0.0, 1.0]], "not seen by the measured output C2")])
+def test_lmi_unstabilizable_plant_is_infeasible_before_solving(B1, C2, words):
+    """An unstable mode no input reaches (or no output sees): InfeasibleDesign by the
+    PBH test, not a DesignVerificationError of the solver's near-boundary point (which
+    is what test_lmi_bad_input.test_infeasible_lmis[hinf] got with clarabel 0.11)."""
+    from mrctl.lmi import mixed_h2_hinf_sof
+
+    with pytest.raises(ex.InfeasibleDesign, match=words) as e:
+        mixed_h2_hinf_sof(np.diag([1.0, -1.0]), B1, [[1.0], [1.0]], np.eye(2),
+                          np.zeros((2, 1)), np.zeros((2, 1)), C2, [[0.0]], np.eye(2),
+                          np.eye(1), mode="hinf")
+    assert e.value.status == "NotStabilizable" and e.value.eigenvalue == 1.0
