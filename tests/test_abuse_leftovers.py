@@ -145,11 +145,57 @@ def test_intensity_measures_that_overflow_are_errors():
         records.pgd((0.5, 1.5), dt=1e300)
 
 
-def test_qft_values_beyond_the_float_range():
-    """qft.plants.values(0.0, 10**400): a builtin OverflowError escaped."""
-    with pytest.raises(ex.NonFiniteError) as e:
-        qft.plants.values(0.0, 10**400)
-    assert e.value.argument == "values"
+def test_qft_values_beyond_the_float_range_or_complex():
+    """qft.plants.values(0.0, 10**400): a builtin OverflowError escaped; complex values
+    were cast with a ComplexWarning."""
+    for bad in ((0.0, 10**400), (1 + 1j,), (True,)):
+        with pytest.raises(ex.ParameterError) as e:
+            qft.plants.values(*bad)
+        assert e.value.argument == "values"
+
+
+def test_qft_interval_of_a_billion_samples_is_refused():
+    """qft.interval(1, 2, 1_221_621_964) built a 9.8 GB grid (the fuzz run's hang)."""
+    with pytest.raises(ex.SizeLimitError) as e:
+        qft.interval(1.0, 2.0, 1_221_621_964)
+    assert e.value.argument == "n"
+    assert qft.interval(1.0, 2.0, 3).tolist() == [1.0, 1.5, 2.0]
+
+
+@pytest.mark.parametrize("record, kw, error, argument", [
+    (10**400, {}, ex.ShapeError, "record"),
+    (np.ones(60), {"dt": 10**400}, ex.ParameterError, "dt"),
+    (np.array([1 + 1j, 2.0]), {"dt": 0.1}, ex.ShapeError, "record"),
+    ([True, False, True], {"dt": 0.1}, ex.ShapeError, "record")])
+def test_record_measures_refuse_ints_beyond_float_complex_and_booleans(record, kw, error,
+                                                                        argument):
+    """pga(10**400) and pga(a, dt=10**400): OverflowError escaped; complex samples were
+    cast with a ComplexWarning, booleans taken as 0/1."""
+    for f in (records.pga, records.pgd, lambda r, **k: records.response_spectrum(r, 1.0,
+                                                                               **k)):
+        with pytest.raises(error) as e:
+            f(record, **kw)
+        assert e.value.argument == argument
+    with pytest.raises(ex.ParameterError) as e:
+        records.response_spectrum(np.ones(50), 1.0, 10**400, dt=0.01)
+    assert e.value.argument == "damping"
+
+
+@pytest.mark.parametrize("state", [np.array([1 + 1j, 0.0]), np.array([1 + 0j, 2 + 0j]),
+                                   [True, False], "ab"])
+def test_damper_state_refuses_complex_and_booleans(state):
+    """BoucWen.force(complex state, ...) cast the state with a ComplexWarning."""
+    import warnings
+
+    from mrctl.dampers import presets
+
+    d = presets.rd1005()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        for method in (d.force, d.derivative, d._model.force, d._model.derivative):
+            with pytest.raises((TypeError, ex.MrctlError)):
+                method(state, 0.1, 0.1, 0.1)
+    assert d.force(np.zeros(2), 0.1, 0.1, 0.1) == d.force([0, 0], 0.1, 0.1, 0.1)
 
 
 @pytest.mark.parametrize("B1, C2, words", [

@@ -77,11 +77,11 @@ def rewritten(draw):
             if op == "drop-var":
                 ds = ds.drop_vars(name)
             else:
-                new = _replacement(ds[name].variable, draw(VAR_JUNK))
                 try:
+                    new = _replacement(ds[name].variable, draw(VAR_JUNK))
                     ds = ds.drop_vars(name).assign({name: new})
-                except ValueError:  # xarray itself refuses it (a dimension's size clash):
-                    continue        # not a file anyone can write
+                except ValueError:  # a string variable as floats, or a dimension's size
+                    continue        # clash: xarray refuses it, not a file one can write
     return ds
 
 

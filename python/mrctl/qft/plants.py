@@ -24,7 +24,8 @@ from typing import Callable, Mapping, Sequence
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._validate import is_integer, real
+from .. import limits
+from .._validate import float_array, is_integer, real
 from ..exceptions import NonFiniteError, ParameterError, ShapeError
 
 __all__ = ["UncertainPlant", "IntervalSamples", "interval", "percent", "values",
@@ -41,14 +42,10 @@ PlantModel = Callable[..., tuple[ArrayLike, ArrayLike]]
 
 
 def _finite_array(a: ArrayLike, argument: str) -> NDArray[np.float64]:
-    try:
-        arr = np.atleast_1d(np.asarray(a, dtype=np.float64))
-    except (TypeError, ValueError):
-        raise ParameterError(f"argument `{argument}` = {a!r} is not numeric",
-                             argument=argument) from None
-    except OverflowError:  # an int beyond the float range
-        raise NonFiniteError(f"argument `{argument}` holds a number beyond the float range",
-                             argument=argument) from None
+    try:  # float_array refuses complex, booleans, strings, ints beyond the float range
+        arr = np.atleast_1d(float_array(argument, a))
+    except ShapeError as e:
+        raise ParameterError(str(e), argument=argument) from None
     if arr.ndim != 1 or arr.size == 0:
         raise ShapeError(f"argument `{argument}` must be a non-empty 1-D sequence",
                          argument=argument)
@@ -93,6 +90,7 @@ def interval(lo: float, hi: float, n: int = 5) -> NDArray[np.float64]:
     if not is_integer(n) or n < 1 or (n == 1 and lo_ != hi_):
         raise ParameterError(f"argument `n` = {n!r} must be an integer >= 2 "
                              "(1 for a point)", argument="n")
+    limits.check_samples(n, f"interval: n = {n}", "use fewer samples", argument="n")
     samples = np.linspace(lo_, hi_, int(n))
     return samples if lo_ == hi_ else IntervalSamples(samples, lo_, hi_)
 

@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-import math
 import numbers
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
+from .._validate import float_array, real
 from ..exceptions import NonFiniteError, ParameterError, ShapeError
 from .record import Record, uniform_step
 
@@ -34,11 +34,7 @@ def samples(record: Any, dt: float | None = None, t: Any = None
             raise ParameterError("a Record carries its own step: give no `dt` or `t`",
                                  argument="dt")
         return np.asarray(record.acc, float), record.dt
-    try:
-        a = np.asarray(record, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise ShapeError("argument `record` must be a mrctl.records.Record or an array of "
-                         "accelerations (m/s^2)", argument="record") from None
+    a = float_array("record", record)  # refuses complex, booleans, ints beyond float
     if a.ndim != 1 or a.size < 2:
         raise ShapeError(f"argument `record` must be 1-D with at least 2 samples, got shape "
                          f"{a.shape}", argument="record")
@@ -56,19 +52,14 @@ def samples(record: Any, dt: float | None = None, t: Any = None
             raise ShapeError(f"argument `t` has shape {tv.shape}, `record` {a.shape}",
                              argument="t")
         return a, uniform_step(tv)[1]
-    ok = isinstance(dt, numbers.Real) and not isinstance(dt, bool) and math.isfinite(dt) \
-        and dt > 0
-    if not ok:
-        raise ParameterError(f"argument `dt` = {dt!r}: must be a finite number > 0",
-                             argument="dt", value=dt)
-    return a, float(dt)
+    return a, real("dt", dt, positive=True)  # an int beyond the float range: not finite
 
 
 def periods_arg(periods: Any, name: str = "periods") -> NDArray[np.float64]:
     """Periods (s) as a 1-D array, each finite and > 0."""
     try:
-        p = np.atleast_1d(np.asarray(periods, dtype=np.float64))
-    except (TypeError, ValueError):
+        p = np.atleast_1d(float_array(name, periods))
+    except ShapeError:
         raise ParameterError(f"argument `{name}` must be a number or a sequence of numbers "
                              "(s)", argument=name) from None
     if p.ndim != 1 or p.size == 0:
@@ -85,7 +76,7 @@ def periods_arg(periods: Any, name: str = "periods") -> NDArray[np.float64]:
 def damping_arg(damping: Any) -> float:
     """A damping ratio in [0, 1)."""
     ok = isinstance(damping, numbers.Real) and not isinstance(damping, bool) \
-        and math.isfinite(damping) and 0 <= damping < 1
+        and 0 <= damping < 1  # no float(): an int beyond the float range is >= 1 anyway
     if not ok:
         raise ParameterError(f"argument `damping` = {damping!r}: the damping ratio must be "
                              "in [0, 1) (0.05 is 5 %)", argument="damping", value=damping)

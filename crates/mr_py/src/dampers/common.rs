@@ -40,6 +40,18 @@ pub fn real(obj: &Bound<'_, PyAny>) -> PyResult<f64> {
     }
 }
 
+/// A sequence of [`real`] numbers (a state): complex and boolean entries refused, as a
+/// complex numpy array would otherwise be cast with only a `ComplexWarning`. Used as
+/// `#[pyo3(from_py_with = real_vec)]`.
+pub fn real_vec(obj: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
+    if obj.is_instance_of::<pyo3::types::PyString>() {
+        return Err(pyo3::exceptions::PyTypeError::new_err(
+            "must be a sequence of real numbers, not a string",
+        ));
+    }
+    obj.try_iter()?.map(|item| real(&item?)).collect()
+}
+
 /// [`real`] for an optional argument (`None` is `None`).
 pub fn real_opt(obj: &Bound<'_, PyAny>) -> PyResult<Option<f64>> {
     if obj.is_none() {
@@ -198,7 +210,7 @@ macro_rules! damper_pyclass {
             fn derivative(
                 &self,
                 py: Python<'_>,
-                state: Vec<f64>,
+                #[pyo3(from_py_with = $crate::dampers::common::real_vec)] state: Vec<f64>,
                 #[pyo3(from_py_with = $crate::dampers::common::real)] x: f64,
                 #[pyo3(from_py_with = $crate::dampers::common::real)] xdot: f64,
                 #[pyo3(from_py_with = $crate::dampers::common::real)] v: f64,
@@ -216,7 +228,7 @@ macro_rules! damper_pyclass {
             fn force(
                 &self,
                 py: Python<'_>,
-                state: Vec<f64>,
+                #[pyo3(from_py_with = $crate::dampers::common::real_vec)] state: Vec<f64>,
                 #[pyo3(from_py_with = $crate::dampers::common::real)] x: f64,
                 #[pyo3(from_py_with = $crate::dampers::common::real)] xdot: f64,
                 #[pyo3(from_py_with = $crate::dampers::common::real)] v: f64,
