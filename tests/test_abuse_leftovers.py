@@ -212,3 +212,25 @@ def test_lmi_unstabilizable_plant_is_infeasible_before_solving(B1, C2, words):
                           np.zeros((2, 1)), np.zeros((2, 1)), C2, [[0.0]], np.eye(2),
                           np.eye(1), mode="hinf")
     assert e.value.status == "NotStabilizable" and e.value.eigenvalue == 1.0
+
+
+# --- found re-running the issue's reproducers (defect 10) ---------------------------------
+@pytest.mark.parametrize("command", ["batch", "ida"])
+def test_tls_scheduler_without_certificates_is_a_usage_error(command):
+    """``--scheduler tls://...`` without the TLS files ended in "internal error:
+    TypeError: TLS expects a `ssl_context` ..." (exit 1) after the 10 s wait; now one
+    usage line at once."""
+    argv = [command, "three-story-monte-carlo", "--scheduler", "tls://localhost:8786",
+            "--no-progress"] + (["--levels", "0.1,0.2 g"] if command == "ida" else [])
+    line = _one_line_error(argv)
+    assert "tls://" in line and "internal error" not in line
+
+
+def test_run_study_tls_scheduler_needs_security():
+    from mrctl.batch import Sweep, run_study
+    from mrctl.cases import load_shipped
+
+    case = load_shipped("three-story-monte-carlo")
+    with pytest.raises(ex.SettingError) as e:
+        run_study(case, Sweep.from_case(case, samples=1), scheduler="tls://localhost:8786")
+    assert e.value.argument == "security"

@@ -150,6 +150,10 @@ def run_study(case: Case, sweep: Sweep | None = None, *, client: Any = None,
         raise ParameterError("give `client` or `scheduler`, not both", argument="scheduler")
     if scheduler is not None:
         check_address(scheduler)
+        if scheduler.strip().startswith("tls://") and security is None:
+            raise SettingError(f"argument `scheduler` = {scheduler!r}: a tls:// scheduler "
+                               "needs `security` (mrctl.batch.scheduler.tls_security(ca_file, cert))",
+                               argument="security")
         real("connect_timeout", connect_timeout, positive=True, error=SettingError)
     elif security is not None:
         raise ParameterError("argument `security` applies to a `scheduler` address",

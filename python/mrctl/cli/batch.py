@@ -160,6 +160,10 @@ def batch(case: str | None, sweep_items: tuple[str, ...], scheduler: str | None,
             raise click.UsageError("--tls-ca-file, --tls-cert and --tls-key apply to a "
                                    "--scheduler tls://... address")
         security = tls_security(*tls)
+        if scheduler is not None and scheduler.strip().startswith("tls://") \
+                and security is None:
+            raise click.UsageError(f"--scheduler {scheduler!r}: a tls:// scheduler needs "
+                                   "--tls-ca-file and --tls-cert (--tls-key if separate)")
     c = load_case_arg(case)
     overrides = _sweep_overrides(sweep_items)
     extra = {} if security is None else {"security": security}

@@ -123,6 +123,10 @@ def ida(case: str, records_: str | None, n_records: int | None, im: str | None,
 
         with user_errors({"scheduler": "--scheduler"}):
             check_address(scheduler)  # before the design and the 10 s connection wait
+        if scheduler.strip().startswith("tls://"):  # ida has no --tls-* options
+            raise click.UsageError(f"--scheduler {scheduler!r}: mrctl ida connects over "
+                                   "tcp:// only; for TLS use mrctl batch --tls-*, or the "
+                                   "Python API (mrctl.risk.ida with a dask Client)")
     c = load_case_arg(case)
     with user_errors({"store": "--store", "threads": "--threads", "im": "--im",
                       "levels": "--levels", "limit_states": "--limit-states",
