@@ -152,8 +152,8 @@ def run_study(case: Case, sweep: Sweep | None = None, *, client: Any = None,
         check_address(scheduler)
         if scheduler.strip().startswith("tls://") and security is None:
             raise SettingError(f"argument `scheduler` = {scheduler!r}: a tls:// scheduler "
-                               "needs `security` (mrctl.batch.scheduler.tls_security(ca_file, cert))",
-                               argument="security")
+                               "needs `security` (mrctl.batch.scheduler.tls_security(ca_file, "
+                               "cert))", argument="security")
         real("connect_timeout", connect_timeout, positive=True, error=SettingError)
     elif security is not None:
         raise ParameterError("argument `security` applies to a `scheduler` address",
