@@ -234,3 +234,70 @@ def test_run_study_tls_scheduler_needs_security():
     with pytest.raises(ex.SettingError) as e:
         run_study(case, Sweep.from_case(case, samples=1), scheduler="tls://localhost:8786")
     assert e.value.argument == "security"
+
+
+# --- finds of the third soak run (1,000 examples a test) ---------------------------------
+def test_records_inspect_does_not_echo_a_file_that_is_not_a_record():
+    """``records inspect /etc/passwd --values-per-line 1`` quoted its first line."""
+    passwd = "/etc/passwd"
+    import os
+
+    if not os.path.isfile(passwd):
+        pytest.skip("no /etc/passwd")
+    line = _one_line_error(["records", "inspect", passwd, "--values-per-line", "1",
+                            "--dt-record", "0.01", "--units", "g"])
+    assert "line 1: value 1 is not a number" in line and "root" not in line
+
+
+def test_lmi_string_matrix_is_a_shape_error():
+    from mrctl.lmi import mixed_h2_hinf_sof
+
+    rng = np.random.default_rng(0)
+    with pytest.raises(ex.ShapeError) as e:
+        mixed_h2_hinf_sof("abc", rng.standard_normal((2, 1)), rng.standard_normal((2, 1)),
+                          rng.standard_normal((1, 2)), [[0.0]], [[0.0]],
+                          rng.standard_normal((1, 2)), [[0.0]], np.eye(2), np.eye(1),
+                          mode="hinf")
+    assert e.value.argument == "A"
+
+
+def test_qft_weight_of_a_bad_frequency_or_a_failing_function():
+    """RobustStability(float).weight('abc'): a builtin ValueError escaped."""
+    spec = qft.RobustStability(float)
+    with pytest.raises(ex.ParameterError) as e:
+        spec.weight("abc")
+    assert e.value.argument == "omega"
+
+    def boom(w):
+        raise ZeroDivisionError("no")
+
+    with pytest.raises(ex.ParameterError, match=r"W\(2.0\)` raised ZeroDivisionError"):
+        qft.RobustStability(2.0).__class__.__mro__  # the class exists
+        qft.specs._weight(boom, 2.0)
+
+
+def test_size_limit_message_of_an_int_beyond_float():
+    """qft.interval(0, 0, 10**400): formatting the count raised OverflowError."""
+    with pytest.raises(ex.SizeLimitError, match="inf samples"):
+        qft.interval(0.0, 0.0, 10**400)
+    with pytest.raises(ex.SizeLimitError):
+        limits.check_runs(10**400, "study")
+
+
+@pytest.mark.parametrize("T", [1e300, 1e10, 7e4])
+def test_spectrum_periods_too_long_for_the_recurrence(T):
+    """response_spectrum(rec, 1e300): NaN (and 0 at 1e10 s, 2.5 % off at 1e6 s)."""
+    rec = records.Record(np.sin(np.linspace(0, 20, 400)) * 0.3, dt=0.01, units="g")
+    with pytest.raises(ex.ParameterError, match="too long for the recurrence") as e:
+        records.response_spectrum(rec, [1.0, T])
+    assert e.value.argument == "periods" and e.value.index == 1
+    sd = records.response_spectrum(rec, 6e4, 0.05).sd[0]  # still resolved: ~ PGD
+    assert sd == pytest.approx(records.pgd(rec), rel=1e-3)
+
+
+def test_ground_motion_rest_at_end_must_be_a_bool():
+    """Record.ground_motion(rest_at_end=array): numpy's "truth value ... ambiguous"."""
+    rec = records.Record(np.array([0.1, -0.1]), dt=0.01, units="g")
+    with pytest.raises(ex.ParameterError) as e:
+        rec.ground_motion(0, np.zeros((2, 2)))
+    assert e.value.argument == "rest_at_end"

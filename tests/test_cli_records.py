@@ -123,7 +123,7 @@ def test_load_values_per_line(wrapped, tmp_path):
 def test_parse_flat_errors():
     with pytest.raises(RecordFormatError, match="line 1: 3 values before the last line"):
         parse_flat(["1 2 3", "4 5 6 7", "8"], "f.txt", 4, units="g", dt=0.01)
-    with pytest.raises(RecordFormatError, match="line 2: not a row of numbers"):
+    with pytest.raises(RecordFormatError, match="line 2: value 1 is not a number$"):
         parse_flat(["1 2", "a b"], "f.txt", 2, units="g", dt=0.01)
     with pytest.raises(UnitsError):
         parse_flat(["1 2"], "f.txt", 2, dt=0.01)

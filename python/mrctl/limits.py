@@ -36,6 +36,7 @@ mrctl.exceptions.SizeLimitError: sine: duration 1 s at dt = 0.01 s is 101 sample
 
 from __future__ import annotations
 
+import math
 import os
 import sys
 from contextlib import contextmanager
@@ -115,6 +116,14 @@ def _current(name: str) -> int:
     return _positive_int(name, getattr(sys.modules[__name__], name))
 
 
+def _as_float(n: float) -> float:
+    """``n`` as a float for a message (an int beyond the float range: infinity)."""
+    try:
+        return float(n)
+    except OverflowError:
+        return math.inf
+
+
 def check_samples(n: float, what: str, how: str, argument: str = "dt",
                   noun: str = "samples") -> int:
     """``n`` as an int if at most `max_samples`, else a `SizeLimitError`.
@@ -125,6 +134,7 @@ def check_samples(n: float, what: str, how: str, argument: str = "dt",
     """
     limit = _current("max_samples")
     if not n <= limit:  # also catches NaN
+        n = _as_float(n)
         raise SizeLimitError(
             f"{what} is {n:.4g} {noun} ({nbytes(8.0 * n)} a float64 array), above the limit "
             f"of {limit:.4g} {noun} (mrctl.limits.max_samples); {how}, or raise the limit "
@@ -137,6 +147,7 @@ def check_runs(n: float, what: str, argument: str = "samples") -> int:
     """``n`` runs as an int if at most `max_runs`, else a `SizeLimitError`."""
     limit = _current("max_runs")
     if not n <= limit:
+        n = _as_float(n)
         raise SizeLimitError(
             f"{what} is {n:.4g} runs, above the limit of {limit:.4g} runs "
             f"(mrctl.limits.max_runs); use fewer samples, records or controllers, split the "

@@ -112,3 +112,16 @@ def test_force_and_derivative(cls, data):
     x, xd, v = (data.draw(numbers(-1.0, 1.0), label=n) for n in ("x", "xdot", "v"))
     for method in (model.force, model.derivative, model._model.force, model._model.derivative):
         assert_finite(clean(method, state, x, xd, v), method.__name__)
+
+
+@pytest.mark.parametrize("name", ["Guo", "SuspensionTanh", "Gavin"])
+def test_simulate_whose_first_force_overflows(name):
+    """Found by the soak run: one sample with xdot = v = 1.26e296 returned the force of
+    sample 0 (before any step) as inf; now a DivergenceError at t = 0."""
+    from mrctl.exceptions import DivergenceError
+
+    cls = next(c for c in CLASSES if c.__name__ == name)
+    big = np.array([1.25730221e296])
+    with pytest.raises(DivergenceError) as e:
+        cls(**_valid(cls)).simulate(np.array([0.0]), np.array([1.2573e-4]), big, big)
+    assert e.value.t == 0.0

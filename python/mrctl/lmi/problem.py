@@ -34,6 +34,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .._validate import float_array
 from ..exceptions import NonFiniteError, ParameterError, ShapeError
 
 __all__ = ["Plant", "LMIData", "Variables", "Layout", "lmi_hinf", "lmi_h2", "lmi_j0",
@@ -43,7 +44,7 @@ Array = NDArray[np.float64]
 
 
 def _matrix(name: str, value: ArrayLike) -> Array:
-    a = np.asarray(value, dtype=np.float64)
+    a = float_array(name, value)  # strings, complex, booleans: a ShapeError naming it
     if a.ndim == 1:
         a = a[:, None]
     if a.ndim != 2:

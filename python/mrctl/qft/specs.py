@@ -35,7 +35,7 @@ from typing import Callable, Union
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._validate import is_bool, show
+from .._validate import is_bool, real, show
 from ..exceptions import NonFiniteError, ParameterError
 
 __all__ = ["Spec", "RobustStability", "OutputDisturbance", "InputDisturbance",
@@ -45,7 +45,12 @@ Weight = Union[float, Callable[[float], float]]
 
 
 def _weight(W: Weight, omega: float, argument: str = "W") -> float:
-    value = W(omega) if callable(W) else W
+    omega = real("omega", omega)
+    try:
+        value = W(omega) if callable(W) else W
+    except Exception as e:  # noqa: BLE001 - the user's function: named, chained
+        raise ParameterError(f"weight `{argument}({omega})` raised {type(e).__name__}: {e}",
+                             argument=argument) from e
     if isinstance(value, np.ndarray) and value.size == 1 and value.dtype.kind in "iuf":
         value = value.reshape(()).item()
     if is_bool(value) or not isinstance(value, numbers.Real):

@@ -7,7 +7,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._validate import float_array, real
+from .._validate import float_array, real, show
 from ..exceptions import NonFiniteError, ParameterError, ShapeError, TimeVectorError, UnitsError
 from .baseline import GroundMotion, baseline_correct
 from .resample import resample
@@ -360,6 +360,9 @@ class Record:
         >>> bool(abs(v[-1]) < 1e-12 and abs(d[-1]) < 1e-12)        # back at rest
         True
         """
+        if not isinstance(rest_at_end, (bool, np.bool_)):
+            raise ParameterError(f"argument `rest_at_end` = {show(rest_at_end)}: must be True "
+                                 "or False", argument="rest_at_end")
         a, v, d, c = baseline_correct(self._acc, self._dt, order, bool(rest_at_end))
         return GroundMotion(self.t, a, v, d, c)
 

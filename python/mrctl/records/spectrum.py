@@ -33,9 +33,27 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ..exceptions import ParameterError
 from ._input import damping_arg, periods_arg, samples
 
 __all__ = ["Spectrum", "response_spectrum", "nigam_jennings", "sdof_response"]
+
+
+#: Least ``omega dt`` the recurrence resolves: below it its coefficients cancel in
+#: float64 (SD off by 2.5 % at 6e-8, garbage below 1e-8: a period of 6e4 s at dt 0.01 s).
+MIN_OMEGA_DT = 1e-6
+
+
+def check_resolved(periods: NDArray[np.float64], dt: float) -> None:
+    """`ParameterError` for a period too long for `nigam_jennings` at step ``dt``
+    (``2 pi dt / T < MIN_OMEGA_DT``)."""
+    bad = np.flatnonzero(2.0 * np.pi * dt / periods < MIN_OMEGA_DT)
+    if bad.size:
+        i = int(bad[0])
+        raise ParameterError(
+            f"argument `periods`[{i}] = {periods[i]:g} s is too long for the recurrence at "
+            f"dt = {dt:g} s (at most {2.0 * np.pi * dt / MIN_OMEGA_DT:.3g} s; the spectra's "
+            "periods are the structure's, seconds)", argument="periods", index=i)
 
 
 def nigam_jennings(periods: NDArray[np.float64], damping: float, dt: float
@@ -216,7 +234,8 @@ def response_spectrum(record: Any, periods: ArrayLike, damping: float = 0.05, *,
     TimeVectorError
         Non-uniform or non-increasing ``t``.
     ParameterError
-        A period that is not finite and > 0; damping outside [0, 1).
+        A period that is not finite and > 0, or too long for the recurrence at the step
+        (``2 pi dt / T < 1e-6``); damping outside [0, 1).
 
     Examples
     --------
@@ -228,6 +247,7 @@ def response_spectrum(record: Any, periods: ArrayLike, damping: float = 0.05, *,
     acc, step = samples(record, dt, t)
     p = periods_arg(periods)
     z = damping_arg(damping)
+    check_resolved(p, step)
     sd, sv, sa = _peaks(acc, step, p, z)
     w = 2.0 * np.pi / p
     return Spectrum(periods=p, damping=z, psa=w * w * sd, psv=w * sd, sd=sd, sv=sv, sa=sa)

@@ -273,9 +273,11 @@ def parse_flat(lines: list[str], where: str, values_per_line: int, units: str | 
         fields = ln.replace(",", " ").split()
         try:
             vals = [_float(f) for f in fields]
-        except ValueError:
-            raise RecordFormatError(f"{where}, line {i}: not a row of numbers: {ln!r}",
-                                    argument="path", line=i) from None
+        except ValueError:  # the token only if it looks like a number: never file content
+            k = next(k for k, f in enumerate(fields) if not _is_number(f))
+            raise RecordFormatError(f"{where}, line {i}: value {k + 1} is not a number"
+                                    f"{token_hint(fields[k])}", argument="path", line=i,
+                                    field=k + 1) from None
         if len(vals) > n:
             raise RecordFormatError(f"{where}, line {i}: {len(vals)} values where "
                                     f"values_per_line is {n}", argument="values_per_line",

@@ -152,7 +152,16 @@ fn run<M: DamperModel, I: Integrator<M::State>>(
         v: v[i],
     };
     let mut u0 = input(0);
-    force.push(model.force(&s, &u0));
+    let f0 = model.force(&s, &u0);
+    if !f0.is_finite() {
+        // the first sample's inputs alone overflow the force (before any step)
+        return Err(MrError::Diverged {
+            t: t[0],
+            component: ns,
+            value: f0,
+        });
+    }
+    force.push(f0);
     if keep_states {
         states.extend_from_slice(s.as_slice());
     }
