@@ -301,3 +301,35 @@ def test_ground_motion_rest_at_end_must_be_a_bool():
     with pytest.raises(ex.ParameterError) as e:
         rec.ground_motion(0, np.zeros((2, 2)))
     assert e.value.argument == "rest_at_end"
+
+
+# --- finds of the fourth soak run ------------------------------------------------------
+def test_damper_test_file_with_a_string_voltage(tmp_path):
+    """identify.data.load(..., voltage='abc'): float('abc') raised a builtin ValueError."""
+    from mrctl.identify import data
+
+    p = tmp_path / "test.csv"
+    p.write_text("t,x,f\n0,0,0\n0.01,0.001,1\n0.02,0.002,2\n")
+    with pytest.raises(ex.ParameterError) as e:
+        data.load(p, "t,x,f", "s,m,N", voltage="abc")
+    assert e.value.argument == "voltage"
+
+
+def test_scale_to_spectrum_period_range_not_a_pair():
+    """scale_to_spectrum(recs, target, 'abc'): "too many values to unpack"."""
+    rec = records.Record(np.sin(np.linspace(0, 20, 400)) * 0.3, dt=0.01, units="g")
+    target = records.asce7_spectrum(sds=1.0 * records.G0, sd1=0.6 * records.G0)
+    for bad in ("abc", 1.0, (0.2, 1.0, 2.0)):
+        with pytest.raises(ex.ParameterError) as e:
+            records.scale_to_spectrum([rec], target, bad)
+        assert e.value.argument == "period_range"
+
+
+def test_friction_isolator_whose_force_overflows():
+    """FrictionIsolator(mu_max=2, Q=1e308).force(0.13) returned -inf."""
+    from mrctl import structures
+
+    with pytest.raises(ex.ParameterError) as e:
+        structures.FrictionIsolator(mu_max=2.0, delta_mu=0.0, nu=0.0, Q=1e308)
+    assert e.value.argument == "Q"
+    assert np.isfinite(structures.FrictionIsolator(0.185, 0.09, 2.0, 1e300).force([1.0])).all()

@@ -10,13 +10,18 @@ Profiles, chosen by ``MRCTL_FUZZ_PROFILE``:
 * ``bounded`` (default, part of the test command): 10 examples per test (fewer for the
   costly ones, `fuzz`'s ``cost``), with a **fixed seed** (derandomized: every run sees
   the same stream), the whole suite in well under a minute of CPU on an idle machine;
-* ``soak``: 1,000 examples per test (about 55 tests: over 50,000 in all), **random**
+* ``soak``: 1,000 examples per test (60 tests: about 59,000 in all), **random**
   (a new stream each run, to keep finding new cases), for a run before a release, one
   command::
 
       MRCTL_FUZZ_PROFILE=soak python -m pytest tests/fuzz -q
 
-``MRCTL_FUZZ_EXAMPLES=N`` overrides the count of either; ``MRCTL_FUZZ_SEED=N`` fixes the
+  (add ``--hypothesis-show-statistics > fuzz.log`` and run
+  ``python tests/fuzz/count_examples.py fuzz.log`` to count the examples run; the
+  results of past soak runs are in ``tests/fuzz/README.md``).
+
+``MRCTL_FUZZ_EXAMPLES=N`` overrides the per-test count of either (e.g. 250 for a
+shorter soak: about 15,000 examples); ``MRCTL_FUZZ_SEED=N`` fixes the
 seed of a soak run (``CI`` set, as CI=true, fixes it too); ``MRCTL_FUZZ_SHRINK=0``
 reports the first failing example as found, without shrinking it. A failure prints its
 reproducing example (``@reproduce_failure`` blob).

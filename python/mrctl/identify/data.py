@@ -432,9 +432,9 @@ def load(path: str | Path, columns: str | Sequence[str],
                              "voltage or current", argument="voltage")
     if v is None:
         if voltage is not None:
-            v = float(voltage)
+            v = real("voltage", voltage)
         elif current is not None:
-            command, v = "current", float(current)
+            command, v = "current", real("current", current)
         else:
             raise ParameterError("no command: give a `v` or `i` column, or a constant "
                                  "voltage or current", argument="voltage")

@@ -25,6 +25,7 @@ from typing import Any, Callable, Sequence
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .._validate import show
 from ..exceptions import ParameterError, ShapeError
 from ._input import damping_arg, periods_arg
 from .record import Record
@@ -206,7 +207,11 @@ def scale_to_spectrum(records: Record | Sequence[Record], target: Callable | tup
     True
     """
     recs = _records(records)
-    lo, hi = period_range
+    try:
+        lo, hi = period_range
+    except (TypeError, ValueError):
+        raise ParameterError(f"argument `period_range` = {show(period_range)}: expected two "
+                             "periods (lo, hi) in s", argument="period_range") from None
     p = spectrum_periods(lo, hi, n_periods)
     tgt = _target(target, p)
     z = damping_arg(damping)

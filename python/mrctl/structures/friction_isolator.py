@@ -76,6 +76,9 @@ class FrictionIsolator:
         if self.Q <= 0:
             raise ParameterError(f"FrictionIsolator: `Q` = {self.Q} must be > 0",
                                  argument="Q")
+        if not np.isfinite(self.mu_max * self.Q):  # the largest force, mu_max Q
+            raise ParameterError(f"FrictionIsolator: `Q` = {self.Q}: the largest force "
+                                 f"mu_max Q overflows", argument="Q")
         loc = tuple(self.location)
         if len(loc) != 2 or not all(is_integer(i) and i >= 0 for i in loc) or loc[0] == loc[1]:
             raise ParameterError(f"FrictionIsolator: `location` = {self.location!r} must "
