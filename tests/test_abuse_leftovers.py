@@ -333,3 +333,23 @@ def test_friction_isolator_whose_force_overflows():
         structures.FrictionIsolator(mu_max=2.0, delta_mu=0.0, nu=0.0, Q=1e308)
     assert e.value.argument == "Q"
     assert np.isfinite(structures.FrictionIsolator(0.185, 0.09, 2.0, 1e300).force([1.0])).all()
+
+
+# --- find of the fifth soak run ----------------------------------------------------------
+def test_lmi_without_disturbance_input():
+    """B2 = 0: the auto scaling took 1 / 1e-300 for its disturbance scale and
+    (s_w / s_c)^2 raised a builtin OverflowError; now a ParameterError naming B2, and a
+    zero column no longer sets a scale (`mrctl.lmi.scaling.auto_scaling`)."""
+    from mrctl.lmi import mixed_h2_hinf_sof
+    from mrctl.lmi.problem import Plant
+    from mrctl.lmi.scaling import auto_scaling
+
+    A = np.array([[0.12573022, -0.13210486], [0.64042265, 0.10490012]])
+    args = [A, [[-0.53566937], [0.36159505]], np.zeros((2, 1)), [[-0.70373524, -1.26542147]],
+            [[0.0]], [[0.0]], [[-2.32503077, -0.21879166]], [[0.0]], np.eye(2), np.eye(1)]
+    with pytest.raises(ex.ParameterError) as e:
+        mixed_h2_hinf_sof(*args, mode="hinf")
+    assert e.value.argument == "B2"
+    names = ("A", "B1", "B2", "C1", "D11", "D12", "C2", "D21", "S1", "S2")
+    sc = auto_scaling(Plant(**dict(zip(names, args))), states="uniform")
+    assert sc.sw == 1.0 and np.isfinite((sc.sw / sc.sc) ** 2)

@@ -163,7 +163,8 @@ def cli(allow_paths: tuple[str, ...], traceback_: bool) -> None:
     Exit status: 0 success; 1 the work failed (e.g. a diverging simulation, an
     output file that cannot be written); 2 a bad command line or input (unknown
     name, bad number, missing units, record file not found or not a regular file,
-    a size limit of mrctl.limits). Errors are one line on stderr: "mrctl: error: ...".
+    a size limit of mrctl.limits); 130 interrupted (Ctrl-C). Errors are one line on
+    stderr: "mrctl: error: ...".
     """
     ALLOW_PATHS.set(tuple(allow_paths))
     _TRACEBACK.set(traceback_)

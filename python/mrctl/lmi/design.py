@@ -229,8 +229,9 @@ def mixed_h2_hinf_sof(A: ArrayLike, B1: ArrayLike, B2: ArrayLike, C1: ArrayLike,
     Raises
     ------
     ShapeError, NonFiniteError, ParameterError
-        For bad matrices (see `Plant`), an unknown ``mode``, ``gamma`` without ``x0``
-        or with ``mode="hinf"``, or a non-positive ``gamma``.
+        For bad matrices (see `Plant`; ``B2 = 0``: no disturbance), an unknown
+        ``mode``, ``gamma`` without ``x0`` or with ``mode="hinf"``, or a non-positive
+        ``gamma``.
     InfeasibleDesign
         If a mode of ``A`` with ``Re >= 0`` is not reachable from ``B1`` or not seen by
         ``C2`` (``status = "NotStabilizable"``, checked before solving), if the solver
@@ -271,6 +272,10 @@ def mixed_h2_hinf_sof(A: ArrayLike, B1: ArrayLike, B2: ArrayLike, C1: ArrayLike,
         if not (np.isfinite(gamma) and gamma > 0):
             raise ParameterError(f"argument `gamma` = {gamma!r} must be positive and finite",
                                  argument="gamma")
+    if not np.any(plant.B2):
+        raise ParameterError("argument `B2` is zero: no disturbance enters the plant, so "
+                             "any stabilizing gain meets every Hinf bound (7.22) and there "
+                             "is nothing to design; give the disturbance input", argument="B2")
     _check_stabilizable(plant)
     if isinstance(scaling, Scaling):
         candidates = [scaling]

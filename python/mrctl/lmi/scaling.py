@@ -86,6 +86,12 @@ def identity_scaling(plant: Plant) -> Scaling:
     return Scaling(t=np.ones(n), su=np.ones(m), so=np.ones(p), sw=1.0, sc=1.0, d=np.ones(n))
 
 
+def _norms(x: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Norms to scale by; 1 for a zero (a plant with no disturbance, ``B2 = 0``) or an
+    extreme one, whose inverse would overflow the scaled problem's ``gamma``."""
+    return np.where((x > 1e-100) & (x < 1e100), x, 1.0)
+
+
 def auto_scaling(plant: Plant, states: str = "uniform") -> Scaling:
     """A scaling that brings the problem's entries near one (powers of two).
 
@@ -111,10 +117,9 @@ def auto_scaling(plant: Plant, states: str = "uniform") -> Scaling:
         raise ParameterError(f"argument `states` = {states!r}: use 'uniform' or 'balance'",
                              argument="states")
     ti = 1.0 / t
-    su = _pow2(1.0 / np.maximum(np.linalg.norm(ti[:, None] * plant.B1, axis=0), 1e-300))
-    so = _pow2(np.maximum(np.linalg.norm(plant.C2 * t, axis=1), 1e-300))
-    sw = float(_pow2(np.array([1.0 / max(np.linalg.norm(ti[:, None] * plant.B2, 2),
-                                         1e-300)]))[0])
+    su = _pow2(1.0 / _norms(np.linalg.norm(ti[:, None] * plant.B1, axis=0)))
+    so = _pow2(_norms(np.linalg.norm(plant.C2 * t, axis=1)))
+    sw = float(_pow2(1.0 / _norms(np.array([np.linalg.norm(ti[:, None] * plant.B2, 2)])))[0])
     # y_c: balance the quadratic term X1 C1^T C1 X1 of 7.22 against the Lyapunov term
     # A X1 + X1 A^T for X1 ~ I: ||C1 T / s_c||^2 ~ the slowest decay rate of A.
     lam = np.linalg.eigvals(plant.A)
