@@ -353,3 +353,23 @@ def test_lmi_without_disturbance_input():
     names = ("A", "B1", "B2", "C1", "D11", "D12", "C2", "D21", "S1", "S2")
     sc = auto_scaling(Plant(**dict(zip(names, args))), states="uniform")
     assert sc.sw == 1.0 and np.isfinite((sc.sw / sc.sc) ** 2)
+
+
+# --- finds of the sixth soak run ---------------------------------------------------------
+def test_hinf_norm_whose_gain_squared_overflows():
+    """hinf_norm with D = 1.34e154: gamma ** 2 raised a builtin OverflowError."""
+    from mrctl.lmi.verify import hinf_norm
+
+    A = np.array([[0.00123015, 0.29874554], [-0.27413786, -0.89059184]])
+    with pytest.raises(ex.ParameterError) as e:
+        hinf_norm(A, [[-0.45467079], [-0.99164655]], [[-0.49220652, -0.6204749]],
+                  [[1.3407807661786443e154]])
+    assert e.value.argument == "A"
+
+
+def test_spectrum_of_a_step_of_1e308():
+    """response_spectrum(a, 1.0, 0.0, dt=1e308): psa came back NaN."""
+    rng = np.random.default_rng(0)
+    with pytest.raises(ex.ParameterError, match="overflows") as e:
+        records.response_spectrum(rng.standard_normal(60), 1.0, 0.0, dt=1e308)
+    assert e.value.argument == "record"

@@ -133,7 +133,8 @@ def hinf_norm(A: ArrayLike, B: ArrayLike, C: ArrayLike, D: ArrayLike,
     A, B, C, D = _realization(A, B, C, D)
     try:
         return _hinf_norm(A, B, C, D, rtol, max_iter)
-    except np.linalg.LinAlgError as e:  # entries near the float range (1e200 ...)
+    except (np.linalg.LinAlgError, OverflowError) as e:  # entries near the float range
+        # (1e200 ...; a gain of 1e154 whose square, R = gamma^2 I - D^T D, overflows)
         raise ParameterError(f"arguments `A`, `B`, `C`, `D`: the frequency response "
                              f"cannot be computed in double precision ({e}; check the "
                              "units)", argument="A") from None

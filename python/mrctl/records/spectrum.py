@@ -250,4 +250,10 @@ def response_spectrum(record: Any, periods: ArrayLike, damping: float = 0.05, *,
     check_resolved(p, step)
     sd, sv, sa = _peaks(acc, step, p, z)
     w = 2.0 * np.pi / p
-    return Spectrum(periods=p, damping=z, psa=w * w * sd, psv=w * sd, sd=sd, sv=sv, sa=sa)
+    with np.errstate(over="ignore", invalid="ignore"):
+        psa, psv = w * w * sd, w * sd
+    if not all(np.all(np.isfinite(a)) for a in (sd, sv, sa, psa, psv)):
+        raise ParameterError("the response spectrum of argument `record` overflows "
+                             "(non-finite): the accelerations or the step dt are too large",
+                             argument="record")
+    return Spectrum(periods=p, damping=z, psa=psa, psv=psv, sd=sd, sv=sv, sa=sa)
