@@ -27,6 +27,8 @@ DOCS_EXT = ROOT / "docs" / "_ext"
 CROSS_CUTTING = {
     "abuse": "issue 16's reproducers, one a finding, across the modules",
     "abuse_finds": "issue 16's second pass, the same",
+    "abuse_interrupt": "issue 16's Ctrl-C cases: the CLI, the batch and the study paths",
+    "abuse_leftovers": "issue 16's last reproducers, across the modules",
     "docs_site": "the built documentation site in a browser",
     "doctests": "the examples of every public docstring",
     "installed_copy": "an installed, non-editable copy of the package",

@@ -76,8 +76,11 @@ def rewritten(draw):
             if op == "drop-var":
                 ds = ds.drop_vars(name)
             else:
-                ds = ds.drop_vars(name).assign({name: _replacement(ds[name].variable,
-                                                                   draw(VAR_JUNK))})
+                try:
+                    new = _replacement(ds[name].variable, draw(VAR_JUNK))
+                    ds = ds.drop_vars(name).assign({name: new})
+                except ValueError:  # a string variable as floats, or a dimension's size
+                    continue        # clash: xarray refuses it, not a file one can write
     return ds
 
 

@@ -26,7 +26,7 @@ import click
 from .. import __version__
 from .._files import ALLOW_PATHS
 from ..exceptions import MrctlError, SimulationError
-from ._common import EXIT_RUNTIME, EXIT_USAGE, one_line
+from ._common import EXIT_INTERRUPTED, EXIT_RUNTIME, EXIT_USAGE, one_line
 
 __all__ = ["cli", "main", "COMMANDS"]
 
@@ -118,8 +118,8 @@ class MrctlGroup(click.Group):
             _fail(exc.format_message() + hint, EXIT_USAGE)
         except click.ClickException as exc:
             _fail(exc.format_message(), exc.exit_code)
-        except click.Abort:
-            _fail("aborted", EXIT_RUNTIME)
+        except click.Abort:  # click's form of KeyboardInterrupt (Ctrl-C)
+            _fail("interrupted", EXIT_INTERRUPTED)
         except BrokenPipeError:
             sys.exit(EXIT_RUNTIME)
         except SimulationError as exc:  # a failure no subcommand mapped: the work failed
@@ -164,7 +164,8 @@ def cli(allow_paths: tuple[str, ...], traceback_: bool) -> None:
     Exit status: 0 success; 1 the work failed (e.g. a diverging simulation, an
     output file that cannot be written); 2 a bad command line or input (unknown
     name, bad number, missing units, record file not found or not a regular file,
-    a size limit of mrctl.limits). Errors are one line on stderr: "mrctl: error: ...".
+    a size limit of mrctl.limits); 130 interrupted (Ctrl-C). Errors are one line on
+    stderr: "mrctl: error: ...".
     """
     ALLOW_PATHS.set(tuple(allow_paths))
     _TRACEBACK.set(traceback_)

@@ -26,6 +26,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._typing import FloatArray
+from .._validate import show
 from ..exceptions import ParameterError, ShapeError
 from ._input import damping_arg, periods_arg
 from .record import Record
@@ -208,7 +209,11 @@ def scale_to_spectrum(records: Record | Sequence[Record],
     True
     """
     recs = _records(records)
-    lo, hi = period_range
+    try:
+        lo, hi = period_range
+    except (TypeError, ValueError):
+        raise ParameterError(f"argument `period_range` = {show(period_range)}: expected two "
+                             "periods (lo, hi) in s", argument="period_range") from None
     p = spectrum_periods(lo, hi, n_periods)
     tgt = _target(target, p)
     z = damping_arg(damping)
