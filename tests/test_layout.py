@@ -25,10 +25,8 @@ DOCS_EXT = ROOT / "docs" / "_ext"
 
 #: Tests of no one module, and why.
 CROSS_CUTTING = {
-    "abuse": "issue 16's reproducers, one a finding, across the modules",
-    "abuse_finds": "issue 16's second pass, the same",
-    "abuse_interrupt": "issue 16's Ctrl-C cases: the CLI, the batch and the study paths",
-    "abuse_leftovers": "issue 16's last reproducers, across the modules",
+    "abuse": "issue 16's reproducers and findings across the modules (test_abuse_<topic>.py: "
+             "finds, interrupt, leftovers)",
     "docs_site": "the built documentation site in a browser",
     "doctests": "the examples of every public docstring",
     "installed_copy": "an installed, non-editable copy of the package",
@@ -57,7 +55,7 @@ def test_every_test_file_names_its_module():
     unmapped = []
     for f in sorted(TESTS.glob("test_*.py")):
         stem = f.stem.removeprefix("test_")
-        if stem in CROSS_CUTTING:
+        if any(stem == c or stem.startswith(c + "_") for c in CROSS_CUTTING):
             continue
         if not any(stem == m or stem.startswith(m + "_") for m in names):
             unmapped.append(f.name)
