@@ -3,7 +3,10 @@
 //!
 //! Case `i` goes to thread `i mod threads`, each run is deterministic and shares
 //! nothing mutable with the others, and the results come back in case order: the
-//! batch gives the same bits on 1 thread as on N. Unless a case asks for its
+//! batch gives the same bits on 1 thread as on N. On each thread, the cases of one
+//! topology that the lanes support run `W` at a time in SIMD lanes ([`super::lanes`],
+//! the same bits as one by one); the others, and cases with `Settings::lanes = false`,
+//! one by one. Unless a case asks for its
 //! histories, only its indices and peaks are kept, so memory does not grow with the
 //! number of runs beyond that summary.
 
@@ -16,6 +19,7 @@ use super::damper_set::DamperSet;
 use super::ground::GroundMotion;
 use super::indices::{j1, j2, Indices};
 use super::interrupt;
+use super::lanes;
 use super::outputs::{ClosedLoopResult, Peaks};
 use super::plant::Plant;
 use super::settings::Settings;
@@ -131,6 +135,39 @@ pub fn run_case(mut case: Case) -> Result<CaseResult, MrError> {
     })
 }
 
+/// Run the cases of one thread: those of a topology that runs in lanes
+/// ([`lanes::topology`], two or more of them) in lanes, the others one by one. The
+/// outcomes in any order, each with its case index.
+fn run_chunk(chunk: Vec<(usize, Case)>, stop: &AtomicBool) -> Vec<lanes::Outcome> {
+    let mut groups: Vec<(lanes::Topology, Vec<(usize, Case)>)> = Vec::new();
+    let mut scalar = Vec::new();
+    for (i, c) in chunk {
+        match lanes::topology(&c) {
+            Some(t) => match groups.iter_mut().find(|(k, _)| *k == t) {
+                Some(g) => g.1.push((i, c)),
+                None => groups.push((t, vec![(i, c)])),
+            },
+            None => scalar.push((i, c)),
+        }
+    }
+    let mut out = Vec::new();
+    for (t, cases) in groups {
+        if cases.len() < 2 {
+            scalar.extend(cases);
+        } else {
+            out.extend(lanes::run(cases, &t));
+        }
+    }
+    out.extend(scalar.into_iter().map(|(i, c)| {
+        if stop.load(Ordering::Relaxed) {
+            let t = c.ground.t0();
+            return (i, Err(MrError::Interrupted { t }));
+        }
+        (i, run_case(c))
+    }));
+    out
+}
+
 /// Run `cases` on `threads` threads (at least 1, at most the number of cases);
 /// results in case order, or the error of the lowest-indexed failing case.
 ///
@@ -155,18 +192,7 @@ pub fn simulate_batch(cases: Vec<Case>, threads: usize) -> Result<Vec<CaseResult
                 let stop = stop.clone();
                 let done_tx = done_tx.clone();
                 s.spawn(move || {
-                    let out = interrupt::with_flag(stop.clone(), || {
-                        chunk
-                            .into_iter()
-                            .map(|(i, c)| {
-                                if stop.load(Ordering::Relaxed) {
-                                    let t = c.ground.t0();
-                                    return (i, Err(MrError::Interrupted { t }));
-                                }
-                                (i, run_case(c))
-                            })
-                            .collect::<Vec<_>>()
-                    });
+                    let out = interrupt::with_flag(stop.clone(), || run_chunk(chunk, &stop));
                     // The receiver outlives the workers (it is dropped after the scope).
                     let _ = done_tx.send(());
                     out

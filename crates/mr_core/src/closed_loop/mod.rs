@@ -8,7 +8,7 @@
 //! [`devices`]), the plant, ground, sensors, failures, actuator, indices and batch;
 //! what a yielding structure's run reports of its stories ([`yielding`]).
 //! what keeps a run honest: the plausibility bound ([`plausibility`]) and stopping
-//! from outside ([`interrupt`]).
+//! from outside ([`interrupt`]); many runs of one topology in SIMD lanes ([`lanes`]).
 
 pub mod actuator;
 pub mod batch;
@@ -20,6 +20,7 @@ pub mod ground;
 pub mod indices;
 pub(crate) mod integrate;
 pub mod interrupt;
+pub(crate) mod lanes;
 pub mod outputs;
 pub mod plant;
 pub mod plausibility;
@@ -41,6 +42,7 @@ pub use devices::{ExternalForce, IdealActuator};
 pub use failure::Failure;
 pub use ground::GroundMotion;
 pub use indices::{j1, j2, Indices, G};
+pub use lanes::width as lane_width;
 pub use outputs::{ClosedLoopResult, Peaks};
 pub use plant::Plant;
 pub use sensor::{Channel, Delay, Prng, SensorPath, Sensors};

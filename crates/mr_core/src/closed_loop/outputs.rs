@@ -263,6 +263,13 @@ impl Recorder {
         })
     }
 
+    /// The running peaks (the RMS entries still sums of squares) and the number of
+    /// steps recorded, for a caller that keeps them itself (the lanes of a batch,
+    /// `lanes/`, on a recorder without histories).
+    pub(crate) fn running_mut(&mut self) -> (&mut Peaks, &mut usize) {
+        (&mut self.res.peaks, &mut self.samples)
+    }
+
     /// Record one step: peaks and sums always, the histories on a kept step.
     #[inline(always)]
     pub fn record(&mut self, r: &Row) {

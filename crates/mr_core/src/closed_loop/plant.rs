@@ -374,6 +374,12 @@ impl Plant {
         self.omega_max
     }
 
+    /// `M^-1 K`, `M^-1 C` (row-major `n x n`) and `M^-1 G_s` (`n x n_d`): what the
+    /// lanes of a batch copy per lane (`lanes/`).
+    pub(crate) fn minv(&self) -> (&[f64], &[f64], &[f64]) {
+        (&self.minv_k, &self.minv_c, &self.minv_g)
+    }
+
     /// `D_s`, row-major `(n_d, n)`.
     pub fn d_s(&self) -> &[f64] {
         &self.d_s

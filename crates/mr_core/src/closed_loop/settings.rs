@@ -36,6 +36,10 @@ pub struct Settings {
     /// ([`super::plausibility`]; `None`: no bound). By default
     /// [`super::plausibility::DEFAULT_FACTOR`].
     pub plausibility: Option<f64>,
+    /// In a batch, run in SIMD lanes with the other runs of its topology when the
+    /// case allows it (`lanes/`; the same results): on by default, `false` for the
+    /// scalar engine.
+    pub lanes: bool,
 }
 
 impl Settings {
@@ -51,6 +55,7 @@ impl Settings {
             failures: Vec::new(),
             method: None,
             plausibility: Some(super::plausibility::DEFAULT_FACTOR),
+            lanes: true,
         }
     }
 

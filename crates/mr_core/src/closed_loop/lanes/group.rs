@@ -1,0 +1,693 @@
+//! A group of runs of one topology stepped in lockstep, `W` at a time: each lane
+//! takes the next run (a case's uncontrolled run, then its controlled one) as soon
+//! as its own run ends, so records of different lengths and runs that stop early
+//! (divergence, an implausible state, a controller's error) leave no lane idle while
+//! runs are left.
+//!
+//! Per run, the lane does what `LoopState::advance` does over the record, in the same
+//! order: observe the step (outputs, the controller's sample, the clipped commands,
+//! peaks), poll (plausibility bound, interrupt) every `POLL_STEPS` steps, take the RK4
+//! step and check that the state is finite. The run's own `LoopState` (built by
+//! `LoopState::new`: validation, the controller bound and reset, the record's steps,
+//! sampling, the bound) keeps its counters; its state and peaks live in the lanes and
+//! go back into it at the end (`LoopState::finish`). The controller is sampled lane by
+//! lane, through its own `Controller::sample`.
+
+use std::collections::VecDeque;
+
+use super::kernel::{Kernel, Stages, L};
+use super::Topology;
+use crate::closed_loop::batch::{Case, CaseResult};
+use crate::closed_loop::controller::{clip_command, Controller, Measurements};
+use crate::closed_loop::damper_set::Damper;
+use crate::closed_loop::indices::{j1, j2};
+use crate::closed_loop::integrate::check_finite;
+use crate::closed_loop::interrupt::{self, POLL_STEPS};
+use crate::closed_loop::outputs::ClosedLoopResult;
+use crate::closed_loop::settings::Settings;
+use crate::closed_loop::stepper::{LoopState, Problem};
+use crate::error::MrError;
+
+/// What a batch gives back of a case: its index and its result.
+pub(crate) type Outcome = (usize, Result<CaseResult, MrError>);
+
+/// A case of the group and what its runs gave so far.
+struct CaseRun {
+    index: usize,
+    case: Case,
+    /// The settings of its uncontrolled run (when it has one).
+    unc_settings: Option<Settings>,
+    unc: Option<Result<ClosedLoopResult, MrError>>,
+    ctl: Option<Result<ClosedLoopResult, MrError>>,
+    /// Runs not finished yet.
+    left: usize,
+}
+
+impl CaseRun {
+    fn problem(&self, uncontrolled: bool) -> Problem<'_> {
+        let settings = match (&self.unc_settings, uncontrolled) {
+            (Some(s), true) => s,
+            _ => &self.case.settings,
+        };
+        Problem {
+            plant: &self.case.plant,
+            dampers: &self.case.dampers,
+            ground: &self.case.ground,
+            settings,
+        }
+    }
+
+    /// The case's result once its runs are done, as `batch::run_case` gives it: the
+    /// uncontrolled run's error first, then the controlled run's.
+    fn outcome(self) -> Outcome {
+        let controlled = self.case.controller.is_some();
+        let unc = match self.unc {
+            Some(Err(e)) => return (self.index, Err(e)),
+            Some(Ok(u)) => Some(u),
+            None => None,
+        };
+        let r = match self.ctl {
+            Some(Ok(r)) => r,
+            Some(Err(e)) => return (self.index, Err(e)),
+            None => unreachable!("case {} finished without its run", self.index),
+        };
+        let (j1, j2) = match &unc {
+            Some(u) => (
+                Some(j1(&r.peaks.acc, &u.peaks.acc)),
+                Some(j2(&r.peaks.acc_rms, &u.peaks.acc_rms)),
+            ),
+            None if !controlled => (Some(1.0), Some(1.0)),
+            None => (None, None),
+        };
+        (
+            self.index,
+            Ok(CaseResult {
+                indices: r.indices,
+                j1,
+                j2,
+                peaks: r.peaks,
+                uncontrolled_indices: unc.as_ref().map(|u| u.indices),
+                uncontrolled: unc.map(|u| u.peaks),
+                n_steps: r.n_steps,
+                histories: None,
+            }),
+        )
+    }
+}
+
+/// The run a lane steps.
+struct Slot {
+    /// Its case (index into the group's cases) and whether it is the uncontrolled run.
+    run: usize,
+    uncontrolled: bool,
+    st: LoopState,
+    /// Steps recorded.
+    samples: usize,
+}
+
+/// Running peaks and sums of squares over lanes (`outputs::Recorder::record`).
+struct Peaks<const W: usize> {
+    q: Vec<L<W>>,
+    qd: Vec<L<W>>,
+    acc: Vec<L<W>>,
+    acc2: Vec<L<W>>,
+    drift: Vec<L<W>>,
+    force: Vec<L<W>>,
+    force_physical: Vec<L<W>>,
+    force_physical2: Vec<L<W>>,
+}
+
+#[inline(always)]
+fn peak<const W: usize>(p: &mut [L<W>], a: &[L<W>]) {
+    for (pi, ai) in p.iter_mut().zip(a) {
+        for w in 0..W {
+            let m = ai[w].abs();
+            pi[w] = if m > pi[w] { m } else { pi[w] };
+        }
+    }
+}
+
+#[inline(always)]
+fn add_squares<const W: usize>(s: &mut [L<W>], a: &[L<W>]) {
+    for (si, ai) in s.iter_mut().zip(a) {
+        for w in 0..W {
+            si[w] += ai[w] * ai[w];
+        }
+    }
+}
+
+impl<const W: usize> Peaks<W> {
+    fn new(n: usize, nd: usize) -> Self {
+        let z = |len| vec![[0.0; W]; len];
+        Self {
+            q: z(n),
+            qd: z(n),
+            acc: z(n),
+            acc2: z(n),
+            drift: z(n),
+            force: z(nd),
+            force_physical: z(nd),
+            force_physical2: z(nd),
+        }
+    }
+
+    fn lists(&mut self) -> [&mut Vec<L<W>>; 8] {
+        [
+            &mut self.q,
+            &mut self.qd,
+            &mut self.acc,
+            &mut self.acc2,
+            &mut self.drift,
+            &mut self.force,
+            &mut self.force_physical,
+            &mut self.force_physical2,
+        ]
+    }
+
+    fn clear(&mut self, w: usize) {
+        for v in self.lists() {
+            for a in v.iter_mut() {
+                a[w] = 0.0;
+            }
+        }
+    }
+
+    /// Lane `w`'s values into the run's recorder.
+    fn store(&mut self, w: usize, st: &mut LoopState, samples: usize) {
+        let (p, count) = st.recorder.running_mut();
+        let dst = [
+            &mut p.q,
+            &mut p.qd,
+            &mut p.acc,
+            &mut p.acc_rms,
+            &mut p.drift,
+            &mut p.force,
+            &mut p.force_physical,
+            &mut p.force_physical_rms,
+        ];
+        for (d, s) in dst.into_iter().zip(self.lists()) {
+            for (a, b) in d.iter_mut().zip(s.iter()) {
+                *a = b[w];
+            }
+        }
+        *count = samples;
+    }
+}
+
+/// Everything the lanes hold.
+struct Lanes<const W: usize> {
+    kernel: Kernel<W>,
+    stages: Stages<W>,
+    y: Vec<L<W>>,
+    v: Vec<L<W>>,
+    acc: Vec<L<W>>,
+    drift: Vec<L<W>>,
+    peaks: Peaks<W>,
+    slots: Vec<Option<Slot>>,
+    /// Per lane: the ground acceleration of the step (0 for an idle lane).
+    ag: L<W>,
+    /// Scratch of a sample (one lane's measurements).
+    q: Vec<f64>,
+    qd: Vec<f64>,
+    acc1: Vec<f64>,
+    f1: Vec<f64>,
+    fp1: Vec<f64>,
+}
+
+/// Why the group stopped early.
+struct Stop;
+
+impl<const W: usize> Lanes<W> {
+    fn new(top: &Topology) -> Self {
+        let kernel = Kernel::<W>::new(top.n, &top.kinds);
+        let (n, nd, len) = (kernel.n, kernel.nd, kernel.len());
+        Self {
+            stages: Stages::new(len),
+            y: vec![[0.0; W]; len],
+            v: vec![[0.0; W]; nd],
+            acc: vec![[0.0; W]; n],
+            drift: vec![[0.0; W]; n],
+            peaks: Peaks::new(n, nd),
+            slots: (0..W).map(|_| None).collect(),
+            ag: [0.0; W],
+            q: vec![0.0; n],
+            qd: vec![0.0; n],
+            acc1: vec![0.0; n],
+            f1: vec![0.0; nd],
+            fp1: vec![0.0; nd],
+            kernel,
+        }
+    }
+
+    /// Lane `w` takes the run `slot` of `cr` from rest.
+    fn load(&mut self, w: usize, cr: &CaseRun, slot: Slot) {
+        let p = cr.problem(slot.uncontrolled);
+        let models: Vec<_> = p
+            .dampers
+            .dampers()
+            .iter()
+            .map(|d| match &d.model {
+                Damper::BoucWen(m) => (m, 1.0 / d.s_l(), d.s_f()),
+                // The planner groups Bouc-Wen dampers only.
+                _ => unreachable!("a lane group of Bouc-Wen dampers only"),
+            })
+            .collect();
+        self.kernel
+            .set(w, p.plant, &models, p.settings.uncontrolled);
+        for (a, &b) in self.y.iter_mut().zip(slot.st.state()) {
+            a[w] = b;
+        }
+        for (a, &b) in self.v.iter_mut().zip(&slot.st.held.v) {
+            a[w] = b;
+        }
+        self.peaks.clear(w);
+        self.slots[w] = Some(slot);
+    }
+
+    /// Lane `w` idle; its run back.
+    fn unload(&mut self, w: usize) -> Slot {
+        self.kernel.clear(w);
+        for v in [&mut self.y, &mut self.v] {
+            for a in v.iter_mut() {
+                a[w] = 0.0;
+            }
+        }
+        self.ag[w] = 0.0;
+        self.slots[w].take().expect("an active lane")
+    }
+
+    /// Lane `w`'s state into its run's `LoopState`.
+    fn gather_state(&mut self, w: usize) {
+        if let Some(s) = self.slots[w].as_mut() {
+            for (a, b) in s.st.y.iter_mut().zip(&self.y) {
+                *a = b[w];
+            }
+        }
+    }
+
+    /// The first stage and outputs of every lane at its current step.
+    #[inline(always)]
+    fn first_stage(&mut self) {
+        self.kernel.first_stage(
+            &self.ag,
+            &self.v,
+            &self.y,
+            &mut self.stages.k1,
+            &mut self.acc,
+        );
+    }
+}
+
+/// Run the cases of one topology on this thread, `W` lanes at a time; their results
+/// in any order (each with its case index).
+#[inline(always)]
+pub(crate) fn run<const W: usize>(cases: Vec<(usize, Case)>, top: &Topology) -> Vec<Outcome> {
+    let mut runs: Vec<Option<CaseRun>> = cases
+        .into_iter()
+        .map(|(index, case)| {
+            Some(CaseRun {
+                index,
+                case,
+                unc_settings: None,
+                unc: None,
+                ctl: None,
+                left: 0,
+            })
+        })
+        .collect();
+    let mut out = Vec::with_capacity(runs.len());
+    let mut lanes = Lanes::<W>::new(top);
+    let mut queue: VecDeque<Slot> = VecDeque::new();
+    let mut next_case = 0;
+    match drive(&mut lanes, &mut runs, &mut queue, &mut next_case, &mut out) {
+        Ok(()) => {}
+        Err(Stop) => {
+            // Interrupted: every case not finished stops with the error.
+            for cr in runs.iter().flatten() {
+                let t = cr.case.ground.t0();
+                out.push((cr.index, Err(MrError::Interrupted { t })));
+            }
+        }
+    }
+    out
+}
+
+/// Start the case `r`: its controller bound (its errors first), then its runs queued
+/// (the uncontrolled one first), as `batch::run_case` orders them.
+fn start_case(
+    runs: &mut [Option<CaseRun>],
+    r: usize,
+    queue: &mut VecDeque<Slot>,
+    out: &mut Vec<Outcome>,
+) {
+    let cr = runs[r].as_mut().expect("a case not started");
+    cr.case.settings.decimate = None;
+    let controlled = cr.case.controller.is_some();
+    let ctl = {
+        let p = Problem {
+            plant: &cr.case.plant,
+            dampers: &cr.case.dampers,
+            ground: &cr.case.ground,
+            settings: &cr.case.settings,
+        };
+        let c = cr
+            .case
+            .controller
+            .as_mut()
+            .map(|b| b.as_mut() as &mut dyn Controller);
+        LoopState::new(&p, c, true)
+    };
+    let ctl = match ctl {
+        Ok(st) => st,
+        Err(e) => {
+            let index = cr.index;
+            runs[r] = None;
+            out.push((index, Err(e)));
+            return;
+        }
+    };
+    if cr.case.with_uncontrolled && controlled {
+        let mut s = cr.case.settings.clone();
+        s.uncontrolled = true;
+        s.decimate = None;
+        cr.unc_settings = Some(s);
+        match LoopState::new(&cr.problem(true), None, true) {
+            Ok(st) => {
+                cr.left += 1;
+                queue.push_back(Slot {
+                    run: r,
+                    uncontrolled: true,
+                    st,
+                    samples: 0,
+                });
+            }
+            Err(e) => cr.unc = Some(Err(e)),
+        }
+    }
+    cr.left += 1;
+    queue.push_back(Slot {
+        run: r,
+        uncontrolled: false,
+        st: ctl,
+        samples: 0,
+    });
+}
+
+/// A run's result into its case; the case's outcome once its runs are done.
+fn finish_run(
+    runs: &mut [Option<CaseRun>],
+    slot: &Slot,
+    result: Result<ClosedLoopResult, MrError>,
+    out: &mut Vec<Outcome>,
+) {
+    finish(runs, slot.run, slot.uncontrolled, result, out);
+}
+
+/// [`finish_run`] for the run of case `run` (`uncontrolled` or not).
+fn finish(
+    runs: &mut [Option<CaseRun>],
+    run: usize,
+    uncontrolled: bool,
+    result: Result<ClosedLoopResult, MrError>,
+    out: &mut Vec<Outcome>,
+) {
+    let cr = runs[run].as_mut().expect("a case running");
+    if uncontrolled {
+        cr.unc = Some(result);
+    } else {
+        cr.ctl = Some(result);
+    }
+    cr.left -= 1;
+    if cr.left == 0 {
+        let cr = runs[run].take().expect("a case running");
+        out.push(cr.outcome());
+    }
+}
+
+/// The lockstep loop (see the module docs).
+#[inline(always)]
+fn drive<const W: usize>(
+    lanes: &mut Lanes<W>,
+    runs: &mut [Option<CaseRun>],
+    queue: &mut VecDeque<Slot>,
+    next_case: &mut usize,
+    out: &mut Vec<Outcome>,
+) -> Result<(), Stop> {
+    let mut fresh = [false; W];
+    let mut h = [0.0; W];
+    let mut ag_half = [0.0; W];
+    let mut ag_end = [0.0; W];
+    loop {
+        // Idle lanes take the next runs.
+        for (w, f) in fresh.iter_mut().enumerate() {
+            if lanes.slots[w].is_some() {
+                continue;
+            }
+            while queue.is_empty() && *next_case < runs.len() {
+                if interrupt::requested() {
+                    return Err(Stop);
+                }
+                start_case(runs, *next_case, queue, out);
+                *next_case += 1;
+            }
+            if let Some(slot) = queue.pop_front() {
+                let cr = runs[slot.run].as_ref().expect("a case running");
+                lanes.load(w, cr, slot);
+                *f = true;
+            }
+        }
+        if lanes.slots.iter().all(|s| s.is_none()) {
+            return Ok(());
+        }
+        observe(lanes, runs, out);
+        // Polls and the end of each run.
+        for (w, f) in fresh.iter_mut().enumerate() {
+            let Some(slot) = lanes.slots[w].as_mut() else {
+                continue;
+            };
+            let mut check = false;
+            if !*f {
+                slot.st.to_poll -= 1;
+                if slot.st.to_poll == 0 {
+                    slot.st.to_poll = POLL_STEPS;
+                    check = true;
+                    if interrupt::requested() {
+                        return Err(Stop);
+                    }
+                }
+            }
+            *f = false;
+            let done = Some(slot.st.k) == slot.st.k_max;
+            if done && slot.st.k > 0 && slot.st.to_poll != POLL_STEPS {
+                check = true;
+            }
+            if check {
+                if let Err(e) = bound(lanes, runs, w) {
+                    let slot = lanes.unload(w);
+                    finish_run(runs, &slot, Err(e), out);
+                    continue;
+                }
+            }
+            if done {
+                lanes.gather_state(w);
+                let Slot {
+                    run,
+                    uncontrolled,
+                    mut st,
+                    samples,
+                } = lanes.unload(w);
+                lanes.peaks.store(w, &mut st, samples);
+                let result = {
+                    let cr = runs[run].as_ref().expect("a case running");
+                    st.finish(&cr.problem(uncontrolled))
+                };
+                finish(runs, run, uncontrolled, Ok(result), out);
+            }
+        }
+        if lanes.slots.iter().all(|s| s.is_none()) {
+            continue;
+        }
+        // One RK4 step of every lane.
+        for w in 0..W {
+            let Some(slot) = lanes.slots[w].as_ref() else {
+                h[w] = 0.0;
+                ag_half[w] = 0.0;
+                ag_end[w] = 0.0;
+                continue;
+            };
+            let ground = &runs[slot.run].as_ref().expect("a case running").case.ground;
+            let t = slot.st.t();
+            // The step as `t + dt - t`, like the scalar loop.
+            h[w] = (t + slot.st.dt) - t;
+            ag_half[w] = ground.at(t + 0.5 * h[w]);
+            ag_end[w] = ground.at(t + h[w]);
+        }
+        lanes.stages.finish(
+            &mut lanes.kernel,
+            &lanes.v,
+            &mut lanes.y,
+            &h,
+            &ag_half,
+            &ag_end,
+        );
+        let mut ok = [true; W];
+        for yi in &lanes.y {
+            for w in 0..W {
+                ok[w] &= yi[w].abs() < f64::INFINITY;
+            }
+        }
+        for w in 0..W {
+            if lanes.slots[w].is_none() {
+                continue;
+            }
+            if !ok[w] {
+                lanes.gather_state(w);
+                let slot = lanes.unload(w);
+                let t = slot.st.t() + h[w];
+                let e = check_finite(t, slot.st.state())
+                    .err()
+                    .expect("a non-finite state");
+                finish_run(runs, &slot, Err(e), out);
+                continue;
+            }
+            if let Some(s) = lanes.slots[w].as_mut() {
+                s.st.k += 1;
+            }
+        }
+    }
+}
+
+/// The plausibility bound of lane `w` at its current step.
+fn bound<const W: usize>(
+    lanes: &mut Lanes<W>,
+    runs: &[Option<CaseRun>],
+    w: usize,
+) -> Result<(), MrError> {
+    lanes.gather_state(w);
+    let slot = lanes.slots[w].as_ref().expect("an active lane");
+    let Some(b) = &slot.st.bound else {
+        return Ok(());
+    };
+    let cr = runs[slot.run].as_ref().expect("a case running");
+    let p = cr.problem(slot.uncontrolled);
+    let t = slot.st.t();
+    b.check(
+        p.plant,
+        t,
+        t - slot.st.t0,
+        p.ground.abs_integral_to(t),
+        slot.st.state(),
+    )
+}
+
+/// Observe the current step of every lane (`LoopState::observe` without failures,
+/// sensor models or external devices): outputs, the controller's sample and the
+/// clipped commands, the drifts and peaks. A lane whose controller fails stops.
+#[inline(always)]
+fn observe<const W: usize>(
+    lanes: &mut Lanes<W>,
+    runs: &mut [Option<CaseRun>],
+    out: &mut Vec<Outcome>,
+) {
+    let n = lanes.kernel.n;
+    for w in 0..W {
+        lanes.ag[w] = match lanes.slots[w].as_ref() {
+            Some(s) => {
+                let cr = runs[s.run].as_ref().expect("a case running");
+                cr.case.ground.at(s.st.t())
+            }
+            None => 0.0,
+        };
+    }
+    lanes.first_stage();
+    let mut changed = false;
+    for w in 0..W {
+        let Some(slot) = lanes.slots[w].as_mut() else {
+            continue;
+        };
+        let st = &mut slot.st;
+        let at_sample = st.to_sample == 0;
+        st.to_sample = if at_sample {
+            st.sample_every
+        } else {
+            st.to_sample
+        } - 1;
+        if !(st.sampled && at_sample) || slot.uncontrolled {
+            continue;
+        }
+        let cr = runs[slot.run].as_mut().expect("a case running");
+        let Some(c) = cr.case.controller.as_deref_mut() else {
+            continue;
+        };
+        let t = st.t();
+        let ground = &cr.case.ground;
+        let (vg, xg) = if c.reads_ground_motion() {
+            ground.motion_at(t)
+        } else {
+            (0.0, 0.0)
+        };
+        let y = &lanes.y;
+        for i in 0..n {
+            lanes.q[i] = y[i][w];
+            lanes.qd[i] = y[n + i][w];
+            lanes.acc1[i] = lanes.acc[i][w];
+        }
+        for i in 0..lanes.kernel.nd {
+            lanes.f1[i] = lanes.kernel.f[i][w];
+            lanes.fp1[i] = lanes.kernel.f_phys[i][w];
+        }
+        let truth = Measurements {
+            q: &lanes.q,
+            qd: &lanes.qd,
+            acc: &lanes.acc1,
+            ag: lanes.ag[w],
+            vg,
+            xg,
+            force: &lanes.f1,
+            force_physical: &lanes.fp1,
+        };
+        let sampled = c.sample(t, &truth, &mut st.v_new).and_then(|()| {
+            let mut moved = false;
+            for (i, &vi) in st.v_new.iter().enumerate() {
+                let clipped = clip_command(i, vi, st.lo[i], st.hi[i])?;
+                moved |= clipped != lanes.v[i][w];
+                lanes.v[i][w] = clipped;
+            }
+            Ok(moved)
+        });
+        match sampled {
+            Ok(moved) => changed |= moved,
+            Err(e) => {
+                let slot = lanes.unload(w);
+                finish_run(runs, &slot, Err(e), out);
+            }
+        }
+    }
+    if changed {
+        // Lanes whose commands did not change get the same bits again.
+        lanes.first_stage();
+    }
+    // Drifts (`Plant::drifts`) and the running peaks of every lane (an idle lane's
+    // are cleared when it takes a run).
+    let mut below = [0.0; W];
+    for i in 0..n {
+        for w in 0..W {
+            let qi = lanes.y[i][w];
+            lanes.drift[i][w] = qi - below[w];
+            below[w] = qi;
+        }
+    }
+    let p = &mut lanes.peaks;
+    let (n_, k) = (&lanes.y[..n], &lanes.y[n..2 * n]);
+    peak(&mut p.q, n_);
+    peak(&mut p.qd, k);
+    peak(&mut p.acc, &lanes.acc);
+    add_squares(&mut p.acc2, &lanes.acc);
+    peak(&mut p.drift, &lanes.drift);
+    peak(&mut p.force, &lanes.kernel.f);
+    peak(&mut p.force_physical, &lanes.kernel.f_phys);
+    add_squares(&mut p.force_physical2, &lanes.kernel.f_phys);
+    for s in lanes.slots.iter_mut().flatten() {
+        s.samples += 1;
+    }
+}
