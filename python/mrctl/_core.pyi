@@ -276,6 +276,11 @@ def simulate_batch(
     when ``histories``. An error carries the failing case's index as ``case``."""
     ...
 
+def lane_width() -> int:
+    """The runs a batch steps at a time on one core in SIMD lanes (8 with AVX-512,
+    else 4)."""
+    ...
+
 class ClosedLoop:
     """The closed loop stepped by the caller (one controller period at a time)."""
 

@@ -69,6 +69,9 @@ pub(crate) struct SettingsArgs<'py> {
     /// The factor of the plausibility bound (None: no bound).
     #[pyo3(item)]
     plausibility: Option<f64>,
+    /// In a batch, SIMD lanes where the case allows them (optional key; default on).
+    #[pyo3(item, default = true)]
+    lanes: bool,
 }
 
 /// One run as given from Python.
@@ -246,6 +249,7 @@ fn settings(
     };
     s.actuator = actuator;
     s.plausibility = a.plausibility;
+    s.lanes = a.lanes;
     if let Some(d) = &a.noise {
         sensor_dict(py, "noise", d, &mut s.sensors)?;
     }
@@ -532,6 +536,14 @@ pub fn simulate<'py>(py: Python<'py>, run: RunArgs<'py>) -> PyResult<Bound<'py, 
     let (r, signal) = py.detach(|| crate::interrupt::watching(main, || run_case(case)));
     let r = r.map_err(|e| crate::interrupt::run_error(py, e, signal, errors.as_ref()))?;
     case_dict(py, r, n, n_d, rtht, weight)
+}
+
+/// lane_width()
+///
+/// The runs a batch steps at a time on one core in SIMD lanes (8 with AVX-512, else 4).
+#[pyfunction]
+pub fn lane_width() -> usize {
+    mr_core::closed_loop::lane_width()
 }
 
 /// Mark an exception with the index of the batch case that raised it.

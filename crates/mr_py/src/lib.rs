@@ -27,6 +27,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     structures::register(m)?;
     m.add_function(wrap_pyfunction!(closed_loop::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(closed_loop::simulate_batch, m)?)?;
+    m.add_function(wrap_pyfunction!(closed_loop::lane_width, m)?)?;
     m.add_class::<stepping::ClosedLoopPy>()?;
     m.add_function(wrap_pyfunction!(actuator::state_space, m)?)?;
     m.add_function(wrap_pyfunction!(actuator::rtht_actuator_blocks, m)?)?;

@@ -217,6 +217,12 @@ class Settings:
         and device forces up to the structure's weight can give a dissipative
         structure; a numerical blow-up passes it while still finite. ``None``: no
         bound (a run with a caller's external device force has none). Default 10.0.
+    lanes : bool
+        In `mrctl.simulate_batch` (and the studies built on it), run the cases that
+        share a topology several at a time in SIMD lanes, with the same results
+        (linear structures with Bouc-Wen dampers, the ideal actuator, the loop's RK4,
+        ideal sensors, no failures, without histories; every other case runs one by
+        one anyway). ``False``: one by one. Default True.
 
     Examples
     --------
@@ -251,6 +257,7 @@ class Settings:
     measured: Sequence[str] | None = None
     ground_motion: str = "exact"
     plausibility: float | None = 10.0
+    lanes: bool = True
 
     @classmethod
     def names(cls) -> tuple[str, ...]:
@@ -294,7 +301,7 @@ class Settings:
             raise _bad("h_max", self.h_max, "must be > 0")
         if self.actuator not in ACTUATORS:
             raise _bad("actuator", self.actuator, "expected \"ideal\" or \"rtht\"")
-        for name in ("compensator", "with_uncontrolled"):
+        for name in ("compensator", "with_uncontrolled", "lanes"):
             if not isinstance(getattr(self, name), (bool, np.bool_)):
                 raise _bad(name, getattr(self, name), "must be a bool")
         _sensor_values("noise", self.noise, True)
@@ -338,4 +345,5 @@ class Settings:
                 "substeps": int(self.substeps), "rtol": float(self.rtol),
                 "atol": float(self.atol), "h_max": float(self.h_max),
                 "plausibility": (None if self.plausibility is None
-                                 else float(self.plausibility))}
+                                 else float(self.plausibility)),
+                "lanes": bool(self.lanes)}

@@ -13,6 +13,7 @@
 //! with `x`, `xdot` the structure's elongation over `S_L`. `|z|^n` is taken in lanes
 //! for `n = 1, 2`, lane by lane (`powi`, `powf`) otherwise.
 
+use super::simd::{abs, copysign, Lane, Simd};
 use crate::dampers::hysteresis::Power;
 use crate::dampers::BoucWen;
 
@@ -44,27 +45,28 @@ pub(crate) struct BoucWenLanes<const W: usize> {
     pub power: PowerKind,
     /// With the command filter (4.22): `v_f` a state; else `v_f = v`.
     pub filtered: bool,
-    alpha_a: [f64; W],
-    alpha_b: [f64; W],
-    c_a: [f64; W],
-    c_b: [f64; W],
-    k_a: [f64; W],
-    k_b: [f64; W],
-    x0: [f64; W],
-    phi: [f64; W],
-    beta: [f64; W],
-    kappa: [f64; W],
-    n: [f64; W],
-    eta: [f64; W],
+    alpha_a: Lane<W>,
+    alpha_b: Lane<W>,
+    c_a: Lane<W>,
+    c_b: Lane<W>,
+    k_a: Lane<W>,
+    k_b: Lane<W>,
+    x0: Lane<W>,
+    phi: Lane<W>,
+    beta: Lane<W>,
+    kappa: Lane<W>,
+    n: Lane<W>,
+    /// `-eta` (the scalar model's `-eta * (v_f - v)`).
+    neg_eta: Lane<W>,
     /// `1 / S_L` and `S_F`.
-    pub inv_s_l: [f64; W],
-    pub s_f: [f64; W],
+    pub inv_s_l: Lane<W>,
+    pub s_f: Lane<W>,
 }
 
 impl<const W: usize> BoucWenLanes<W> {
     /// Every lane zero (an idle lane computes zeros from a zero state).
     pub fn new(power: PowerKind, filtered: bool) -> Self {
-        let z = [0.0; W];
+        let z = Lane::ZERO;
         Self {
             power,
             filtered,
@@ -78,121 +80,135 @@ impl<const W: usize> BoucWenLanes<W> {
             phi: z,
             beta: z,
             kappa: z,
-            n: [1.0; W],
-            eta: z,
+            n: Lane::splat(1.0),
+            neg_eta: z,
             inv_s_l: z,
             s_f: z,
         }
     }
 
+    fn fields(&mut self) -> [&mut Lane<W>; 14] {
+        [
+            &mut self.alpha_a,
+            &mut self.alpha_b,
+            &mut self.c_a,
+            &mut self.c_b,
+            &mut self.k_a,
+            &mut self.k_b,
+            &mut self.x0,
+            &mut self.phi,
+            &mut self.beta,
+            &mut self.kappa,
+            &mut self.n,
+            &mut self.neg_eta,
+            &mut self.inv_s_l,
+            &mut self.s_f,
+        ]
+    }
+
     /// Lane `w` takes the model `m` with scales `1 / S_L`, `S_F`.
     pub fn set(&mut self, w: usize, m: &BoucWen, inv_s_l: f64, s_f: f64) {
-        self.alpha_a[w] = m.alpha_a;
-        self.alpha_b[w] = m.alpha_b;
-        self.c_a[w] = m.c_a;
-        self.c_b[w] = m.c_b;
-        self.k_a[w] = m.k_a;
-        self.k_b[w] = m.k_b;
-        self.x0[w] = m.x0;
-        self.phi[w] = m.law.phi;
-        self.beta[w] = m.law.beta;
-        self.kappa[w] = m.law.kappa;
-        self.n[w] = m.n();
-        self.eta[w] = m.eta().unwrap_or(0.0);
-        self.inv_s_l[w] = inv_s_l;
-        self.s_f[w] = s_f;
+        let values = [
+            m.alpha_a,
+            m.alpha_b,
+            m.c_a,
+            m.c_b,
+            m.k_a,
+            m.k_b,
+            m.x0,
+            m.law.phi,
+            m.law.beta,
+            m.law.kappa,
+            m.n(),
+            -m.eta().unwrap_or(0.0),
+            inv_s_l,
+            s_f,
+        ];
+        for (f, v) in self.fields().into_iter().zip(values) {
+            f[w] = v;
+        }
     }
 
     /// Lane `w` back to zeros (idle).
     pub fn clear(&mut self, w: usize) {
-        let idle = Self::new(self.power, self.filtered);
-        for (a, b) in [
-            (&mut self.alpha_a, &idle.alpha_a),
-            (&mut self.alpha_b, &idle.alpha_b),
-            (&mut self.c_a, &idle.c_a),
-            (&mut self.c_b, &idle.c_b),
-            (&mut self.k_a, &idle.k_a),
-            (&mut self.k_b, &idle.k_b),
-            (&mut self.x0, &idle.x0),
-            (&mut self.phi, &idle.phi),
-            (&mut self.beta, &idle.beta),
-            (&mut self.kappa, &idle.kappa),
-            (&mut self.n, &idle.n),
-            (&mut self.eta, &idle.eta),
-            (&mut self.inv_s_l, &idle.inv_s_l),
-            (&mut self.s_f, &idle.s_f),
-        ] {
-            a[w] = b[w];
+        for f in self.fields() {
+            f[w] = 0.0;
         }
+        self.n[w] = 1.0;
     }
 
     /// `|z|^n` per lane.
     #[inline(always)]
-    fn abs_pow(&self, z: &[f64; W]) -> [f64; W] {
-        let mut p = [0.0; W];
+    fn abs_pow<S: Simd<W>>(&self, z: S::V) -> S::V {
+        let a = abs::<S, W>(z);
         match self.power {
-            PowerKind::One => {
-                for w in 0..W {
-                    p[w] = z[w].abs();
-                }
-            }
-            PowerKind::Two => {
-                for w in 0..W {
-                    let a = z[w].abs();
-                    p[w] = a * a;
-                }
-            }
+            PowerKind::One => a,
+            PowerKind::Two => S::mul(a, a),
             PowerKind::Int(k) => {
+                let mut p = Lane::ZERO;
+                S::store(&mut p, a);
                 for w in 0..W {
-                    p[w] = z[w].abs().powi(k);
+                    p[w] = p[w].powi(k);
                 }
+                S::load(&p)
             }
             PowerKind::Real => {
+                let mut p = Lane::ZERO;
+                S::store(&mut p, a);
                 for w in 0..W {
-                    p[w] = z[w].abs().powf(self.n[w]);
+                    p[w] = p[w].powf(self.n[w]);
                 }
+                S::load(&p)
             }
         }
-        p
     }
 
     /// State derivatives `(dz, dv_f)` and the physical force at state `(z, v_f)`,
     /// elongation `x`, rate `xdot` (the structure's: divided by `S_L` here) and held
     /// command `v`.
     #[inline(always)]
-    #[allow(clippy::too_many_arguments)]
-    pub fn evaluate(
+    pub fn evaluate<S: Simd<W>>(
         &self,
-        z: &[f64; W],
-        vf: &[f64; W],
-        x: &[f64; W],
-        xdot: &[f64; W],
-        v: &[f64; W],
-        dz: &mut [f64; W],
-        dvf: &mut [f64; W],
-        force: &mut [f64; W],
-    ) {
-        let p = self.abs_pow(z);
-        for w in 0..W {
-            let ux = x[w] * self.inv_s_l[w];
-            let uxd = xdot[w] * self.inv_s_l[w];
-            dz[w] = (self.kappa[w] * uxd - self.beta[w] * uxd * p[w])
-                - self.phi[w] * uxd.abs() * p[w].copysign(z[w]);
-            let e = if self.filtered { vf[w] } else { v[w] };
-            dvf[w] = if self.filtered {
-                -self.eta[w] * (vf[w] - v[w])
-            } else {
-                0.0
-            };
-            force[w] = (self.c_a[w] + self.c_b[w] * e) * uxd
-                + (self.k_a[w] + self.k_b[w] * e) * (ux - self.x0[w])
-                + (self.alpha_a[w] + self.alpha_b[w] * e) * z[w];
-        }
+        z: S::V,
+        vf: S::V,
+        x: S::V,
+        xdot: S::V,
+        v: S::V,
+    ) -> (S::V, S::V, S::V) {
+        let g = S::load(&self.inv_s_l);
+        let (ux, uxd) = (S::mul(x, g), S::mul(xdot, g));
+        let p = self.abs_pow::<S>(z);
+        let l = |a: &Lane<W>| S::load(a);
+        // (kappa xdot - beta xdot p) - phi |xdot| sgn(z) p
+        let lin = S::sub(
+            S::mul(l(&self.kappa), uxd),
+            S::mul(S::mul(l(&self.beta), uxd), p),
+        );
+        let hys = S::mul(
+            S::mul(l(&self.phi), abs::<S, W>(uxd)),
+            copysign::<S, W>(p, z),
+        );
+        let dz = S::sub(lin, hys);
+        let (e, dvf) = if self.filtered {
+            (vf, S::mul(l(&self.neg_eta), S::sub(vf, v)))
+        } else {
+            (v, S::splat(0.0))
+        };
+        let lin_law = |a: &Lane<W>, b: &Lane<W>| S::add(l(a), S::mul(l(b), e));
+        let force = S::add(
+            S::add(
+                S::mul(lin_law(&self.c_a, &self.c_b), uxd),
+                S::mul(lin_law(&self.k_a, &self.k_b), S::sub(ux, l(&self.x0))),
+            ),
+            S::mul(lin_law(&self.alpha_a, &self.alpha_b), z),
+        );
+        (dz, dvf, force)
     }
 }
 
 #[cfg(test)]
 mod tests {
+    use super::super::simd::Portable;
     use super::*;
     use crate::closed_loop::damper_set::{Damper, DamperEval, DamperSet, ScaledDamper, Uniform};
 
@@ -227,8 +243,7 @@ mod tests {
             let x = [1e-3, -2e-3, 5e-4, 0.0];
             let xd = [0.05, 0.01, -0.2, 0.0];
             let v = [5.0, 0.0, 2.5, 1.0];
-            let (mut dz, mut dvf, mut f) = ([0.0; 4], [0.0; 4], [0.0; 4]);
-            l.evaluate(&z, &vf, &x, &xd, &v, &mut dz, &mut dvf, &mut f);
+            let (dz, dvf, f) = l.evaluate::<Portable>(z, vf, x, xd, v);
             for w in 0..4 {
                 let (mut ds, mut fp, mut fa) = ([0.0; 2], [0.0], [0.0]);
                 u.evaluate(

@@ -15,7 +15,8 @@
 
 use std::collections::VecDeque;
 
-use super::kernel::{Kernel, Stages, L};
+use super::kernel::{Kernel, Stages};
+use super::simd::{Lane, Simd};
 use super::Topology;
 use crate::closed_loop::batch::{Case, CaseResult};
 use crate::closed_loop::controller::{clip_command, Controller, Measurements};
@@ -107,38 +108,38 @@ struct Slot {
 
 /// Running peaks and sums of squares over lanes (`outputs::Recorder::record`).
 struct Peaks<const W: usize> {
-    q: Vec<L<W>>,
-    qd: Vec<L<W>>,
-    acc: Vec<L<W>>,
-    acc2: Vec<L<W>>,
-    drift: Vec<L<W>>,
-    force: Vec<L<W>>,
-    force_physical: Vec<L<W>>,
-    force_physical2: Vec<L<W>>,
+    q: Vec<Lane<W>>,
+    qd: Vec<Lane<W>>,
+    acc: Vec<Lane<W>>,
+    acc2: Vec<Lane<W>>,
+    drift: Vec<Lane<W>>,
+    force: Vec<Lane<W>>,
+    force_physical: Vec<Lane<W>>,
+    force_physical2: Vec<Lane<W>>,
 }
 
 #[inline(always)]
-fn peak<const W: usize>(p: &mut [L<W>], a: &[L<W>]) {
+fn peak<S: Simd<W>, const W: usize>(p: &mut [Lane<W>], a: &[Lane<W>]) {
     for (pi, ai) in p.iter_mut().zip(a) {
-        for w in 0..W {
-            let m = ai[w].abs();
-            pi[w] = if m > pi[w] { m } else { pi[w] };
-        }
+        // `if |a| > p { |a| } else { p }`
+        S::store(
+            pi,
+            S::max(super::simd::abs::<S, W>(S::load(ai)), S::load(pi)),
+        );
     }
 }
 
 #[inline(always)]
-fn add_squares<const W: usize>(s: &mut [L<W>], a: &[L<W>]) {
+fn add_squares<S: Simd<W>, const W: usize>(s: &mut [Lane<W>], a: &[Lane<W>]) {
     for (si, ai) in s.iter_mut().zip(a) {
-        for w in 0..W {
-            si[w] += ai[w] * ai[w];
-        }
+        let x = S::load(ai);
+        S::store(si, S::add(S::load(si), S::mul(x, x)));
     }
 }
 
 impl<const W: usize> Peaks<W> {
     fn new(n: usize, nd: usize) -> Self {
-        let z = |len| vec![[0.0; W]; len];
+        let z = |len| vec![Lane::ZERO; len];
         Self {
             q: z(n),
             qd: z(n),
@@ -151,7 +152,7 @@ impl<const W: usize> Peaks<W> {
         }
     }
 
-    fn lists(&mut self) -> [&mut Vec<L<W>>; 8] {
+    fn lists(&mut self) -> [&mut Vec<Lane<W>>; 8] {
         [
             &mut self.q,
             &mut self.qd,
@@ -198,14 +199,14 @@ impl<const W: usize> Peaks<W> {
 struct Lanes<const W: usize> {
     kernel: Kernel<W>,
     stages: Stages<W>,
-    y: Vec<L<W>>,
-    v: Vec<L<W>>,
-    acc: Vec<L<W>>,
-    drift: Vec<L<W>>,
+    y: Vec<Lane<W>>,
+    v: Vec<Lane<W>>,
+    acc: Vec<Lane<W>>,
+    drift: Vec<Lane<W>>,
     peaks: Peaks<W>,
     slots: Vec<Option<Slot>>,
     /// Per lane: the ground acceleration of the step (0 for an idle lane).
-    ag: L<W>,
+    ag: Lane<W>,
     /// Scratch of a sample (one lane's measurements).
     q: Vec<f64>,
     qd: Vec<f64>,
@@ -223,13 +224,13 @@ impl<const W: usize> Lanes<W> {
         let (n, nd, len) = (kernel.n, kernel.nd, kernel.len());
         Self {
             stages: Stages::new(len),
-            y: vec![[0.0; W]; len],
-            v: vec![[0.0; W]; nd],
-            acc: vec![[0.0; W]; n],
-            drift: vec![[0.0; W]; n],
+            y: vec![Lane::ZERO; len],
+            v: vec![Lane::ZERO; nd],
+            acc: vec![Lane::ZERO; n],
+            drift: vec![Lane::ZERO; n],
             peaks: Peaks::new(n, nd),
             slots: (0..W).map(|_| None).collect(),
-            ag: [0.0; W],
+            ag: Lane::ZERO,
             q: vec![0.0; n],
             qd: vec![0.0; n],
             acc1: vec![0.0; n],
@@ -287,8 +288,8 @@ impl<const W: usize> Lanes<W> {
 
     /// The first stage and outputs of every lane at its current step.
     #[inline(always)]
-    fn first_stage(&mut self) {
-        self.kernel.first_stage(
+    fn first_stage<S: Simd<W>>(&mut self) {
+        self.kernel.first_stage::<S>(
             &self.ag,
             &self.v,
             &self.y,
@@ -301,7 +302,10 @@ impl<const W: usize> Lanes<W> {
 /// Run the cases of one topology on this thread, `W` lanes at a time; their results
 /// in any order (each with its case index).
 #[inline(always)]
-pub(crate) fn run<const W: usize>(cases: Vec<(usize, Case)>, top: &Topology) -> Vec<Outcome> {
+pub(crate) fn run<S: Simd<W>, const W: usize>(
+    cases: Vec<(usize, Case)>,
+    top: &Topology,
+) -> Vec<Outcome> {
     let mut runs: Vec<Option<CaseRun>> = cases
         .into_iter()
         .map(|(index, case)| {
@@ -319,7 +323,7 @@ pub(crate) fn run<const W: usize>(cases: Vec<(usize, Case)>, top: &Topology) -> 
     let mut lanes = Lanes::<W>::new(top);
     let mut queue: VecDeque<Slot> = VecDeque::new();
     let mut next_case = 0;
-    match drive(&mut lanes, &mut runs, &mut queue, &mut next_case, &mut out) {
+    match drive::<S, W>(&mut lanes, &mut runs, &mut queue, &mut next_case, &mut out) {
         Ok(()) => {}
         Err(Stop) => {
             // Interrupted: every case not finished stops with the error.
@@ -426,7 +430,7 @@ fn finish(
 
 /// The lockstep loop (see the module docs).
 #[inline(always)]
-fn drive<const W: usize>(
+fn drive<S: Simd<W>, const W: usize>(
     lanes: &mut Lanes<W>,
     runs: &mut [Option<CaseRun>],
     queue: &mut VecDeque<Slot>,
@@ -434,9 +438,10 @@ fn drive<const W: usize>(
     out: &mut Vec<Outcome>,
 ) -> Result<(), Stop> {
     let mut fresh = [false; W];
-    let mut h = [0.0; W];
-    let mut ag_half = [0.0; W];
-    let mut ag_end = [0.0; W];
+    let mut h = Lane::<W>::ZERO;
+    let mut h6 = Lane::<W>::ZERO;
+    let mut ag_half = Lane::<W>::ZERO;
+    let mut ag_end = Lane::<W>::ZERO;
     loop {
         // Idle lanes take the next runs.
         for (w, f) in fresh.iter_mut().enumerate() {
@@ -459,7 +464,7 @@ fn drive<const W: usize>(
         if lanes.slots.iter().all(|s| s.is_none()) {
             return Ok(());
         }
-        observe(lanes, runs, out);
+        observe::<S, W>(lanes, runs, out);
         // Polls and the end of each run.
         for (w, f) in fresh.iter_mut().enumerate() {
             let Some(slot) = lanes.slots[w].as_mut() else {
@@ -511,6 +516,7 @@ fn drive<const W: usize>(
         for w in 0..W {
             let Some(slot) = lanes.slots[w].as_ref() else {
                 h[w] = 0.0;
+                h6[w] = 0.0;
                 ag_half[w] = 0.0;
                 ag_end[w] = 0.0;
                 continue;
@@ -519,34 +525,36 @@ fn drive<const W: usize>(
             let t = slot.st.t();
             // The step as `t + dt - t`, like the scalar loop.
             h[w] = (t + slot.st.dt) - t;
+            h6[w] = h[w] / 6.0;
             ag_half[w] = ground.at(t + 0.5 * h[w]);
             ag_end[w] = ground.at(t + h[w]);
         }
-        lanes.stages.finish(
+        lanes.stages.finish::<S>(
             &mut lanes.kernel,
             &lanes.v,
             &mut lanes.y,
             &h,
+            &h6,
             &ag_half,
             &ag_end,
         );
-        let mut ok = [true; W];
+        // `y - y` is 0 for a finite `y`, NaN otherwise.
+        let mut nan = S::splat(0.0);
         for yi in &lanes.y {
-            for w in 0..W {
-                ok[w] &= yi[w].abs() < f64::INFINITY;
-            }
+            let a = S::load(yi);
+            nan = S::add(nan, S::sub(a, a));
         }
+        let mut ok = Lane::<W>::ZERO;
+        S::store(&mut ok, nan);
         for w in 0..W {
             if lanes.slots[w].is_none() {
                 continue;
             }
-            if !ok[w] {
+            if ok[w] != 0.0 {
                 lanes.gather_state(w);
                 let slot = lanes.unload(w);
                 let t = slot.st.t() + h[w];
-                let e = check_finite(t, slot.st.state())
-                    .err()
-                    .expect("a non-finite state");
+                let e = check_finite(t, slot.st.state()).expect_err("a non-finite state");
                 finish_run(runs, &slot, Err(e), out);
                 continue;
             }
@@ -584,7 +592,7 @@ fn bound<const W: usize>(
 /// sensor models or external devices): outputs, the controller's sample and the
 /// clipped commands, the drifts and peaks. A lane whose controller fails stops.
 #[inline(always)]
-fn observe<const W: usize>(
+fn observe<S: Simd<W>, const W: usize>(
     lanes: &mut Lanes<W>,
     runs: &mut [Option<CaseRun>],
     out: &mut Vec<Outcome>,
@@ -599,7 +607,7 @@ fn observe<const W: usize>(
             None => 0.0,
         };
     }
-    lanes.first_stage();
+    lanes.first_stage::<S>();
     let mut changed = false;
     for w in 0..W {
         let Some(slot) = lanes.slots[w].as_mut() else {
@@ -665,28 +673,26 @@ fn observe<const W: usize>(
     }
     if changed {
         // Lanes whose commands did not change get the same bits again.
-        lanes.first_stage();
+        lanes.first_stage::<S>();
     }
     // Drifts (`Plant::drifts`) and the running peaks of every lane (an idle lane's
     // are cleared when it takes a run).
-    let mut below = [0.0; W];
+    let mut below = S::splat(0.0);
     for i in 0..n {
-        for w in 0..W {
-            let qi = lanes.y[i][w];
-            lanes.drift[i][w] = qi - below[w];
-            below[w] = qi;
-        }
+        let qi = S::load(&lanes.y[i]);
+        S::store(&mut lanes.drift[i], S::sub(qi, below));
+        below = qi;
     }
     let p = &mut lanes.peaks;
-    let (n_, k) = (&lanes.y[..n], &lanes.y[n..2 * n]);
-    peak(&mut p.q, n_);
-    peak(&mut p.qd, k);
-    peak(&mut p.acc, &lanes.acc);
-    add_squares(&mut p.acc2, &lanes.acc);
-    peak(&mut p.drift, &lanes.drift);
-    peak(&mut p.force, &lanes.kernel.f);
-    peak(&mut p.force_physical, &lanes.kernel.f_phys);
-    add_squares(&mut p.force_physical2, &lanes.kernel.f_phys);
+    let (q, qd) = (&lanes.y[..n], &lanes.y[n..2 * n]);
+    peak::<S, W>(&mut p.q, q);
+    peak::<S, W>(&mut p.qd, qd);
+    peak::<S, W>(&mut p.acc, &lanes.acc);
+    add_squares::<S, W>(&mut p.acc2, &lanes.acc);
+    peak::<S, W>(&mut p.drift, &lanes.drift);
+    peak::<S, W>(&mut p.force, &lanes.kernel.f);
+    peak::<S, W>(&mut p.force_physical, &lanes.kernel.f_phys);
+    add_squares::<S, W>(&mut p.force_physical2, &lanes.kernel.f_phys);
     for s in lanes.slots.iter_mut().flatten() {
         s.samples += 1;
     }

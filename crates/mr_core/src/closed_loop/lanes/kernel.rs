@@ -1,48 +1,48 @@
 //! The loop's right-hand side and RK4 step over `W` lanes (structure of arrays: every
-//! quantity a `[f64; W]`, lane `w` one run): the linear structure (4.15) with
-//! Bouc-Wen dampers and the ideal actuator, each lane with its own matrices,
-//! dampers, ground acceleration, step and held commands.
+//! quantity a [`Lane`], lane `w` one run): the linear structure (4.15) with Bouc-Wen
+//! dampers and the ideal actuator, each lane with its own matrices, dampers, ground
+//! acceleration, step and held commands; the vector operations of `S`
+//! ([`super::simd`]).
 //!
 //! Each lane repeats the scalar engine's arithmetic operation for operation
 //! (`rhs.rs`, `integrate.rs`, `Plant::acceleration`): the same bits as a run of
 //! `simulate`, whatever the other lanes hold.
 
 use super::bouc_wen::{BoucWenLanes, PowerKind};
+use super::simd::{Lane, Simd};
 use crate::closed_loop::plant::Plant;
 use crate::dampers::BoucWen;
-
-/// A lane quantity.
-pub(crate) type L<const W: usize> = [f64; W];
 
 /// The structure of a group (sizes, exponent kinds) and every lane's parameters.
 #[derive(Debug, Clone)]
 pub(crate) struct Kernel<const W: usize> {
     pub n: usize,
     pub nd: usize,
-    /// Per lane: `M^-1 K`, `M^-1 C` (`n x n`), `M^-1 G_s` (`n x n_d`), `L_s`, `D_s`.
-    k: Vec<L<W>>,
-    c: Vec<L<W>>,
-    g: Vec<L<W>>,
-    pub l: Vec<L<W>>,
-    d: Vec<L<W>>,
+    /// Per lane: `M^-1 K`, `M^-1 C` (`n x n`), `M^-1 G_s` (`n x n_d`), `-L_s`, `L_s`,
+    /// `D_s`.
+    k: Vec<Lane<W>>,
+    c: Vec<Lane<W>>,
+    g: Vec<Lane<W>>,
+    neg_l: Vec<Lane<W>>,
+    l: Vec<Lane<W>>,
+    d: Vec<Lane<W>>,
     /// One per damper location.
     pub dampers: Vec<BoucWenLanes<W>>,
-    /// Per lane: the uncontrolled structure (no damper force, damper states frozen).
-    pub uncontrolled: [bool; W],
+    /// Per lane: all bits set, or none for the uncontrolled structure (no damper
+    /// force, damper states frozen).
+    keep: Lane<W>,
     /// Scratch: elongations and rates, physical and applied forces.
-    x: Vec<L<W>>,
-    xdot: Vec<L<W>>,
-    pub f_phys: Vec<L<W>>,
-    pub f: Vec<L<W>>,
+    x: Vec<Lane<W>>,
+    xdot: Vec<Lane<W>>,
+    pub f_phys: Vec<Lane<W>>,
+    pub f: Vec<Lane<W>>,
 }
 
 /// `out = y + h k` per component and lane (`crate::ode::axpy`).
 #[inline(always)]
-fn axpy<const W: usize>(out: &mut [L<W>], y: &[L<W>], h: &L<W>, k: &[L<W>]) {
+fn axpy<S: Simd<W>, const W: usize>(out: &mut [Lane<W>], y: &[Lane<W>], h: S::V, k: &[Lane<W>]) {
     for ((o, a), b) in out.iter_mut().zip(y).zip(k) {
-        for w in 0..W {
-            o[w] = a[w] + h[w] * b[w];
-        }
+        S::store(o, S::add(S::load(a), S::mul(h, S::load(b))));
     }
 }
 
@@ -51,20 +51,21 @@ impl<const W: usize> Kernel<W> {
     /// every lane idle (zeros).
     pub fn new(n: usize, kinds: &[(PowerKind, bool)]) -> Self {
         let nd = kinds.len();
-        let z = |len: usize| vec![[0.0; W]; len];
+        let z = |len: usize| vec![Lane::ZERO; len];
         Self {
             n,
             nd,
             k: z(n * n),
             c: z(n * n),
             g: z(n * nd),
+            neg_l: z(n),
             l: z(n),
             d: z(nd * n),
             dampers: kinds
                 .iter()
                 .map(|&(p, f)| BoucWenLanes::new(p, f))
                 .collect(),
-            uncontrolled: [false; W],
+            keep: Lane::ZERO,
             x: z(nd),
             xdot: z(nd),
             f_phys: z(nd),
@@ -98,10 +99,17 @@ impl<const W: usize> Kernel<W> {
                 a[w] = b;
             }
         }
+        for (a, &b) in self.neg_l.iter_mut().zip(plant.l_s()) {
+            a[w] = -b;
+        }
         for (lanes, &(m, inv_s_l, s_f)) in self.dampers.iter_mut().zip(models) {
             lanes.set(w, m, inv_s_l, s_f);
         }
-        self.uncontrolled[w] = uncontrolled;
+        self.keep[w] = if uncontrolled {
+            0.0
+        } else {
+            f64::from_bits(u64::MAX)
+        };
     }
 
     /// Lane `w` idle: zeros everywhere.
@@ -110,6 +118,7 @@ impl<const W: usize> Kernel<W> {
             &mut self.k,
             &mut self.c,
             &mut self.g,
+            &mut self.neg_l,
             &mut self.l,
             &mut self.d,
         ] {
@@ -120,13 +129,19 @@ impl<const W: usize> Kernel<W> {
         for d in &mut self.dampers {
             d.clear(w);
         }
-        self.uncontrolled[w] = false;
+        self.keep[w] = 0.0;
     }
 
     /// `dy = f(t, y)` with the ground accelerations `ag` and held commands `v`; the
     /// forces of the evaluation stay in `self.f_phys`, `self.f` (`Rhs::stage`).
     #[inline(always)]
-    pub fn stage(&mut self, ag: &L<W>, v: &[L<W>], y: &[L<W>], dy: &mut [L<W>]) {
+    pub fn stage<S: Simd<W>>(
+        &mut self,
+        ag: &Lane<W>,
+        v: &[Lane<W>],
+        y: &[Lane<W>],
+        dy: &mut [Lane<W>],
+    ) {
         let (n, nd) = (self.n, self.nd);
         let (q, rest) = y.split_at(n);
         let (qd, s) = rest.split_at(n);
@@ -134,65 +149,49 @@ impl<const W: usize> Kernel<W> {
         let (dqd, ds) = rest.split_at_mut(n);
         // Elongations x = D_s q, xdot = D_s q' (`Plant::elongations_sized`).
         for i in 0..nd {
-            let (mut a, mut b) = ([0.0; W], [0.0; W]);
+            let (mut a, mut b) = (S::splat(0.0), S::splat(0.0));
             let row = &self.d[i * n..(i + 1) * n];
             for j in 0..n {
-                for w in 0..W {
-                    a[w] += row[j][w] * q[j][w];
-                    b[w] += row[j][w] * qd[j][w];
-                }
+                let dij = S::load(&row[j]);
+                a = S::add(a, S::mul(dij, S::load(&q[j])));
+                b = S::add(b, S::mul(dij, S::load(&qd[j])));
             }
-            self.x[i] = a;
-            self.xdot[i] = b;
+            S::store(&mut self.x[i], a);
+            S::store(&mut self.xdot[i], b);
         }
-        let unc = self.uncontrolled;
+        let keep = S::load(&self.keep);
         for (i, bw) in self.dampers.iter().enumerate() {
-            let (mut dz, mut dvf, mut fp) = ([0.0; W], [0.0; W], [0.0; W]);
-            bw.evaluate(
-                &s[2 * i],
-                &s[2 * i + 1],
-                &self.x[i],
-                &self.xdot[i],
-                &v[i],
-                &mut dz,
-                &mut dvf,
-                &mut fp,
+            let (dz, dvf, fp) = bw.evaluate::<S>(
+                S::load(&s[2 * i]),
+                S::load(&s[2 * i + 1]),
+                S::load(&self.x[i]),
+                S::load(&self.xdot[i]),
+                S::load(&v[i]),
             );
             // Uncontrolled: zero forces and frozen states (`Rhs::damper_forces`).
-            let mut fa = [0.0; W];
-            for w in 0..W {
-                let off = unc[w];
-                fa[w] = if off { 0.0 } else { bw.s_f[w] * fp[w] };
-                fp[w] = if off { 0.0 } else { fp[w] };
-                dz[w] = if off { 0.0 } else { dz[w] };
-                dvf[w] = if off { 0.0 } else { dvf[w] };
-            }
-            ds[2 * i] = dz;
-            ds[2 * i + 1] = dvf;
-            self.f_phys[i] = fp;
-            self.f[i] = fa;
+            let fa = S::mul(S::load(&bw.s_f), fp);
+            S::store(&mut ds[2 * i], S::and(dz, keep));
+            S::store(&mut ds[2 * i + 1], S::and(dvf, keep));
+            S::store(&mut self.f_phys[i], S::and(fp, keep));
+            S::store(&mut self.f[i], S::and(fa, keep));
         }
         dq.copy_from_slice(qd);
         // q'' = -L_s a_g - sum_j (K_ij q_j + C_ij q'_j) + sum_j G_ij f_j, row by row
         // (`Plant::acceleration_n`).
-        for i in 0..n {
-            let mut a = [0.0; W];
-            for w in 0..W {
-                a[w] = -self.l[i][w] * ag[w];
-            }
+        let agv = S::load(ag);
+        for (i, out) in dqd.iter_mut().enumerate() {
+            let mut a = S::mul(S::load(&self.neg_l[i]), agv);
             let (kr, cr) = (&self.k[i * n..(i + 1) * n], &self.c[i * n..(i + 1) * n]);
-            for j in 0..n {
-                for w in 0..W {
-                    a[w] -= kr[j][w] * q[j][w] + cr[j][w] * qd[j][w];
-                }
+            for ((kj, cj), (qj, qdj)) in kr.iter().zip(cr).zip(q.iter().zip(qd)) {
+                let kq = S::mul(S::load(kj), S::load(qj));
+                let cq = S::mul(S::load(cj), S::load(qdj));
+                a = S::sub(a, S::add(kq, cq));
             }
             let gr = &self.g[i * nd..(i + 1) * nd];
-            for j in 0..nd {
-                for w in 0..W {
-                    a[w] += gr[j][w] * self.f[j][w];
-                }
+            for (gj, fj) in gr.iter().zip(&self.f) {
+                a = S::add(a, S::mul(S::load(gj), S::load(fj)));
             }
-            dqd[i] = a;
+            S::store(out, a);
         }
     }
 
@@ -200,20 +199,20 @@ impl<const W: usize> Kernel<W> {
     /// accelerations into `acc`; the forces in `self.f_phys`, `self.f`
     /// (`Rhs::first_stage`).
     #[inline(always)]
-    pub fn first_stage(
+    pub fn first_stage<S: Simd<W>>(
         &mut self,
-        ag: &L<W>,
-        v: &[L<W>],
-        y: &[L<W>],
-        k1: &mut [L<W>],
-        acc: &mut [L<W>],
+        ag: &Lane<W>,
+        v: &[Lane<W>],
+        y: &[Lane<W>],
+        k1: &mut [Lane<W>],
+        acc: &mut [Lane<W>],
     ) {
-        self.stage(ag, v, y, k1);
+        self.stage::<S>(ag, v, y, k1);
         let n = self.n;
+        let agv = S::load(ag);
         for i in 0..n {
-            for w in 0..W {
-                acc[i][w] = k1[n + i][w] + self.l[i][w] * ag[w];
-            }
+            let la = S::mul(S::load(&self.l[i]), agv);
+            S::store(&mut acc[i], S::add(S::load(&k1[n + i]), la));
         }
     }
 }
@@ -221,16 +220,16 @@ impl<const W: usize> Kernel<W> {
 /// Classic RK4 buffers over lanes (`integrate::Stages`).
 #[derive(Debug, Clone)]
 pub(crate) struct Stages<const W: usize> {
-    pub k1: Vec<L<W>>,
-    k2: Vec<L<W>>,
-    k3: Vec<L<W>>,
-    k4: Vec<L<W>>,
-    tmp: Vec<L<W>>,
+    pub k1: Vec<Lane<W>>,
+    k2: Vec<Lane<W>>,
+    k3: Vec<Lane<W>>,
+    k4: Vec<Lane<W>>,
+    tmp: Vec<Lane<W>>,
 }
 
 impl<const W: usize> Stages<W> {
     pub fn new(len: usize) -> Self {
-        let z = || vec![[0.0; W]; len];
+        let z = || vec![Lane::ZERO; len];
         Self {
             k1: z(),
             k2: z(),
@@ -242,36 +241,34 @@ impl<const W: usize> Stages<W> {
 
     /// Finish the step `h` of every lane whose first stage is in `k1`, with the ground
     /// accelerations `ag_half` at `t + h / 2` and `ag_end` at `t + h`
-    /// (`integrate::Stages::finish`, `crate::ode::rk4::combine`).
+    /// (`integrate::Stages::finish`, `crate::ode::rk4::combine`; `h6 = h / 6`).
     #[inline(always)]
-    pub fn finish(
+    #[allow(clippy::too_many_arguments)]
+    pub fn finish<S: Simd<W>>(
         &mut self,
         sys: &mut Kernel<W>,
-        v: &[L<W>],
-        y: &mut [L<W>],
-        h: &L<W>,
-        ag_half: &L<W>,
-        ag_end: &L<W>,
+        v: &[Lane<W>],
+        y: &mut [Lane<W>],
+        h: &Lane<W>,
+        h6: &Lane<W>,
+        ag_half: &Lane<W>,
+        ag_end: &Lane<W>,
     ) {
-        let mut h2 = [0.0; W];
-        for w in 0..W {
-            h2[w] = 0.5 * h[w];
-        }
-        axpy(&mut self.tmp, y, &h2, &self.k1);
-        sys.stage(ag_half, v, &self.tmp, &mut self.k2);
-        axpy(&mut self.tmp, y, &h2, &self.k2);
-        sys.stage(ag_half, v, &self.tmp, &mut self.k3);
-        axpy(&mut self.tmp, y, h, &self.k3);
-        sys.stage(ag_end, v, &self.tmp, &mut self.k4);
-        let mut h6 = [0.0; W];
-        for w in 0..W {
-            h6[w] = h[w] / 6.0;
-        }
-        for i in 0..y.len() {
-            let (a, b, c, d) = (&self.k1[i], &self.k2[i], &self.k3[i], &self.k4[i]);
-            for w in 0..W {
-                y[i][w] += h6[w] * (a[w] + 2.0 * (b[w] + c[w]) + d[w]);
-            }
+        let hv = S::load(h);
+        let h2 = S::mul(S::splat(0.5), hv);
+        axpy::<S, W>(&mut self.tmp, y, h2, &self.k1);
+        sys.stage::<S>(ag_half, v, &self.tmp, &mut self.k2);
+        axpy::<S, W>(&mut self.tmp, y, h2, &self.k2);
+        sys.stage::<S>(ag_half, v, &self.tmp, &mut self.k3);
+        axpy::<S, W>(&mut self.tmp, y, hv, &self.k3);
+        sys.stage::<S>(ag_end, v, &self.tmp, &mut self.k4);
+        let h6 = S::load(h6);
+        let two = S::splat(2.0);
+        for (i, yi) in y.iter_mut().enumerate() {
+            let (a, b) = (S::load(&self.k1[i]), S::load(&self.k2[i]));
+            let (c, d) = (S::load(&self.k3[i]), S::load(&self.k4[i]));
+            let inc = S::add(S::add(a, S::mul(two, S::add(b, c))), d);
+            S::store(yi, S::add(S::load(yi), S::mul(h6, inc)));
         }
     }
 }

@@ -3,7 +3,8 @@
 //! batch steps `W` of them in lockstep on one core, every quantity a `[f64; W]`
 //! (structure of arrays over the lanes): the structure's matrix-vector products, the
 //! dampers, the RK4 stages, the peaks. `W` is chosen at run time: 8 with AVX-512, 4
-//! with AVX2 (each kernel compiled for its instruction set with `#[target_feature]`),
+//! with AVX2 (each kernel compiled for its instruction set with `#[target_feature]`;
+//! AVX-512 with Rust >= 1.89, `build.rs`),
 //! else 4 in portable code (the wheel stays portable). The controllers are sampled
 //! lane by lane (their own `Controller::sample`), and so are `|z|^n` for exponents
 //! other than 1 and 2.
@@ -24,6 +25,7 @@
 mod bouc_wen;
 mod group;
 mod kernel;
+mod simd;
 
 use bouc_wen::PowerKind;
 
@@ -73,7 +75,7 @@ pub(crate) fn topology(case: &Case) -> Option<Topology> {
 
 /// The number of lanes this CPU runs: 8 with AVX-512, else 4.
 pub fn width() -> usize {
-    #[cfg(target_arch = "x86_64")]
+    #[cfg(all(target_arch = "x86_64", mrctl_avx512))]
     if std::arch::is_x86_feature_detected!("avx512f") {
         return 8;
     }
@@ -85,6 +87,7 @@ pub fn width() -> usize {
 pub(crate) fn run(cases: Vec<(usize, Case)>, top: &Topology) -> Vec<Outcome> {
     #[cfg(target_arch = "x86_64")]
     {
+        #[cfg(mrctl_avx512)]
         if std::arch::is_x86_feature_detected!("avx512f") {
             // SAFETY: the CPU runs AVX-512F (detected just above).
             return unsafe { run_avx512(cases, top) };
@@ -99,17 +102,18 @@ pub(crate) fn run(cases: Vec<(usize, Case)>, top: &Topology) -> Vec<Outcome> {
 
 /// Four lanes in portable code (what any CPU runs).
 pub(crate) fn run_portable(cases: Vec<(usize, Case)>, top: &Topology) -> Vec<Outcome> {
-    group::run::<4>(cases, top)
+    group::run::<simd::Portable, 4>(cases, top)
 }
 
-/// Eight lanes compiled for AVX-512F.
+/// Eight lanes compiled for AVX-512F (with a compiler that has its intrinsics:
+/// `build.rs`).
 ///
 /// # Safety
 /// The CPU must run AVX-512F.
-#[cfg(target_arch = "x86_64")]
+#[cfg(all(target_arch = "x86_64", mrctl_avx512))]
 #[target_feature(enable = "avx512f")]
 pub(crate) unsafe fn run_avx512(cases: Vec<(usize, Case)>, top: &Topology) -> Vec<Outcome> {
-    group::run::<8>(cases, top)
+    group::run::<simd::Avx512, 8>(cases, top)
 }
 
 /// Four lanes compiled for AVX2.
@@ -119,7 +123,7 @@ pub(crate) unsafe fn run_avx512(cases: Vec<(usize, Case)>, top: &Topology) -> Ve
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 pub(crate) unsafe fn run_avx2(cases: Vec<(usize, Case)>, top: &Topology) -> Vec<Outcome> {
-    group::run::<4>(cases, top)
+    group::run::<simd::Avx2, 4>(cases, top)
 }
 
 #[cfg(test)]

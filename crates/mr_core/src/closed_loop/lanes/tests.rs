@@ -125,6 +125,7 @@ fn every_width_gives_the_scalar_bits() {
             // SAFETY: detected.
             assert_eq!(sorted(unsafe { run_avx2(indexed(), &top) }), scalar);
         }
+        #[cfg(mrctl_avx512)]
         if std::arch::is_x86_feature_detected!("avx512f") {
             // SAFETY: detected.
             assert_eq!(sorted(unsafe { run_avx512(indexed(), &top) }), scalar);
