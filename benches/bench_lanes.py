@@ -8,8 +8,9 @@ run with its uncontrolled run (J1, J2): 334 draws x 3 records = 1,002 runs by de
 The law is designed for each draw's own K and C (the study designs it on the nominal
 building; numba's flat loop reads one K and C for both; the work per step is the same).
 
-On ONE thread, from one process (per-core throughput, runs/s; a run counts its
-uncontrolled run):
+On ONE thread, from one process (per-core throughput: runs per CPU second of the
+process, so that other work on a shared machine counts less; wall time printed too;
+a run counts its uncontrolled run):
 
 - lanes: ``mrctl.simulate_batch(cases, threads=1)``, the default (the engine steps the
   runs W at a time in SIMD lanes; W = ``mrctl._core.lane_width()``, 8 with AVX-512,
@@ -22,7 +23,8 @@ The three are checked first: lanes and scalar give the same bits (every index an
 of every run), numba the same peak drifts to 1e-8. The case dicts are built before any
 timing (not counted). Goal (issue 13): lanes >= 3x scalar and >= 3x numba per core.
 
-Run: ``python benches/bench_lanes.py`` (``--quick``: 60 runs; ``--runs N``; ``--docs``
+Run: ``python benches/bench_lanes.py`` (``--quick``: 60 runs, best of 3; ``--runs N``;
+``--controller passive-on`` or ``passive-off`` for the passive studies; ``--docs``
 writes the fragment of the docs' benchmarks page). Not a test: nothing here asserts a
 time.
 """
@@ -35,6 +37,7 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import argparse
 import math
+import resource
 import sys
 import time
 from pathlib import Path
@@ -44,6 +47,13 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 GOAL = 3.0
 QUICK_RUNS = 60
+
+
+def _cpu():
+    """CPU seconds of this process (user + system, every thread): the work of the one
+    thread each engine runs on, whatever else the machine does."""
+    r = resource.getrusage(resource.RUSAGE_SELF)
+    return r.ru_utime + r.ru_stime
 
 
 def _cases(n_runs, controller="clipped-backstepping"):
@@ -91,11 +101,14 @@ def main() -> None:
     parser.add_argument("--runs", type=int, default=None,
                         help="runs (default 1,002: 334 draws x 3 records)")
     parser.add_argument("--quick", action="store_true", help=f"{QUICK_RUNS} runs")
+    parser.add_argument("--repeat", type=int, default=None,
+                        help="best of N (default 1; 3 with --quick)")
     parser.add_argument("--controller", default="clipped-backstepping",
                         choices=["clipped-backstepping", "passive-on", "passive-off"],
                         help="the study's law (default clipped-backstepping)")
     args = parser.parse_args()
     n_runs = args.runs or (QUICK_RUNS if args.quick else 1002)
+    args.repeat = args.repeat or (3 if args.quick else 1)
 
     sys.path.insert(0, str(HERE))
     import closed_loop_models as nbm
@@ -134,15 +147,22 @@ def main() -> None:
     nbm.simulate_backstepping(ag[:3], dt_rec, dt, v_max, h1, h2, p, False)
     nbm.simulate(ag[:3], dt_rec, dt, 0.0, False, p, False)
 
-    t0 = time.perf_counter()
-    res_lanes = mrctl.simulate_batch(lanes_cases, threads=1)
-    t_lanes = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    res_scalar = mrctl.simulate_batch(scalar_cases, threads=1)
-    t_scalar = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    res_nb = run_numba()
-    t_nb = time.perf_counter() - t0
+    def timed(fn):
+        """Best of ``repeat`` runs: (wall s, CPU s of the process, output)."""
+        best = (math.inf, math.inf, None)
+        for _ in range(args.repeat):
+            w0, c0 = time.perf_counter(), _cpu()
+            out = fn()
+            w, c = time.perf_counter() - w0, _cpu() - c0
+            if c < best[1]:
+                best = (w, c, out)
+        return best
+
+    # interleaved, so that a busy machine penalizes all alike
+    w_lanes, t_lanes, res_lanes = timed(lambda: mrctl.simulate_batch(lanes_cases, threads=1))
+    w_scalar, t_scalar, res_scalar = timed(
+        lambda: mrctl.simulate_batch(scalar_cases, threads=1))
+    w_nb, t_nb, res_nb = timed(run_numba)
 
     same = all(
         a["steps"] == b["steps"]
@@ -157,11 +177,14 @@ def main() -> None:
     if not same or worst > 1e-8:
         raise SystemExit("the implementations disagree")
 
-    rows = [("mrctl, lanes", t_lanes), ("mrctl, scalar (lanes=False)", t_scalar),
-            ("numba, same equations", t_nb)]
-    print(f"\n{'':<30}{'wall (s)':>10}{'runs/s per core':>18}")
-    for name, t in rows:
-        print(f"{name:<30}{t:10.2f}{n_runs / t:18.1f}")
+    rows = [("mrctl, lanes", w_lanes, t_lanes),
+            ("mrctl, scalar (lanes=False)", w_scalar, t_scalar),
+            ("numba, same equations", w_nb, t_nb)]
+    print(f"\n{'':<30}{'wall (s)':>10}{'CPU (s)':>10}{'runs/s per core':>18}")
+    for name, w, t in rows:
+        print(f"{name:<30}{w:10.2f}{t:10.2f}{n_runs / t:18.1f}")
+    print("(runs/s per core: runs per CPU second of the one thread, best of "
+          f"{args.repeat}; the ratios below are of CPU time)")
     r_scalar, r_nb = t_scalar / t_lanes, t_nb / t_lanes
     print(f"\nlanes / scalar: {r_scalar:.2f}x (goal >= {GOAL:g}x: "
           f"{'met' if r_scalar >= GOAL else 'NOT met'})")
