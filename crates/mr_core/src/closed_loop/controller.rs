@@ -148,6 +148,12 @@ pub trait Controller {
     fn is_constant(&self) -> bool {
         false
     }
+
+    /// The controller as `Any`, for a law that the lanes of a batch evaluate in
+    /// vectors themselves (`lanes/`; default `None`: they call [`Controller::sample`]).
+    fn as_any(&self) -> Option<&dyn std::any::Any> {
+        None
+    }
 }
 
 /// The command `v` of device `index` clipped to its range `[lo, hi]` (the one place a

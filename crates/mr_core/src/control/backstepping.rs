@@ -120,6 +120,25 @@ impl Backstepping {
         self.f_mr
     }
 
+    /// With the clipped law (5.48), else `None`: the constants the lanes of a batch
+    /// evaluate 5.42 with (`closed_loop/lanes/`), each as [`Backstepping::force_law`]
+    /// computes it: the coefficients of `y_1`, `y_2`, the first rows of `K`, `C` and
+    /// their sums.
+    pub(crate) fn clipped_parts(&self) -> Option<(f64, f64, &[f64], &[f64], f64, f64)> {
+        if !matches!(self.law, VoltageLaw::Clipped) {
+            return None;
+        }
+        let (h_1, h_2, m_1) = (self.h_1, self.h_2, self.m_1);
+        Some((
+            m_1 - self.k_row[0] + h_1 * h_2 * m_1,
+            h_1 * m_1 - self.c_row[0] + h_2 * m_1,
+            &self.k_row,
+            &self.c_row,
+            self.c_row.iter().sum::<f64>(),
+            self.k_row.iter().sum::<f64>(),
+        ))
+    }
+
     /// The force law 5.42 at the measurements `m` (N, as applied to the structure).
     pub fn force_law(&self, m: &Measurements) -> f64 {
         let (h_1, h_2, m_1) = (self.h_1, self.h_2, self.m_1);
@@ -161,6 +180,10 @@ impl Controller for Backstepping {
     fn reset(&mut self) {
         self.law.reset();
         self.f_mr = 0.0;
+    }
+
+    fn as_any(&self) -> Option<&dyn std::any::Any> {
+        Some(self)
     }
 
     fn sample(&mut self, _t: f64, m: &Measurements, v_out: &mut [f64]) -> MrResult<()> {

@@ -195,8 +195,99 @@ impl<const W: usize> Peaks<W> {
     }
 }
 
+/// The clipped backstepping law (5.42, 5.48) over the lanes whose controller is one
+/// (`Backstepping::force_law`, `voltage_law::clipped`, in vectors): the same commands.
+struct Backstepping<const W: usize> {
+    /// Per lane: the law is this lane's; its sample is due at the current step.
+    on: [bool; W],
+    due: [bool; W],
+    /// Coefficients of `y_1`, `y_2`; sums of the first rows of `C`, `K`; `V_max`.
+    a1: Lane<W>,
+    a2: Lane<W>,
+    c_sum: Lane<W>,
+    k_sum: Lane<W>,
+    v_max: Lane<W>,
+    /// First rows of `K` and `C`.
+    k: Vec<Lane<W>>,
+    c: Vec<Lane<W>>,
+    /// Ground velocity and displacement at the sample.
+    vg: Lane<W>,
+    xg: Lane<W>,
+}
+
+impl<const W: usize> Backstepping<W> {
+    fn new(n: usize) -> Self {
+        Self {
+            on: [false; W],
+            due: [false; W],
+            a1: Lane::ZERO,
+            a2: Lane::ZERO,
+            c_sum: Lane::ZERO,
+            k_sum: Lane::ZERO,
+            v_max: Lane::ZERO,
+            k: vec![Lane::ZERO; n],
+            c: vec![Lane::ZERO; n],
+            vg: Lane::ZERO,
+            xg: Lane::ZERO,
+        }
+    }
+
+    /// Lane `w` takes the law of `ctl` (when it is a clipped backstepping law for `n`
+    /// floors and one damper, bounded by `v_max`), else leaves it to `sample`.
+    fn set(&mut self, w: usize, ctl: Option<&dyn Controller>, n: usize, nd: usize, v_max: f64) {
+        self.on[w] = false;
+        self.due[w] = false;
+        let law = ctl
+            .and_then(|c| c.as_any())
+            .and_then(|a| a.downcast_ref::<crate::control::Backstepping>())
+            .and_then(|b| b.clipped_parts());
+        let Some((a1, a2, k, c, c_sum, k_sum)) = law else {
+            return;
+        };
+        if nd != 1 || k.len() != n {
+            return;
+        }
+        self.a1[w] = a1;
+        self.a2[w] = a2;
+        self.c_sum[w] = c_sum;
+        self.k_sum[w] = k_sum;
+        self.v_max[w] = v_max;
+        for (dst, src) in [(&mut self.k, k), (&mut self.c, c)] {
+            for (a, &b) in dst.iter_mut().zip(src) {
+                a[w] = b;
+            }
+        }
+        self.on[w] = true;
+    }
+
+    /// The desired force 5.42 of every lane at the state `y` (`n` floors).
+    #[inline(always)]
+    fn force<S: Simd<W>>(&self, y: &[Lane<W>], n: usize) -> Lane<W> {
+        let (vg, xg) = (S::load(&self.vg), S::load(&self.xg));
+        let q = |j: usize| S::load(&y[j]);
+        let qd = |j: usize| S::load(&y[n + j]);
+        let y1 = S::add(q(0), xg);
+        let y2 = S::add(qd(0), vg);
+        let mut f_c = S::splat(0.0);
+        for j in 1..n {
+            let cv = S::mul(S::load(&self.c[j]), S::add(qd(j), vg));
+            let kx = S::mul(S::load(&self.k[j]), S::add(q(j), xg));
+            f_c = S::add(f_c, S::add(cv, kx));
+        }
+        let f_g = S::add(
+            S::mul(S::load(&self.c_sum), vg),
+            S::mul(S::load(&self.k_sum), xg),
+        );
+        let lin = S::add(S::mul(S::load(&self.a1), y1), S::mul(S::load(&self.a2), y2));
+        let mut out = Lane::ZERO;
+        S::store(&mut out, S::add(S::sub(lin, f_c), f_g));
+        out
+    }
+}
+
 /// Everything the lanes hold.
 struct Lanes<const W: usize> {
+    backstepping: Backstepping<W>,
     kernel: Kernel<W>,
     stages: Stages<W>,
     y: Vec<Lane<W>>,
@@ -223,6 +314,7 @@ impl<const W: usize> Lanes<W> {
         let kernel = Kernel::<W>::new(top.n, &top.kinds);
         let (n, nd, len) = (kernel.n, kernel.nd, kernel.len());
         Self {
+            backstepping: Backstepping::new(n),
             stages: Stages::new(len),
             y: vec![Lane::ZERO; len],
             v: vec![Lane::ZERO; nd],
@@ -262,6 +354,14 @@ impl<const W: usize> Lanes<W> {
             a[w] = b;
         }
         self.peaks.clear(w);
+        let ctl = if slot.uncontrolled {
+            None
+        } else {
+            cr.case.controller.as_deref().map(|c| c as &dyn Controller)
+        };
+        let v_max = slot.st.hi.first().copied().unwrap_or(0.0);
+        self.backstepping
+            .set(w, ctl, self.kernel.n, self.kernel.nd, v_max);
         self.slots[w] = Some(slot);
     }
 
@@ -274,6 +374,8 @@ impl<const W: usize> Lanes<W> {
             }
         }
         self.ag[w] = 0.0;
+        self.backstepping.on[w] = false;
+        self.backstepping.due[w] = false;
         self.slots[w].take().expect("an active lane")
     }
 
@@ -609,6 +711,7 @@ fn observe<S: Simd<W>, const W: usize>(
     }
     lanes.first_stage::<S>();
     let mut changed = false;
+    let mut due = false;
     for w in 0..W {
         let Some(slot) = lanes.slots[w].as_mut() else {
             continue;
@@ -624,11 +727,19 @@ fn observe<S: Simd<W>, const W: usize>(
             continue;
         }
         let cr = runs[slot.run].as_mut().expect("a case running");
+        let t = st.t();
+        let ground = &cr.case.ground;
+        if lanes.backstepping.on[w] {
+            // In vectors below, once every lane is sampled.
+            let (vg, xg) = ground.motion_at(t);
+            let bs = &mut lanes.backstepping;
+            (bs.vg[w], bs.xg[w], bs.due[w]) = (vg, xg, true);
+            due = true;
+            continue;
+        }
         let Some(c) = cr.case.controller.as_deref_mut() else {
             continue;
         };
-        let t = st.t();
-        let ground = &cr.case.ground;
         let (vg, xg) = if c.reads_ground_motion() {
             ground.motion_at(t)
         } else {
@@ -669,6 +780,26 @@ fn observe<S: Simd<W>, const W: usize>(
                 let slot = lanes.unload(w);
                 finish_run(runs, &slot, Err(e), out);
             }
+        }
+    }
+    if due {
+        // v = V_max H((f_mr - f) f) with the applied force f (5.48), then clipped to
+        // [0, V_max] (no change).
+        let bs = &mut lanes.backstepping;
+        let f_mr = bs.force::<S>(&lanes.y, n);
+        for w in 0..W {
+            if !bs.due[w] {
+                continue;
+            }
+            bs.due[w] = false;
+            let f = lanes.kernel.f[0][w];
+            let v = if (f_mr[w] - f) * f > 0.0 {
+                bs.v_max[w]
+            } else {
+                0.0
+            };
+            changed |= v != lanes.v[0][w];
+            lanes.v[0][w] = v;
         }
     }
     if changed {
