@@ -124,6 +124,7 @@ impl Backstepping {
     /// evaluate 5.42 with (`closed_loop/lanes/`), each as [`Backstepping::force_law`]
     /// computes it: the coefficients of `y_1`, `y_2`, the first rows of `K`, `C` and
     /// their sums.
+    #[allow(clippy::type_complexity)]
     pub(crate) fn clipped_parts(&self) -> Option<(f64, f64, &[f64], &[f64], f64, f64)> {
         if !matches!(self.law, VoltageLaw::Clipped) {
             return None;
