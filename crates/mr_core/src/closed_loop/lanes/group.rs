@@ -14,12 +14,14 @@
 //! lane, through its own `Controller::sample`.
 
 use std::collections::VecDeque;
+use std::sync::Arc;
 
 use super::kernel::{Kernel, Stages};
 use super::simd::{Lane, Simd};
 use super::Topology;
 use crate::closed_loop::batch::{Case, CaseResult};
 use crate::closed_loop::controller::{clip_command, Controller, Measurements};
+use crate::closed_loop::ground::GroundMotion;
 use crate::closed_loop::damper_set::Damper;
 use crate::closed_loop::indices::{j1, j2};
 use crate::closed_loop::integrate::check_finite;
@@ -298,6 +300,12 @@ struct Lanes<const W: usize> {
     slots: Vec<Option<Slot>>,
     /// Per lane: the ground acceleration of the step (0 for an idle lane).
     ag: Lane<W>,
+    /// Per lane: the record, the first time, the step and the step index (as `f64`,
+    /// exact): `t = t0 + k dt` as `LoopState::t`.
+    grounds: Vec<Option<Arc<GroundMotion>>>,
+    t0: Lane<W>,
+    dt: Lane<W>,
+    kf: Lane<W>,
     /// Scratch of a sample (one lane's measurements).
     q: Vec<f64>,
     qd: Vec<f64>,
@@ -323,6 +331,10 @@ impl<const W: usize> Lanes<W> {
             peaks: Peaks::new(n, nd),
             slots: (0..W).map(|_| None).collect(),
             ag: Lane::ZERO,
+            grounds: (0..W).map(|_| None).collect(),
+            t0: Lane::ZERO,
+            dt: Lane::ZERO,
+            kf: Lane::ZERO,
             q: vec![0.0; n],
             qd: vec![0.0; n],
             acc1: vec![0.0; n],
@@ -354,6 +366,9 @@ impl<const W: usize> Lanes<W> {
             a[w] = b;
         }
         self.peaks.clear(w);
+        self.grounds[w] = Some(cr.case.ground.clone());
+        (self.t0[w], self.dt[w]) = (slot.st.t0, slot.st.dt);
+        self.kf[w] = slot.st.k as f64;
         let ctl = if slot.uncontrolled {
             None
         } else {
@@ -374,6 +389,8 @@ impl<const W: usize> Lanes<W> {
             }
         }
         self.ag[w] = 0.0;
+        self.grounds[w] = None;
+        (self.t0[w], self.dt[w], self.kf[w]) = (0.0, 0.0, 0.0);
         self.backstepping.on[w] = false;
         self.backstepping.due[w] = false;
         self.slots[w].take().expect("an active lane")
@@ -385,6 +402,26 @@ impl<const W: usize> Lanes<W> {
             for (a, b) in s.st.y.iter_mut().zip(&self.y) {
                 *a = b[w];
             }
+        }
+    }
+
+    /// Every lane's time `t0 + k dt` (0 for an idle lane).
+    #[inline(always)]
+    fn times<S: Simd<W>>(&self) -> S::V {
+        S::add(
+            S::load(&self.t0),
+            S::mul(S::load(&self.kf), S::load(&self.dt)),
+        )
+    }
+
+    /// `a_g` of each lane's record at its time in `t` (0 for an idle lane).
+    #[inline(always)]
+    fn ground_at(&self, t: &Lane<W>, out: &mut Lane<W>) {
+        for (w, g) in self.grounds.iter().enumerate() {
+            out[w] = match g {
+                Some(g) => g.at(t[w]),
+                None => 0.0,
+            };
         }
     }
 
@@ -614,23 +651,16 @@ fn drive<S: Simd<W>, const W: usize>(
         if lanes.slots.iter().all(|s| s.is_none()) {
             continue;
         }
-        // One RK4 step of every lane.
-        for w in 0..W {
-            let Some(slot) = lanes.slots[w].as_ref() else {
-                h[w] = 0.0;
-                h6[w] = 0.0;
-                ag_half[w] = 0.0;
-                ag_end[w] = 0.0;
-                continue;
-            };
-            let ground = &runs[slot.run].as_ref().expect("a case running").case.ground;
-            let t = slot.st.t();
-            // The step as `t + dt - t`, like the scalar loop.
-            h[w] = (t + slot.st.dt) - t;
-            h6[w] = h[w] / 6.0;
-            ag_half[w] = ground.at(t + 0.5 * h[w]);
-            ag_end[w] = ground.at(t + h[w]);
-        }
+        // One RK4 step of every lane: the step as `t + dt - t`, like the scalar loop.
+        let t = lanes.times::<S>();
+        let hv = S::sub(S::add(t, S::load(&lanes.dt)), t);
+        S::store(&mut h, hv);
+        S::store(&mut h6, S::div(hv, S::splat(6.0)));
+        let mut at = Lane::<W>::ZERO;
+        S::store(&mut at, S::add(t, S::mul(S::splat(0.5), hv)));
+        lanes.ground_at(&at, &mut ag_half);
+        S::store(&mut at, S::add(t, hv));
+        lanes.ground_at(&at, &mut ag_end);
         lanes.stages.finish::<S>(
             &mut lanes.kernel,
             &lanes.v,
@@ -662,6 +692,7 @@ fn drive<S: Simd<W>, const W: usize>(
             }
             if let Some(s) = lanes.slots[w].as_mut() {
                 s.st.k += 1;
+                lanes.kf[w] += 1.0;
             }
         }
     }
@@ -700,15 +731,11 @@ fn observe<S: Simd<W>, const W: usize>(
     out: &mut Vec<Outcome>,
 ) {
     let n = lanes.kernel.n;
-    for w in 0..W {
-        lanes.ag[w] = match lanes.slots[w].as_ref() {
-            Some(s) => {
-                let cr = runs[s.run].as_ref().expect("a case running");
-                cr.case.ground.at(s.st.t())
-            }
-            None => 0.0,
-        };
-    }
+    let mut t = Lane::<W>::ZERO;
+    S::store(&mut t, lanes.times::<S>());
+    let mut ag = Lane::<W>::ZERO;
+    lanes.ground_at(&t, &mut ag);
+    lanes.ag = ag;
     lanes.first_stage::<S>();
     let mut changed = false;
     let mut due = false;

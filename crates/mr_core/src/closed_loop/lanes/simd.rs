@@ -2,7 +2,7 @@
 //! `f64` in one register (AVX-512: 8, AVX2: 4) or in a plain array (portable code).
 //!
 //! Every operation is the IEEE operation of the scalar engine, lane by lane (add, sub,
-//! mul, and the bit operations behind `abs` and `copysign`), so a lane gives the
+//! mul, div, and the bit operations behind `abs` and `copysign`), so a lane gives the
 //! scalar bits. `max(a, b)` is `if a > b { a } else { b }` (what `maxpd` does).
 
 use std::ops::{Index, IndexMut};
@@ -44,6 +44,7 @@ pub(crate) trait Simd<const W: usize>: Copy {
     fn add(a: Self::V, b: Self::V) -> Self::V;
     fn sub(a: Self::V, b: Self::V) -> Self::V;
     fn mul(a: Self::V, b: Self::V) -> Self::V;
+    fn div(a: Self::V, b: Self::V) -> Self::V;
     /// Bitwise and, or.
     fn and(a: Self::V, b: Self::V) -> Self::V;
     fn or(a: Self::V, b: Self::V) -> Self::V;
@@ -103,6 +104,10 @@ impl<const W: usize> Simd<W> for Portable {
     #[inline(always)]
     fn mul(a: [f64; W], b: [f64; W]) -> [f64; W] {
         lanewise!(a, b, |x: f64, y: f64| x * y)
+    }
+    #[inline(always)]
+    fn div(a: [f64; W], b: [f64; W]) -> [f64; W] {
+        lanewise!(a, b, |x: f64, y: f64| x / y)
     }
     #[inline(always)]
     fn and(a: [f64; W], b: [f64; W]) -> [f64; W] {
@@ -173,6 +178,11 @@ mod x86 {
             unsafe { _mm256_mul_pd(a, b) }
         }
         #[inline(always)]
+        fn div(a: __m256d, b: __m256d) -> __m256d {
+            // SAFETY: AVX (module docs).
+            unsafe { _mm256_div_pd(a, b) }
+        }
+        #[inline(always)]
         fn and(a: __m256d, b: __m256d) -> __m256d {
             // SAFETY: AVX (module docs).
             unsafe { _mm256_and_pd(a, b) }
@@ -228,6 +238,11 @@ mod x86 {
         fn mul(a: __m512d, b: __m512d) -> __m512d {
             // SAFETY: AVX-512F (module docs).
             unsafe { _mm512_mul_pd(a, b) }
+        }
+        #[inline(always)]
+        fn div(a: __m512d, b: __m512d) -> __m512d {
+            // SAFETY: AVX-512F (module docs).
+            unsafe { _mm512_div_pd(a, b) }
         }
         #[inline(always)]
         fn and(a: __m512d, b: __m512d) -> __m512d {
