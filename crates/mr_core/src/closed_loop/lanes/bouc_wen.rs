@@ -163,6 +163,13 @@ impl<const W: usize> BoucWenLanes<W> {
         }
     }
 
+    /// `dv_f = -eta (v_f - v)` alone (the filtered model: the one term of the
+    /// evaluation the command enters).
+    #[inline(always)]
+    pub fn filter_rate<S: Simd<W>>(&self, vf: S::V, v: S::V) -> S::V {
+        S::mul(S::load(&self.neg_eta), S::sub(vf, v))
+    }
+
     /// State derivatives `(dz, dv_f)` and the physical force at state `(z, v_f)`,
     /// elongation `x`, rate `xdot` (the structure's: divided by `S_L` here) and held
     /// command `v`.
@@ -190,7 +197,7 @@ impl<const W: usize> BoucWenLanes<W> {
         );
         let dz = S::sub(lin, hys);
         let (e, dvf) = if self.filtered {
-            (vf, S::mul(l(&self.neg_eta), S::sub(vf, v)))
+            (vf, self.filter_rate::<S>(vf, v))
         } else {
             (v, S::splat(0.0))
         };

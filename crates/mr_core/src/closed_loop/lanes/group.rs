@@ -21,8 +21,8 @@ use super::simd::{Lane, Simd};
 use super::Topology;
 use crate::closed_loop::batch::{Case, CaseResult};
 use crate::closed_loop::controller::{clip_command, Controller, Measurements};
-use crate::closed_loop::ground::GroundMotion;
 use crate::closed_loop::damper_set::Damper;
+use crate::closed_loop::ground::GroundMotion;
 use crate::closed_loop::indices::{j1, j2};
 use crate::closed_loop::integrate::check_finite;
 use crate::closed_loop::interrupt::{self, POLL_STEPS};
@@ -831,7 +831,13 @@ fn observe<S: Simd<W>, const W: usize>(
     }
     if changed {
         // Lanes whose commands did not change get the same bits again.
-        lanes.first_stage::<S>();
+        if lanes.kernel.all_filtered() {
+            lanes
+                .kernel
+                .refresh_filters::<S>(&lanes.v, &lanes.y, &mut lanes.stages.k1);
+        } else {
+            lanes.first_stage::<S>();
+        }
     }
     // Drifts (`Plant::drifts`) and the running peaks of every lane (an idle lane's
     // are cleared when it takes a run).

@@ -195,6 +195,25 @@ impl<const W: usize> Kernel<W> {
         }
     }
 
+    /// Whether every damper filters its command (4.22): the command then enters the
+    /// first stage through `dv_f` alone, the forces and accelerations through `v_f`.
+    pub fn all_filtered(&self) -> bool {
+        self.dampers.iter().all(|d| d.filtered)
+    }
+
+    /// After new commands `v` at the same `(t, y)`, with every damper filtered: the
+    /// first stage's `dv_f` again (the bits of [`Kernel::first_stage`], whose other
+    /// components and outputs the commands do not change).
+    #[inline(always)]
+    pub fn refresh_filters<S: Simd<W>>(&self, v: &[Lane<W>], y: &[Lane<W>], k1: &mut [Lane<W>]) {
+        let keep = S::load(&self.keep);
+        let o = 2 * self.n;
+        for (i, bw) in self.dampers.iter().enumerate() {
+            let dvf = bw.filter_rate::<S>(S::load(&y[o + 2 * i + 1]), S::load(&v[i]));
+            S::store(&mut k1[o + 2 * i + 1], S::and(dvf, keep));
+        }
+    }
+
     /// The first stage `k1 = f(t, y)` and the outputs at `(t, y)`: absolute
     /// accelerations into `acc`; the forces in `self.f_phys`, `self.f`
     /// (`Rhs::first_stage`).
