@@ -11,7 +11,8 @@
 //! `LoopState::new`: validation, the controller bound and reset, the record's steps,
 //! sampling, the bound) keeps its counters; its state and peaks live in the lanes and
 //! go back into it at the end (`LoopState::finish`). The controller is sampled lane by
-//! lane, through its own `Controller::sample`.
+//! lane, through its own `Controller::sample`, but for the clipped backstepping law,
+//! evaluated in vectors ([`Backstepping`]).
 
 use std::collections::VecDeque;
 use std::sync::Arc;

@@ -5,9 +5,10 @@
 //! dampers, the RK4 stages, the peaks. `W` is chosen at run time: 8 with AVX-512, 4
 //! with AVX2 (each kernel compiled for its instruction set with `#[target_feature]`;
 //! AVX-512 with Rust >= 1.89, `build.rs`),
-//! else 4 in portable code (the wheel stays portable). The controllers are sampled
-//! lane by lane (their own `Controller::sample`), and so are `|z|^n` for exponents
-//! other than 1 and 2.
+//! else 4 in portable code (the wheel stays portable). The clipped backstepping law
+//! (5.42, 5.48) is evaluated in vectors too; every other controller is sampled lane by
+//! lane (its own `Controller::sample`), and so is `|z|^n` for exponents other than 1
+//! and 2.
 //!
 //! Each lane repeats the scalar engine's arithmetic operation for operation, so a run
 //! gives the same bits in a lane as through `simulate` (tests: `tests/test_lanes*.py`,
