@@ -754,17 +754,18 @@ fn observe<S: Simd<W>, const W: usize>(
         if !(st.sampled && at_sample) || slot.uncontrolled {
             continue;
         }
-        let cr = runs[slot.run].as_mut().expect("a case running");
-        let t = st.t();
-        let ground = &cr.case.ground;
         if lanes.backstepping.on[w] {
             // In vectors below, once every lane is sampled.
-            let (vg, xg) = ground.motion_at(t);
+            let ground = lanes.grounds[w].as_ref().expect("an active lane");
+            let (vg, xg) = ground.motion_at(t[w]);
             let bs = &mut lanes.backstepping;
             (bs.vg[w], bs.xg[w], bs.due[w]) = (vg, xg, true);
             due = true;
             continue;
         }
+        let cr = runs[slot.run].as_mut().expect("a case running");
+        let t = st.t();
+        let ground = &cr.case.ground;
         let Some(c) = cr.case.controller.as_deref_mut() else {
             continue;
         };
