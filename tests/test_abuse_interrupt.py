@@ -43,9 +43,9 @@ CORE_BATCH = _PRELUDE + textwrap.dedent("""
     s = settings_of(None, dict(s_l=7.25, s_f=60.0, with_uncontrolled=False, decimate=0))
     run = run_args(st, ds, resolve("passive-on", st, ds, s), (t, 0 * t), s)
     runs = [dict(run) for _ in range(100_000)]
-    print("ready", flush=True)
     t0 = time.perf_counter()
     try:
+        print("ready", flush=True)
         _core.simulate_batch(runs, threads=1, histories=False)
     except KeyboardInterrupt:
         interrupted(t0)
@@ -57,9 +57,9 @@ PUBLIC_BATCH = _PRELUDE + textwrap.dedent("""
     t = 0.01 * np.arange(2)
     cases = [dict(structure=st, dampers=ds, controller="passive-on", excitation=(t, 0 * t),
                   s_l=7.25, s_f=60.0, with_uncontrolled=False)] * 20_000
-    print("ready", flush=True)
     t0 = time.perf_counter()
     try:
+        print("ready", flush=True)
         mrctl.simulate_batch(cases, threads=1)
     except KeyboardInterrupt:
         interrupted(t0)
@@ -70,9 +70,9 @@ PUBLIC_BATCH = _PRELUDE + textwrap.dedent("""
 SINGLE = _PRELUDE + textwrap.dedent("""
     t = 0.02 * np.arange(200_001)
     ag = 0.5 * np.sin(2 * np.pi * 1.5 * t)
-    print("ready", flush=True)
     t0 = time.perf_counter()
     try:
+        print("ready", flush=True)
         mrctl.simulate(st, ds, "passive-on", (t, ag), s_l=7.25, s_f=60.0, dt=1e-4,
                        decimate=0, with_uncontrolled=False)
     except KeyboardInterrupt:
@@ -117,10 +117,16 @@ def _mrctl() -> list[str]:
 
 
 def test_ctrl_c_while_mrctl_batch_builds_its_runs():
-    """100 000 runs of the shipped study built in Python (seconds) when the signal
-    comes: one line, exit 130, nothing written."""
+    """300 000 runs of the shipped study built in Python (seconds) when the signal
+    comes: one line, exit 130, nothing written. The signal is sent well after the
+    interpreter's start-up (timed here: a SIGINT during the imports, before mrctl's
+    main, is Python's own traceback and death by SIGINT)."""
+    t0 = time.perf_counter()
+    subprocess.run([*_mrctl(), "batch", "--list"], capture_output=True, check=True)
+    startup = time.perf_counter() - t0
     p, latency = _interrupt([*_mrctl(), "batch", "three-story-monte-carlo", "--sweep",
-                             "samples=100000", "--no-progress"], 2.0, ready=False)
+                             "samples=100000", "--no-progress"], 2.0 * startup + 1.0,
+                            ready=False)
     print(f"mrctl batch stopped {latency:.3f} s after SIGINT: {p.stderr.strip()!r}")
     assert p.returncode == 130, (p.returncode, p.stderr)
     assert p.stderr.strip() == "mrctl: error: interrupted"
