@@ -112,6 +112,7 @@ def main() -> None:
 
     sys.path.insert(0, str(HERE))
     import closed_loop_models as nbm
+
     import mrctl
     from mrctl import _core
 

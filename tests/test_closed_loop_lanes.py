@@ -2,9 +2,10 @@
 alone, over the shipped cases, Monte Carlo draws, thread counts, and with a lane that
 diverges; ``Settings(lanes=False)`` is the scalar engine."""
 
-import mrctl
 import numpy as np
 import pytest
+
+import mrctl
 from mrctl import Settings, cases
 from mrctl.cases.build import build
 from mrctl.exceptions import DivergenceError, SettingError
