@@ -11,7 +11,7 @@
 //! and 2.
 //!
 //! Each lane repeats the scalar engine's arithmetic operation for operation, so a run
-//! gives the same bits in a lane as through `simulate` (tests: `tests/test_lanes*.py`,
+//! gives the same bits in a lane as through `simulate` (tests: `tests/test_closed_loop_lanes.py`,
 //! and the unit tests here), whatever the other lanes hold: results do not depend on
 //! how runs are grouped, nor on the number of threads. A lane whose run ends (its
 //! record, its divergence, an implausible state, a controller's error) takes the next
