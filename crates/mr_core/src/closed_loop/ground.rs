@@ -29,6 +29,9 @@ pub struct GroundMotion {
     dt: f64,
     /// `1 / dt`: [`GroundMotion::at`] multiplies by it (no division per RK4 stage).
     inv_dt: f64,
+    /// The last sample's index as a float: [`GroundMotion::at`] compares with it
+    /// before converting (no unsigned conversions per RK4 stage).
+    last_f: f64,
     ag: Vec<f64>,
     /// Ground velocity `xdot_g` (m/s) at the samples.
     vg: Vec<f64>,
@@ -89,6 +92,7 @@ impl GroundMotion {
             t0: t[0],
             dt,
             inv_dt: 1.0 / dt,
+            last_f: n as f64,
             abs_int: abs_integral(ag, dt),
             ag: ag.to_vec(),
             vg,
@@ -128,6 +132,7 @@ impl GroundMotion {
             t0,
             dt,
             inv_dt: 1.0 / dt,
+            last_f: 1.0,
             ag: vec![a0, a0],
             vg: vec![0.0, 0.5 * dt * (a0 + a0)],
             xg: vec![0.0, dt * dt * (a0 / 3.0 + a0 / 6.0)],
@@ -159,15 +164,13 @@ impl GroundMotion {
     /// record: the values at its ends).
     pub fn motion_at(&self, t: f64) -> (f64, f64) {
         let s = (t - self.t0) * self.inv_dt;
-        let last = self.ag.len() - 1;
         if s <= 0.0 {
             return (self.vg[0], self.xg[0]);
         }
-        let k = s as usize;
-        if k >= last {
+        let Some((k, a)) = self.interval(s) else {
+            let last = self.ag.len() - 1;
             return (self.vg[last], self.xg[last]);
-        }
-        let a = s - k as f64;
+        };
         if self.given {
             return (
                 self.vg[k] + a * (self.vg[k + 1] - self.vg[k]),
@@ -213,20 +216,81 @@ impl GroundMotion {
         self.dt
     }
 
+    /// The interval `k` (samples `k`, `k + 1`) and the fraction `a` in it of `s > 0`
+    /// record steps from the first sample; `None` at or after the last sample.
+    ///
+    /// For `0 < s < last` (and NaN, which gives `k = 0` and a NaN fraction) the
+    /// truncation through `i64` is the value the truncation to `usize` gives, and the
+    /// comparison with `last` as a float the same test as `k >= last` on the integer
+    /// (`last < 2^53`): one signed conversion each way.
+    #[inline(always)]
+    fn interval(&self, s: f64) -> Option<(usize, f64)> {
+        if s >= self.last_f {
+            return None;
+        }
+        let k = s as i64;
+        Some((k as usize, s - k as f64))
+    }
+
     /// `a_g(t)`, linear between samples, held outside the record.
     #[inline(always)]
     pub fn at(&self, t: f64) -> f64 {
         let s = (t - self.t0) * self.inv_dt;
-        let last = self.ag.len() - 1;
         if s <= 0.0 {
             return self.ag[0];
         }
-        // Truncation of a non-negative finite value: the sample at or below t.
-        let k = s as usize;
-        if k >= last {
-            return self.ag[last];
+        // The sample at or below t (truncation of a positive value).
+        match self.interval(s) {
+            Some((k, a)) => {
+                let (a0, a1) = (self.ag[k], self.ag[k + 1]);
+                a0 + a * (a1 - a0)
+            }
+            None => self.ag[self.ag.len() - 1],
         }
-        let a = s - k as f64;
-        self.ag[k] + a * (self.ag[k + 1] - self.ag[k])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::GroundMotion;
+
+    /// The interpolation as it was written with `usize` truncation: `at` and
+    /// `motion_at` give its bits at and between samples, before, after and at NaN.
+    #[test]
+    fn interpolation_bits_as_with_unsigned_truncation() {
+        let t: Vec<f64> = (0..50).map(|i| 0.3 + 0.02 * i as f64).collect();
+        let ag: Vec<f64> = t.iter().map(|&t| (7.0 * t).sin() + 0.1 * t).collect();
+        let g = GroundMotion::new(&t, &ag).unwrap();
+        let old = |t: f64| -> (f64, f64, f64) {
+            let s = (t - g.t0) * g.inv_dt;
+            let last = g.ag.len() - 1;
+            if s <= 0.0 {
+                return (g.ag[0], g.vg[0], g.xg[0]);
+            }
+            let k = s as usize;
+            if k >= last {
+                return (g.ag[last], g.vg[last], g.xg[last]);
+            }
+            let a = s - k as f64;
+            let tau = a * g.dt;
+            let (a0, da) = (g.ag[k], g.ag[k + 1] - g.ag[k]);
+            (
+                g.ag[k] + a * (g.ag[k + 1] - g.ag[k]),
+                g.vg[k] + tau * (a0 + 0.5 * a * da),
+                g.xg[k] + tau * g.vg[k] + tau * tau * (0.5 * a0 + a * da / 6.0),
+            )
+        };
+        let mut ts: Vec<f64> = (0..20_000).map(|i| 0.25 + 1.1e-4 * i as f64).collect();
+        ts.extend(t.iter().copied());
+        ts.extend([f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e300, -1e300]);
+        ts.push(g.t_end());
+        ts.push(g.t_end() - 1e-15);
+        for &ti in &ts {
+            let (a, v, x) = old(ti);
+            let (v2, x2) = g.motion_at(ti);
+            for (p, q) in [(a, g.at(ti)), (v, v2), (x, x2)] {
+                assert!(p.to_bits() == q.to_bits(), "t = {ti}: {p} vs {q}");
+            }
+        }
     }
 }
