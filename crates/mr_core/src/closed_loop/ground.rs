@@ -162,6 +162,7 @@ impl GroundMotion {
 
     /// Ground velocity and displacement `(xdot_g, x_g)` at `t` (held outside the
     /// record: the values at its ends).
+    #[inline]
     pub fn motion_at(&self, t: f64) -> (f64, f64) {
         let s = (t - self.t0) * self.inv_dt;
         if s <= 0.0 {

@@ -131,6 +131,7 @@ impl Backstepping {
     }
 
     /// The force law 5.42 at the measurements `m` (N, as applied to the structure).
+    #[inline]
     pub fn force_law(&self, m: &Measurements) -> f64 {
         let [a_1, a_2, c_sum, k_sum] = self.coef;
         let y_1 = m.q[0] + m.xg;
@@ -192,10 +193,11 @@ impl Controller for Backstepping {
         if matches!(self.law, VoltageLaw::Clipped) {
             // 5.48 inline, as `VoltageLaw::commands` gives it (the seed's law, sampled at
             // every step: no call per sample).
+            // 0 or v_max (finite, > 0 since bind): already within [0, v_max].
             v_out[0] = super::voltage_law::clipped(f, m.force[0], self.v_max[0]);
-        } else {
-            self.law.commands(&[f], m, &self.v_max, v_out);
+            return Ok(());
         }
+        self.law.commands(&[f], m, &self.v_max, v_out);
         if !matches!(self.law, VoltageLaw::Direct) {
             let v = v_out[0];
             v_out[0] = if v.is_finite() {
