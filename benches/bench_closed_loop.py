@@ -180,29 +180,6 @@ def timings(args):
     for name, ok, got in goals:
         print(f"  {name:<44} {'met' if ok else 'MISSED':<7} {got}")
     print(f"  peak drifts (m): {np.array2string(w['drift'], precision=5)}")
-    if not args.no_fragment:
-        from benchmarks_page import write_fragment
-
-        frag = [{"case": f"{r['case']}, {label}", "mrctl (ns/step)": f"{mr:.0f}",
-                 "numba (ns/step)": f"{nb:.0f}", "ratio (numba/mrctl)": f"{nb / mr:.2f}",
-                 "goal": ">= 1.0"}
-                for r in rows for label, mr, nb in (("histories", r["hist"], r["nb"]),
-                                                    ("indices only", r["core"], r["nb0"]))]
-        frag.append({"case": "passive-on, plain-Python loop", "mrctl (ns/step)":
-                     f"{w['mr']:.0f}", "numba (ns/step)": "", "ratio (numba/mrctl)":
-                     f"{w['np'] / w['mr']:.1f} (numpy/mrctl)", "goal": f">= {GOAL_X_NUMPY:g}"})
-        path = write_fragment(
-            "closed_loop", "One trajectory: mrctl's engine against numba", frag,
-            columns=list(frag[0]),
-            note=(f"benches/bench_closed_loop.py: the 3-story building with the RD-1005, "
-                  f"El Centro x {SCALE:g}, dt {DT:g} s, {w['steps']} steps, best of "
-                  f"{args.repeat}; numba is the same equations written flat "
-                  "(benches/closed_loop_models.py); mrctl is the core call (histories: "
-                  f"decimate=1); load average {os.getloadavg()[0]:.1f} on "
-                  f"{os.cpu_count()} cores."),
-            machine=f"{os.cpu_count()} cores",
-            date=time.strftime("%Y-%m-%d", time.gmtime()))
-        print(f"wrote {path.relative_to(HERE.parent)}")  # no machine path in the docs
 
 
 def where(args):
@@ -322,7 +299,6 @@ def main():
     ap.add_argument("--np-repeat", type=int, default=2, help="runs of the Python loop")
     ap.add_argument("--k", type=int, default=40, help="runs in the batch")
     ap.add_argument("--batch-repeat", type=int, default=3)
-    ap.add_argument("--no-fragment", action="store_true", help="do not write the docs file")
     ap.add_argument("--skip-batch", action="store_true", help="timings only")
     ap.add_argument("--memory-child", nargs=2, metavar=("N", "KEEP"), help=argparse.SUPPRESS)
     args = ap.parse_args()
