@@ -1,7 +1,7 @@
 //! The integrators on Gavin's stiff damper model (seed 2.8-2.11, prototype of 3.2.3 in
 //! SI): the 4 Hz, 0.8 cm sinusoid at 3 V of the seed's Fig. 3.5, 1e-4 s samples.
 //! RK4 at 1e-6 s (100 substeps) is the yardstick here (it matches the independent
-//! scipy reference to 1.2e-9, tests/test_gavin.py); the work of each method is
+//! scipy reference to 1.2e-9, tests/test_dampers_gavin.py); the work of each method is
 //! printed (`cargo test --test gavin_methods -- --nocapture`).
 
 use mr_core::dampers::{simulate, Gavin, Simulation};
