@@ -152,8 +152,10 @@ def test_hinf_verified_gamma_is_within_one_percent_of_the_optimum(designs, prob)
     assert hinf_norm(Acl, B, C, D)[0] <= d.gamma
     m = designs["mixed"]
     assert m.backoff < 1e-3
+    # K at the solver's tolerance: the factorization (qdldl or faer) and the CPU move it by
+    # ~1e-3 relative while gamma and J0 stay within the tolerance.
     np.testing.assert_allclose(m.K, [[3794.9973725293853, 1451.547840617466,
-                                      1068.7962537432884]], rtol=1e-6)
+                                      1068.7962537432884]], rtol=5e-3)
 
 
 def test_unscaled_solvers_return_false_optima(designs, prob):

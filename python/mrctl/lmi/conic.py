@@ -89,6 +89,11 @@ def solve_conic(c: Array, constraints: Sequence[MatrixInequality], *,
     settings.tol_gap_rel = tol
     settings.tol_feas = tol
     settings.max_iter = max_iter
+    # clarabel's supernodal faer factorization, one thread: with "auto" (qdldl) clarabel
+    # 0.11 stops the mixed 3-story design at NumericalError on some CPUs (AVX-512 EPYC),
+    # and one thread keeps the design bitwise reproducible.
+    settings.direct_solve_method = "faer"
+    settings.max_threads = 1
     t1 = time.perf_counter()
     solver = clarabel.DefaultSolver(P, np.asarray(c, dtype=np.float64), A, b, cones, settings)
     sol = solver.solve()
