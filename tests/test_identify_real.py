@@ -41,15 +41,16 @@ def test_bouc_wen_beats_bingham_on_25mm_0p5hz_1a(utfsm):
     assert 1.0 < bw.coordinates["n"] < 4.0
     assert bw.converged and bing.converged
     # The same E_t from an independent pure-scipy simulation of the fitted model
-    # (first 4 s; LSODA at rtol 1e-8): the objective is the equations, not an artefact.
+    # (first 4 s; Radau at rtol 1e-8, implicit for the fast unloading branch; scipy 1.17's
+    # LSODA overflows there): the objective is the equations, not an artefact.
     c = bw.coordinates
     p = ref.physical({"Fh": c["Fh_a"], "rho": c["rho"], "sigma": c["sigma"], "n": c["n"],
                       "c": c["c_a"], "k": c["k_a"]})
     w = d.window(0.0, 4.0)
-    f_ref = ref.force(p, w.t, w.x, w.xdot, rtol=1e-8, atol=1e-12, method="LSODA")
+    f_ref = ref.force(p, w.t, w.x, w.xdot, rtol=1e-8, atol=1e-12, method="Radau")
     f_ref += bw.params["k_a"] * (-bw.params["x0"])
     f_rust = bw.predict(w)
-    # 1e-3 of the force scale: LSODA at rtol 1e-8 through the fast unloading branch
+    # 1e-3 of the force scale (found: 3e-7): Radau at rtol 1e-8 through the fast branch
     assert np.max(np.abs(f_rust - f_ref)) <= 1e-3 * np.max(np.abs(w.f))
     assert ref.e_t(w.t, w.f, f_rust) == pytest.approx(ref.e_t(w.t, w.f, f_ref), rel=1e-3)
 
