@@ -43,7 +43,8 @@ COMMANDS: dict[str, tuple[str, str]] = {
                    "each limit there, per controller, with bootstrap bands."),
     "identify": ("identify", "Fit a damper model to a test by bounded least squares on "
                              "force (Rust simulations)."),
-    "qft": ("qft", "Quantitative feedback theory (seed ch."),
+    "qft": ("qft", "Quantitative feedback theory (seed chapter 6): the seed's designs "
+                   "against bounds."),
     "records": ("records", "Ground-motion records: the bundled ones, and any file mrctl "
                            "reads."),
     "reproduce": ("reproduce", "Reproduce the seed's tables and figures on the bundled "

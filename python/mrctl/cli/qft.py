@@ -38,7 +38,7 @@ def _names() -> list[str]:
 
 @click.group()
 def qft() -> None:
-    """Quantitative feedback theory (seed ch. 6): the seed's designs against their bounds.
+    """Quantitative feedback theory (seed chapter 6): the seed's designs against bounds.
 
     A design is the seed's controller G with its uncertain plant set and specs: robust
     stability |L/(1+L)| <= W_s1 and input disturbance |P/(1+L)| <= W_s3 at the design
