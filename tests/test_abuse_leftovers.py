@@ -182,9 +182,11 @@ def test_record_measures_refuse_ints_beyond_float_complex_and_booleans(record, k
 
 
 @pytest.mark.parametrize("state", [np.array([1 + 1j, 0.0]), np.array([1 + 0j, 2 + 0j]),
-                                   [True, False], "ab"])
+                                   [True, False], [True, 0.0], [0.0, np.bool_(False)],
+                                   "ab"])
 def test_damper_state_refuses_complex_and_booleans(state):
-    """BoucWen.force(complex state, ...) cast the state with a ComplexWarning."""
+    """BoucWen.force(complex state, ...) cast the state with a ComplexWarning; a boolean
+    among floats (``[True, 0.0]``) was taken as 1.0 by the wrapper."""
     import warnings
 
     from mrctl.dampers import presets

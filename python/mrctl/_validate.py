@@ -84,6 +84,14 @@ def real(name: str, value: Any, *, positive: bool = False, nonnegative: bool = F
     return x
 
 
+def _holds_bool(a: Any) -> bool:
+    """True if a (nested) list or tuple holds a boolean, which numpy would take as 0/1
+    among numbers (``np.asarray([True, 0.5])`` is ``[1.0, 0.5]``)."""
+    if isinstance(a, (list, tuple)):
+        return any(_holds_bool(v) for v in a)
+    return is_bool(a)
+
+
 def float_array(name: str, a: ArrayLike, *, copy: bool = False) -> NDArray[np.float64]:
     """``a`` as a float64 array, refusing what numpy would cast silently.
 
@@ -111,7 +119,7 @@ def float_array(name: str, a: ArrayLike, *, copy: bool = False) -> NDArray[np.fl
         raise ShapeError(f"argument `{name}` is complex (dtype {arr.dtype}): give real "
                          "values (np.real(...) if the imaginary part is a rounding residue)",
                          argument=name)
-    if kind == "b":
+    if kind == "b" or (kind in "iuf" and _holds_bool(a)):
         raise ShapeError(f"argument `{name}` holds booleans, not numbers", argument=name)
     if kind == "O":
         bad = next((v for v in arr.flat if is_bool(v) or not isinstance(v, numbers.Real)),

@@ -5,6 +5,7 @@ use std::sync::Mutex;
 
 use crate::closed_loop::{prepare, put_histories, put_summary, RunArgs};
 use crate::controllers::ErrorSlot;
+use crate::dampers::common::{real_opt, real_vec_opt};
 use crate::errors::{binding_error, run_error};
 use mr_core::closed_loop::{ClosedLoop, Excitation, Snapshot, G};
 use mr_core::MrError;
@@ -116,13 +117,14 @@ impl ClosedLoopPy {
 
     /// One controller period: `ag` the ground acceleration at its end (caller-given
     /// excitation; None on a record), `force` the external devices' forces held over
-    /// it (None: as before). The outputs at its end.
+    /// it (None: as before), real numbers (not booleans, not complex). The outputs at
+    /// its end.
     #[pyo3(signature = (ag, force))]
     fn step<'py>(
         &self,
         py: Python<'py>,
-        ag: Option<f64>,
-        force: Option<Vec<f64>>,
+        #[pyo3(from_py_with = real_opt)] ag: Option<f64>,
+        #[pyo3(from_py_with = real_vec_opt)] force: Option<Vec<f64>>,
     ) -> PyResult<Bound<'py, PyDict>> {
         let s = self.with(py, move |cl| {
             if let Some(f) = &force {

@@ -3,6 +3,7 @@
 
 use crate::controllers::{GroundhookPy, SkyhookPy, SuspensionBacksteppingPy};
 use crate::convert::slice;
+use crate::dampers::common::{finite_output, finite_scalars, finite_state, real, real_vec};
 use crate::errors::{binding_error, IntoPyResult};
 use mr_core::closed_loop::{Controller, Measurements, RunContext};
 use mr_core::dampers::SuspensionTanh;
@@ -14,9 +15,9 @@ use numpy::{IntoPyArray, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 
-/// A 5-vector state from Python.
+/// A 5-vector state from Python, each entry finite.
 fn state5(py: Python<'_>, state: &[f64]) -> PyResult<[f64; 5]> {
-    <[f64; 5]>::try_from(state).map_err(|_| {
+    let y = <[f64; 5]>::try_from(state).map_err(|_| {
         binding_error(
             py,
             "ShapeError",
@@ -26,7 +27,17 @@ fn state5(py: Python<'_>, state: &[f64]) -> PyResult<[f64; 5]> {
                 state.len()
             ),
         )
-    })
+    })?;
+    finite_state(py, &y)?;
+    Ok(y)
+}
+
+/// A state and the inputs `(e, edot, i)` of one instant, each finite, or a
+/// `ShapeError`/`NonFiniteError` naming the argument.
+fn instant(py: Python<'_>, state: &[f64], e: f64, edot: f64, i: f64) -> PyResult<[f64; 5]> {
+    let y = state5(py, state)?;
+    finite_scalars(py, &[("e", e), ("edot", edot), ("i", i)])?;
+    Ok(y)
 }
 
 /// Semiactive suspension rig (seed 4.36-4.51, SPEC-NOTES 7) with the RD-1097-01 tanh
@@ -148,32 +159,39 @@ impl SuspensionRigPy {
         self.inner.equilibrium_state().to_vec()
     }
 
-    /// `dy/dt` at `state`, eccentricity `e` (m), rate `edot` (m/s), current `i` (A).
+    /// `dy/dt` at `state`, eccentricity `e` (m), rate `edot` (m/s), current `i` (A), each
+    /// real (not a boolean, not complex) and finite.
     fn derivative(
         &self,
         py: Python<'_>,
-        state: Vec<f64>,
-        e: f64,
-        edot: f64,
-        i: f64,
+        #[pyo3(from_py_with = real_vec)] state: Vec<f64>,
+        #[pyo3(from_py_with = real)] e: f64,
+        #[pyo3(from_py_with = real)] edot: f64,
+        #[pyo3(from_py_with = real)] i: f64,
     ) -> PyResult<Vec<f64>> {
-        let y = state5(py, &state)?;
+        let y = instant(py, &state, e, edot, i)?;
         let mut dy = [0.0; 5];
         self.inner.derivative(&y, e, edot, i, &mut dy);
-        Ok(dy.to_vec())
+        finite_output(py, "state derivative", dy.to_vec())
     }
 
-    /// Torques `(M_1, M_2)` (N m) and a dict of `x_p, xdot_p, f_mr, f_s, f_g`.
+    /// Torques `(M_1, M_2)` (N m) and a dict of `x_p, xdot_p, f_mr, f_s, f_g`, the
+    /// arguments as in `derivative`.
     fn torques<'py>(
         &self,
         py: Python<'py>,
-        state: Vec<f64>,
-        e: f64,
-        edot: f64,
-        i: f64,
+        #[pyo3(from_py_with = real_vec)] state: Vec<f64>,
+        #[pyo3(from_py_with = real)] e: f64,
+        #[pyo3(from_py_with = real)] edot: f64,
+        #[pyo3(from_py_with = real)] i: f64,
     ) -> PyResult<Bound<'py, PyTuple>> {
-        let y = state5(py, &state)?;
+        let y = instant(py, &state, e, edot, i)?;
         let (m1, m2, o) = self.inner.torques(&y, e, edot, i);
+        finite_output(
+            py,
+            "torques",
+            [m1, m2, o.x_p, o.xdot_p, o.f_mr, o.f_s, o.f_g],
+        )?;
         let d = PyDict::new(py);
         for (k, v) in [
             ("x_p", o.x_p),

@@ -19,8 +19,9 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .. import _core
+from .._validate import float_array, real
 from ..dampers import Damper
-from ..exceptions import DivergenceError
+from ..exceptions import DivergenceError, ShapeError
 from ..records import Record
 from ..structures import Structure
 from .result import SimulationResult
@@ -141,9 +142,22 @@ class ClosedLoop:
         -------
         LoopOutputs
             At the end of the period.
+
+        Raises
+        ------
+        ShapeError
+            ``ag`` or ``force`` not real numbers (booleans, complex, strings) or
+            ``force`` not 1-D, named.
         """
-        f = None if force is None else np.atleast_1d(np.asarray(force, float)).tolist()
-        return _outputs(self._call(self._cl.step, None if ag is None else float(ag), f))
+        a = None if ag is None else real("ag", ag, finite=False, error=ShapeError)
+        f = None
+        if force is not None:
+            fa = np.atleast_1d(float_array("force", force))
+            if fa.ndim != 1:
+                raise ShapeError(f"argument `force` must be 1-D, got shape {fa.shape}",
+                                 argument="force")
+            f = fa.tolist()
+        return _outputs(self._call(self._cl.step, a, f))
 
     def advance(self, n: int, ag: ArrayLike | None = None,
                 force: ArrayLike | None = None) -> LoopOutputs:

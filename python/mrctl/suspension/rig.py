@@ -39,6 +39,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .. import _core
 from ..dampers import SuspensionTanh, presets
+from ..dampers._base import _scalar, as_history
 from ..exceptions import ParameterError, ShapeError
 
 __all__ = ["EPS", "SuspensionRig", "chirp_speed", "eccentric_input", "preset"]
@@ -164,9 +165,19 @@ class SuspensionRig:
 
     def derivative(self, state: ArrayLike, e: float = 0.0, edot: float = 0.0,
                    i: float = 0.0) -> NDArray[np.float64]:
-        """``dy/dt`` of ``[alpha_1, omega_1, alpha_2, omega_2, i_f]`` (4.36, 4.37)."""
-        return np.array(self._core.derivative([float(s) for s in np.ravel(state)],
-                                              float(e), float(edot), float(i)))
+        """``dy/dt`` of ``[alpha_1, omega_1, alpha_2, omega_2, i_f]`` (4.36, 4.37).
+
+        Raises
+        ------
+        ShapeError
+            ``state`` not 1-D of length 5, or an argument not real numbers (complex,
+            booleans, strings), named.
+        NonFiniteError
+            A NaN or infinite argument (named), or a state outside the model's range.
+        """
+        s = as_history("state", state)
+        u = _scalar("e", e), _scalar("edot", edot), _scalar("i", i)
+        return np.asarray(self._core.derivative(s.tolist(), *u))
 
     def linearize(self, i: float = 0.0, h: float = 1e-7
                   ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:

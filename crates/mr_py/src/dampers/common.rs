@@ -52,6 +52,15 @@ pub fn real_vec(obj: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
     obj.try_iter()?.map(|item| real(&item?)).collect()
 }
 
+/// [`real_vec`] for an optional argument (`None` is `None`).
+pub fn real_vec_opt(obj: &Bound<'_, PyAny>) -> PyResult<Option<Vec<f64>>> {
+    if obj.is_none() {
+        Ok(None)
+    } else {
+        real_vec(obj).map(Some)
+    }
+}
+
 /// [`real`] for an optional argument (`None` is `None`).
 pub fn real_opt(obj: &Bound<'_, PyAny>) -> PyResult<Option<f64>> {
     if obj.is_none() {
@@ -61,9 +70,10 @@ pub fn real_opt(obj: &Bound<'_, PyAny>) -> PyResult<Option<f64>> {
     }
 }
 
-/// The input of one instant, each value finite, or a `NonFiniteError` naming it.
-pub fn finite_input(py: Python<'_>, x: f64, xdot: f64, v: f64) -> PyResult<DamperInput> {
-    for (name, value) in [("x", x), ("xdot", xdot), ("v", v)] {
+/// `Ok` if every named scalar is finite, else a `NonFiniteError` naming the first that
+/// is not.
+pub fn finite_scalars(py: Python<'_>, values: &[(&str, f64)]) -> PyResult<()> {
+    for &(name, value) in values {
         if !value.is_finite() {
             return Err(binding_error(
                 py,
@@ -73,7 +83,27 @@ pub fn finite_input(py: Python<'_>, x: f64, xdot: f64, v: f64) -> PyResult<Dampe
             ));
         }
     }
+    Ok(())
+}
+
+/// The input of one instant, each value finite, or a `NonFiniteError` naming it.
+pub fn finite_input(py: Python<'_>, x: f64, xdot: f64, v: f64) -> PyResult<DamperInput> {
+    finite_scalars(py, &[("x", x), ("xdot", xdot), ("v", v)])?;
     Ok(DamperInput { x, xdot, v })
+}
+
+/// `Ok` if every entry of the state `state` is finite, else a `NonFiniteError` naming
+/// the argument and the index.
+pub fn finite_state(py: Python<'_>, state: &[f64]) -> PyResult<()> {
+    if let Some(i) = state.iter().position(|v| !v.is_finite()) {
+        return Err(binding_error(
+            py,
+            "NonFiniteError",
+            "state",
+            format!("argument `state` is not finite at index {i}"),
+        ));
+    }
+    Ok(())
 }
 
 /// `values` if all finite; else a `NonFiniteError` saying that the model's `what` at this
@@ -111,14 +141,7 @@ pub fn state_from<M: DamperModel>(py: Python<'_>, model: &M, state: &[f64]) -> P
             ),
         ));
     }
-    if let Some(i) = state.iter().position(|v| !v.is_finite()) {
-        return Err(binding_error(
-            py,
-            "NonFiniteError",
-            "state",
-            format!("argument `state` is not finite at index {i}"),
-        ));
-    }
+    finite_state(py, state)?;
     s.as_mut_slice().copy_from_slice(state);
     Ok(s)
 }

@@ -4,7 +4,7 @@
 use pyo3::prelude::*;
 
 #[macro_use]
-mod common;
+pub(crate) mod common;
 
 mod bingham;
 mod bouc_wen;
