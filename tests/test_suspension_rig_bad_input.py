@@ -139,3 +139,40 @@ def test_closed_loop_step_refuses_a_2d_force():
     with pytest.raises(ShapeError) as e:
         loop().step(ag=0.1, force=[[1.0]])
     assert e.value.argument == "force"
+
+
+# SuspensionTanh.current_for, the rig controllers' per-sample inverse: took True as
+# 1.0 (i_max and the arrays) and cast complex arrays with a ComplexWarning
+
+@pytest.mark.parametrize("arg", ["f_desired", "x_p", "xdot_p", "i_max"])
+@pytest.mark.parametrize("value", [True, np.bool_(True), 1 + 2j],
+                         ids=["True", "np.True_", "complex"])
+def test_current_for_refuses_booleans_and_complex(arg, value):
+    from mrctl.dampers import presets
+
+    d = presets.rd1097()
+    kw = {"f_desired": 10.0, "x_p": 0.0, "xdot_p": 0.1, "i_max": 1.0}
+    kw[arg] = value if arg == "i_max" else [value, 0.5]
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(MrctlError) as e:
+            d.current_for(**kw)
+    assert e.value.argument == arg
+    if arg == "i_max":
+        with pytest.raises(TypeError, match="boolean|complex"):
+            d._model.current_for(np.array([10.0]), np.array([0.0]), np.array([0.1]), value)
+    assert d.current_for(10.0, 0.0, 0.1, 1) == d.current_for(10.0, 0.0, 0.1, 1.0)
+
+
+def test_current_for_at_a_huge_velocity_is_finite():
+    """current_for(0, 0, 1e308, 1) returned NaN (inf / inf of the viscous terms; found by
+    tests/fuzz/test_fuzz_suspension.py): now the same ratio scaled by |s|."""
+    from mrctl.dampers import presets
+
+    d = presets.rd1097()
+    for xd in (1e308, -1e308, 1.7e308):
+        for f in (0.0, 1e308, -1e308):
+            i = d.current_for(f, 0.0, xd, 1.0)
+            assert np.isfinite(i) and 0.0 <= i <= 1.0
+    # the force grows with i at s > 0: a desired force of 0 at s > 0 needs i = 0 (clipped)
+    assert d.current_for(0.0, 0.0, 1e308, 1.0) == 0.0

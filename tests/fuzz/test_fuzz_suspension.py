@@ -1,5 +1,6 @@
 """Fuzz the suspension rig's single-step entry points (`SuspensionRig.derivative`, the
-core's ``derivative`` / ``torques``) and the caller-driven `ClosedLoop.step`.
+core's ``derivative`` / ``torques``, its damper's ``current_for``) and the caller-driven
+`ClosedLoop.step`.
 
 Stricter than `clean` alone: an argument that is not a real finite number where one is
 expected (a boolean, a complex number, NaN/inf, a string, a state that is not a 1-D
@@ -102,3 +103,26 @@ def test_closed_loop_step(loop, data):
             assert_finite(out, method.__name__)
         if not good:
             assert out is None, f"{method.__qualname__} took ag={ag!r}, force={force!r}"
+
+
+TANH = RIG.damper
+
+
+@fuzz(data=st.data())
+def test_suspension_tanh_current_for(data):
+    """`SuspensionTanh.current_for` (the rig controllers' inverse): numbers or 1-D arrays
+    that broadcast; a boolean, complex or non-finite entry must raise."""
+    vals = [data.draw(st.one_of(numbers(-100.0, 100.0),
+                                st.lists(numbers(-100.0, 100.0), min_size=1, max_size=3),
+                                arrays(3)), label=n) for n in ("f_desired", "x_p", "xdot_p")]
+    i_max = data.draw(numbers(0.0, 2.0), label="i_max")
+    def good_array(v) -> bool:  # any shape: current_for broadcasts
+        return (isinstance(v, np.ndarray) and v.dtype.kind in "iuf"
+                and bool(np.all(np.isfinite(v))))
+
+    good = all(is_good_number(v) or is_good_vector(v, None) or good_array(v)
+               for v in vals) and is_good_number(i_max)
+    out = clean(TANH.current_for, *vals, i_max)
+    assert_finite(out, "current_for")
+    if not good:
+        assert out is None, f"current_for took {vals!r}, i_max={i_max!r}"

@@ -6,6 +6,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .. import _core
+from .._validate import float_array, real
 from ._base import Damper, as_history
 
 __all__ = ["SuspensionTanh"]
@@ -103,18 +104,18 @@ class SuspensionTanh(Damper):
         Raises
         ------
         ParameterError
-            If ``i_max`` is not finite and positive.
+            If ``i_max`` is not a finite positive real number (a boolean is refused).
         NonFiniteError
             If an input is NaN or infinite.
         ShapeError
-            If the inputs do not broadcast together.
+            If the inputs do not broadcast together, or are not real numbers (complex,
+            booleans, strings).
         """
+        i_max = real("i_max", i_max, finite=False)  # NaN/inf: the core names it
+        arrays = (float_array("f_desired", f_desired), float_array("x_p", x_p),
+                  float_array("xdot_p", xdot_p))
         try:
-            f, x, xd = np.broadcast_arrays(
-                np.asarray(f_desired, dtype=np.float64),
-                np.asarray(x_p, dtype=np.float64),
-                np.asarray(xdot_p, dtype=np.float64),
-            )
+            f, x, xd = np.broadcast_arrays(*arrays)
         except ValueError as exc:
             from ..exceptions import ShapeError
 

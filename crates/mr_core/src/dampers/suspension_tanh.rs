@@ -134,7 +134,15 @@ impl SuspensionTanh {
             return 0.0;
         }
         let num = f_d - (self.f_c2 * th + self.c_mr2 * s);
-        let i = num / den;
+        let mut i = num / den;
+        if i.is_nan() {
+            // inf / inf: the viscous terms overflowed at a huge |s|; the same ratio with
+            // numerator and denominator divided by |s| stays finite
+            let a = s.abs();
+            let num_s = f_d / a - (self.f_c2 * th / a + self.c_mr2 * s.signum());
+            let den_s = self.f_c1 * th / a + self.c_mr1 * s.signum();
+            i = if den_s == 0.0 { 0.0 } else { num_s / den_s };
+        }
         // num / den may overflow to +-inf for a tiny den: the clip still gives the
         // closest admissible current.
         i.clamp(0.0, i_max)

@@ -50,7 +50,7 @@ damper_pyclass!(
         f_desired: PyReadonlyArray1<'py, f64>,
         x_p: PyReadonlyArray1<'py, f64>,
         xdot_p: PyReadonlyArray1<'py, f64>,
-        i_max: f64,
+        #[pyo3(from_py_with = real)] i_max: f64,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let (f, x, xd) = (
             slice(py, "f_desired", &f_desired)?,
