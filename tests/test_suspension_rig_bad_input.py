@@ -176,3 +176,13 @@ def test_current_for_at_a_huge_velocity_is_finite():
             assert np.isfinite(i) and 0.0 <= i <= 1.0
     # the force grows with i at s > 0: a desired force of 0 at s > 0 needs i = 0 (clipped)
     assert d.current_for(0.0, 0.0, 1e308, 1.0) == 0.0
+
+
+def test_current_for_refuses_nan_broadcast_against_an_empty_array():
+    """current_for(0, nan, []) returned an empty array (the NaN broadcast away; found by
+    tests/fuzz/test_fuzz_suspension.py): the inputs are checked before broadcasting."""
+    from mrctl.dampers import presets
+
+    with pytest.raises(NonFiniteError) as e:
+        presets.rd1097().current_for(0.0, np.nan, np.array([]), 1.0)
+    assert e.value.argument == "x_p"

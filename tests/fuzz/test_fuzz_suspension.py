@@ -116,12 +116,16 @@ def test_suspension_tanh_current_for(data):
                                 st.lists(numbers(-100.0, 100.0), min_size=1, max_size=3),
                                 arrays(3)), label=n) for n in ("f_desired", "x_p", "xdot_p")]
     i_max = data.draw(numbers(0.0, 2.0), label="i_max")
-    def good_array(v) -> bool:  # any shape: current_for broadcasts
-        return (isinstance(v, np.ndarray) and v.dtype.kind in "iuf"
-                and bool(np.all(np.isfinite(v))))
+    def good_array(v) -> bool:  # any shape (an empty (1, 0) too): current_for broadcasts
+        if isinstance(v, (str, bytes)):
+            return False
+        try:
+            a = np.asarray(v, dtype=object)
+        except ValueError:  # ragged
+            return False
+        return all(is_good_number(x) for x in a.flat)
 
-    good = all(is_good_number(v) or is_good_vector(v, None) or good_array(v)
-               for v in vals) and is_good_number(i_max)
+    good = all(good_array(v) for v in vals) and is_good_number(i_max)
     out = clean(TANH.current_for, *vals, i_max)
     assert_finite(out, "current_for")
     if not good:

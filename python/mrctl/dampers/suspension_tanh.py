@@ -6,7 +6,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .. import _core
-from .._validate import float_array, real
+from .._validate import finite_array, real
 from ._base import Damper, as_history
 
 __all__ = ["SuspensionTanh"]
@@ -112,8 +112,9 @@ class SuspensionTanh(Damper):
             booleans, strings).
         """
         i_max = real("i_max", i_max, finite=False)  # NaN/inf: the core names it
-        arrays = (float_array("f_desired", f_desired), float_array("x_p", x_p),
-                  float_array("xdot_p", xdot_p))
+        # finite before broadcasting: a NaN broadcast against an empty array vanishes
+        arrays = (finite_array("f_desired", f_desired), finite_array("x_p", x_p),
+                  finite_array("xdot_p", xdot_p))
         try:
             f, x, xd = np.broadcast_arrays(*arrays)
         except ValueError as exc:
