@@ -24,6 +24,7 @@
 //! with `Settings::lanes = false`, through the scalar engine unchanged.
 
 mod bouc_wen;
+mod ground_table;
 mod group;
 mod kernel;
 mod simd;
