@@ -125,3 +125,48 @@ impl Tables {
         Some(t)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn record(scale: f64) -> Arc<GroundMotion> {
+        let t: Vec<f64> = (0..200).map(|i| 0.01 * i as f64).collect();
+        let ag: Vec<f64> = t.iter().map(|&t| scale * (9.0 * t).sin()).collect();
+        Arc::new(GroundMotion::new(&t, &ag).unwrap())
+    }
+
+    /// The values are those of `at` / `motion_at` at the loop's times; an equal record
+    /// shares the table; past the cap, no table (interpolation on the fly).
+    #[test]
+    fn table_bits_sharing_and_cap() {
+        let (g, dt, steps) = (record(1.0), 7e-4, 3000);
+        let mut tables = Tables::default();
+        let tab = tables.get(&g, 0.0, dt, steps, true).unwrap();
+        for k in 0..=steps {
+            let t = k as f64 * dt;
+            let h = (t + dt) - t;
+            let (v, x) = g.motion_at(t);
+            let want = [g.at(t), g.at(t + 0.5 * h), g.at(t + h), v, x];
+            for (c, w) in want.iter().enumerate() {
+                assert_eq!(tab.data[k * 5 + c].to_bits(), w.to_bits());
+            }
+        }
+        let same = tables.get(&record(1.0), 0.0, dt, steps, false).unwrap();
+        assert!(Arc::ptr_eq(&tab, &same));
+        assert!(tables.get(&record(2.0), 0.0, dt, steps, false).is_some());
+        assert_eq!(tables.list.len(), 2);
+        // 1e8 steps: no table, nothing allocated.
+        assert!(tables.get(&g, 0.0, dt, 100_000_000, false).is_none());
+        assert_eq!(tables.list.len(), 2);
+        // Held tables stay; the cap counts them.
+        let big = (CAP - 20_000) / 3;
+        drop(same);
+        let held = tables.get(&g, 0.0, dt / 2.0, big, false);
+        assert!(held.is_some());
+        assert!(tables.get(&g, 0.0, dt / 4.0, big, false).is_none());
+        // Once no lane holds it, it makes room.
+        drop(held);
+        assert!(tables.get(&g, 0.0, dt / 4.0, big, false).is_some());
+    }
+}
