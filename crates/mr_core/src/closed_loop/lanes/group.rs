@@ -17,7 +17,6 @@
 use std::collections::VecDeque;
 use std::sync::Arc;
 
-use super::ground_table::{GroundTable, Tables, AG, AG_END, AG_HALF, VG, XG};
 use super::kernel::{Kernel, Stages};
 use super::simd::{Lane, Simd};
 use super::Topology;
@@ -236,21 +235,16 @@ impl<const W: usize> Backstepping<W> {
         }
     }
 
-    /// The parts of `ctl` when it is a clipped backstepping law
-    /// (`Backstepping::clipped_parts`).
-    #[allow(clippy::type_complexity)]
-    fn parts(ctl: Option<&dyn Controller>) -> Option<(f64, f64, &[f64], &[f64], f64, f64)> {
-        ctl.and_then(|c| c.as_any())
-            .and_then(|a| a.downcast_ref::<crate::control::Backstepping>())
-            .and_then(|b| b.clipped_parts())
-    }
-
     /// Lane `w` takes the law of `ctl` (when it is a clipped backstepping law for `n`
     /// floors and one damper, bounded by `v_max`), else leaves it to `sample`.
     fn set(&mut self, w: usize, ctl: Option<&dyn Controller>, n: usize, nd: usize, v_max: f64) {
         self.on[w] = false;
         self.due[w] = false;
-        let Some((a1, a2, k, c, c_sum, k_sum)) = Self::parts(ctl) else {
+        let law = ctl
+            .and_then(|c| c.as_any())
+            .and_then(|a| a.downcast_ref::<crate::control::Backstepping>())
+            .and_then(|b| b.clipped_parts());
+        let Some((a1, a2, k, c, c_sum, k_sum)) = law else {
             return;
         };
         if nd != 1 || k.len() != n {
@@ -313,12 +307,6 @@ struct Lanes<const W: usize> {
     t0: Lane<W>,
     dt: Lane<W>,
     kf: Lane<W>,
-    /// Per lane: its run's ground values at the stage times (`None`: interpolated on
-    /// the fly), from the group's `tables`.
-    table: Vec<Option<Arc<GroundTable>>>,
-    /// Per lane: the offset of its current step's row in its table.
-    row: [usize; W],
-    tables: Tables,
     /// Scratch of a sample (one lane's measurements).
     q: Vec<f64>,
     qd: Vec<f64>,
@@ -348,9 +336,6 @@ impl<const W: usize> Lanes<W> {
             t0: Lane::ZERO,
             dt: Lane::ZERO,
             kf: Lane::ZERO,
-            table: (0..W).map(|_| None).collect(),
-            row: [0; W],
-            tables: Tables::default(),
             q: vec![0.0; n],
             qd: vec![0.0; n],
             acc1: vec![0.0; n],
@@ -393,15 +378,6 @@ impl<const W: usize> Lanes<W> {
         let v_max = slot.st.hi.first().copied().unwrap_or(0.0);
         self.backstepping
             .set(w, ctl, self.kernel.n, self.kernel.nd, v_max);
-        self.table[w] = slot.st.k_max.and_then(|steps| {
-            // With the ground motion for the case's clipped backstepping law (also in
-            // its uncontrolled run, which then shares the table).
-            let law = cr.case.controller.as_deref().map(|c| c as &dyn Controller);
-            let motion = self.kernel.nd == 1 && Backstepping::<W>::parts(law).is_some();
-            self.tables
-                .get(&cr.case.ground, slot.st.t0, slot.st.dt, steps, motion)
-        });
-        self.row[w] = self.table[w].as_ref().map_or(0, |t| slot.st.k * t.cols);
         self.slots[w] = Some(slot);
     }
 
@@ -415,7 +391,6 @@ impl<const W: usize> Lanes<W> {
         }
         self.ag[w] = 0.0;
         self.grounds[w] = None;
-        self.table[w] = None;
         (self.t0[w], self.dt[w], self.kf[w]) = (0.0, 0.0, 0.0);
         self.backstepping.on[w] = false;
         self.backstepping.due[w] = false;
@@ -440,37 +415,13 @@ impl<const W: usize> Lanes<W> {
         )
     }
 
-    /// `a_g` of each lane's record at its time in `t` (0 for an idle lane): column
-    /// `col` of its table at its step, else interpolated.
+    /// `a_g` of each lane's record at its time in `t` (0 for an idle lane).
     #[inline(always)]
-    fn ground_at(&self, col: usize, t: &Lane<W>, out: &mut Lane<W>) {
-        for (w, (g, tab)) in self.grounds.iter().zip(&self.table).enumerate() {
-            out[w] = match (tab, g) {
-                (Some(tab), _) => tab.data[self.row[w] + col],
-                (None, Some(g)) => g.at(t[w]),
-                (None, None) => 0.0,
-            };
-        }
-    }
-
-    /// `a_g` of each lane's record at `t + h / 2` and `t + h` (times `half`, `end`):
-    /// [`Lanes::ground_at`] of both, one row of a table read at a time.
-    #[inline(always)]
-    fn ground_step(
-        &self,
-        half: &Lane<W>,
-        end: &Lane<W>,
-        ag_half: &mut Lane<W>,
-        ag_end: &mut Lane<W>,
-    ) {
-        for (w, (g, tab)) in self.grounds.iter().zip(&self.table).enumerate() {
-            (ag_half[w], ag_end[w]) = match (tab, g) {
-                (Some(tab), _) => {
-                    let r = &tab.data[self.row[w] + AG_HALF..=self.row[w] + AG_END];
-                    (r[0], r[1])
-                }
-                (None, Some(g)) => (g.at(half[w]), g.at(end[w])),
-                (None, None) => (0.0, 0.0),
+    fn ground_at(&self, t: &Lane<W>, out: &mut Lane<W>) {
+        for (w, g) in self.grounds.iter().enumerate() {
+            out[w] = match g {
+                Some(g) => g.at(t[w]),
+                None => 0.0,
             };
         }
     }
@@ -706,10 +657,11 @@ fn drive<S: Simd<W>, const W: usize>(
         let hv = S::sub(S::add(t, S::load(&lanes.dt)), t);
         S::store(&mut h, hv);
         S::store(&mut h6, S::div(hv, S::splat(6.0)));
-        let (mut half, mut end) = (Lane::<W>::ZERO, Lane::<W>::ZERO);
-        S::store(&mut half, S::add(t, S::mul(S::splat(0.5), hv)));
-        S::store(&mut end, S::add(t, hv));
-        lanes.ground_step(&half, &end, &mut ag_half, &mut ag_end);
+        let mut at = Lane::<W>::ZERO;
+        S::store(&mut at, S::add(t, S::mul(S::splat(0.5), hv)));
+        lanes.ground_at(&at, &mut ag_half);
+        S::store(&mut at, S::add(t, hv));
+        lanes.ground_at(&at, &mut ag_end);
         lanes.stages.finish::<S>(
             &mut lanes.kernel,
             &lanes.v,
@@ -742,9 +694,6 @@ fn drive<S: Simd<W>, const W: usize>(
             if let Some(s) = lanes.slots[w].as_mut() {
                 s.st.k += 1;
                 lanes.kf[w] += 1.0;
-                if let Some(tab) = &lanes.table[w] {
-                    lanes.row[w] += tab.cols;
-                }
             }
         }
     }
@@ -786,7 +735,7 @@ fn observe<S: Simd<W>, const W: usize>(
     let mut t = Lane::<W>::ZERO;
     S::store(&mut t, lanes.times::<S>());
     let mut ag = Lane::<W>::ZERO;
-    lanes.ground_at(AG, &t, &mut ag);
+    lanes.ground_at(&t, &mut ag);
     lanes.ag = ag;
     lanes.first_stage::<S>();
     let mut changed = false;
@@ -807,16 +756,8 @@ fn observe<S: Simd<W>, const W: usize>(
         }
         if lanes.backstepping.on[w] {
             // In vectors below, once every lane is sampled.
-            let (vg, xg) = match &lanes.table[w] {
-                Some(tab) if tab.cols > XG => {
-                    let row = lanes.row[w];
-                    (tab.data[row + VG], tab.data[row + XG])
-                }
-                _ => {
-                    let ground = lanes.grounds[w].as_ref().expect("an active lane");
-                    ground.motion_at(t[w])
-                }
-            };
+            let ground = lanes.grounds[w].as_ref().expect("an active lane");
+            let (vg, xg) = ground.motion_at(t[w]);
             let bs = &mut lanes.backstepping;
             (bs.vg[w], bs.xg[w], bs.due[w]) = (vg, xg, true);
             due = true;

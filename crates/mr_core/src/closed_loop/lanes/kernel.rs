@@ -175,10 +175,7 @@ impl<const W: usize> Kernel<W> {
             S::store(&mut self.f_phys[i], S::and(fp, keep));
             S::store(&mut self.f[i], S::and(fa, keep));
         }
-        // q' (lane by lane, not a `memcpy` call per stage).
-        for (o, a) in dq.iter_mut().zip(qd) {
-            S::store(o, S::load(a));
-        }
+        dq.copy_from_slice(qd);
         // q'' = -L_s a_g - sum_j (K_ij q_j + C_ij q'_j) + sum_j G_ij f_j, row by row
         // (`Plant::acceleration_n`).
         let agv = S::load(ag);

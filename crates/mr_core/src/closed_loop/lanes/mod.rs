@@ -24,7 +24,6 @@
 //! with `Settings::lanes = false`, through the scalar engine unchanged.
 
 mod bouc_wen;
-mod ground_table;
 mod group;
 mod kernel;
 mod simd;
