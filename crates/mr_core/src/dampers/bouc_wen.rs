@@ -157,6 +157,17 @@ impl DamperModel for SquareFiltered {
     }
 }
 
+/// The seed's RD-1005 (4.20-4.22) with exponent `n`, command filter `eta` and offset
+/// `x0`, for the crate's unit tests (the RD-1005 of 4.20-4.22 itself: `n` = 2,
+/// `eta` = 57 1/s, `x0` = 0).
+#[cfg(test)]
+pub(crate) fn rd1005_for_tests(n: f64, eta: Option<f64>, x0: f64) -> BoucWen {
+    BoucWen::new(
+        33.27, 182.65, 754.41, 712.73, 1137.57, 1443.50, x0, 4209.8, 4205.2, 10246.0, n, eta,
+    )
+    .unwrap()
+}
+
 #[cfg(test)]
 mod square_filtered_tests {
     use super::*;
@@ -164,21 +175,7 @@ mod square_filtered_tests {
     #[test]
     fn the_square_filtered_form_gives_the_bits_of_the_model() {
         // The RD-1005 (4.20-4.22, n = 2, eta = 57 1/s) over a spread of states and inputs.
-        let m = BoucWen::new(
-            33.27,
-            182.65,
-            754.41,
-            712.73,
-            1137.57,
-            1443.50,
-            0.0,
-            4209.8,
-            4205.2,
-            10246.0,
-            2.0,
-            Some(57.0),
-        )
-        .unwrap();
+        let m = rd1005_for_tests(2.0, Some(57.0), 0.0);
         let f = SquareFiltered::new(&m).expect("n = 2 with a filter");
         for i in 0..200 {
             let a = i as f64;
@@ -198,11 +195,7 @@ mod square_filtered_tests {
         let mut other = m;
         other.law = HystereticLaw::new(4209.8, 4205.2, 10246.0, 1.5).unwrap();
         assert!(SquareFiltered::new(&other).is_none());
-        let unfiltered = BoucWen::new(
-            33.27, 182.65, 754.41, 712.73, 1137.57, 1443.50, 0.0, 4209.8, 4205.2, 10246.0, 2.0,
-            None,
-        )
-        .unwrap();
+        let unfiltered = rd1005_for_tests(2.0, None, 0.0);
         assert!(SquareFiltered::new(&unfiltered).is_none());
     }
 }

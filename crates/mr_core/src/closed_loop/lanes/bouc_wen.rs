@@ -228,11 +228,7 @@ mod tests {
             (3.0, Some(10.0)),
             (1.7, None),
         ] {
-            let m = BoucWen::new(
-                33.27, 182.65, 754.41, 712.73, 1137.57, 1443.5, 1e-3, 4209.8, 4205.2, 10246.0, n,
-                eta,
-            )
-            .unwrap();
+            let m = crate::dampers::bouc_wen::rd1005_for_tests(n, eta, 1e-3);
             let set = DamperSet::new(vec![
                 ScaledDamper::new(Damper::BoucWen(m), 7.25, 60.0).unwrap()
             ]);

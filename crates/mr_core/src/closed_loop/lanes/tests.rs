@@ -7,7 +7,6 @@ use crate::closed_loop::{
     simulate_batch, Controller, DamperSet, GroundMotion, Measurements, Passive, Plant,
     ScaledDamper, Settings,
 };
-use crate::dampers::BoucWen;
 use crate::error::MrResult;
 
 /// A clipped velocity feedback on the first floor (reads the measurements every sample).
@@ -50,10 +49,7 @@ fn building(scale: f64) -> Plant {
 }
 
 fn damper(n: f64, eta: Option<f64>) -> DamperSet {
-    let m = BoucWen::new(
-        33.27, 182.65, 754.41, 712.73, 1137.57, 1443.5, 0.0, 4209.8, 4205.2, 10246.0, n, eta,
-    )
-    .unwrap();
+    let m = crate::dampers::bouc_wen::rd1005_for_tests(n, eta, 0.0);
     DamperSet::new(vec![ScaledDamper::new(
         crate::closed_loop::Damper::BoucWen(m),
         7.25,
